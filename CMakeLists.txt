@@ -9,18 +9,27 @@ option(RAPTEAM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(RAPTEAM_BUILD_EXAMPLES "Build the examples" ON)
 option(RAPTEAM_WARNINGS_AS_ERRORS "Turn warnings in our code into errors" OFF)
 option(RAPTEAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RAPTEAM_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
+# The optional components. Each finds its own dependencies; with all three off the runtime, the
+# harness and the `rapteam validate`, `test` and `bench` commands still build, test and install.
+option(RAPTEAM_WITH_SDV "Build spatial dynamic voting (adapters/sdv)" ON)
+option(RAPTEAM_WITH_CAMERA "Build camera frame selection (adapters/camera)" ON)
+option(RAPTEAM_WITH_RESCUE "Build the disaster-rescue domain (adapters/rescue; needs SDV and CAMERA)"
+       ON)
+if(RAPTEAM_WITH_RESCUE AND NOT (RAPTEAM_WITH_SDV AND RAPTEAM_WITH_CAMERA))
+  message(FATAL_ERROR "RAPTEAM_WITH_RESCUE composes the sdv and camera components: turn on "
+                      "RAPTEAM_WITH_SDV and RAPTEAM_WITH_CAMERA, or turn RAPTEAM_WITH_RESCUE off")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(RapteamTargets)
 
+# What the runtime itself needs; each component finds the rest (adapters/*/CMakeLists.txt).
 find_package(XercesC 3.2 REQUIRED)
-find_package(Boost 1.74 REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(SQLite3 REQUIRED)
+find_package(fmt 9 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
-find_package(spdlog 1.9 REQUIRED)
 find_package(Threads REQUIRED)
 
 # CTest must be on before any folder adds a test (plans/ adds the declarative plan tests).
@@ -36,7 +45,7 @@ add_subdirectory(runtime)
 add_subdirectory(plans)
 add_subdirectory(adapters)
 # The command-line tool gathers the commands of every component, so it comes after them.
-add_subdirectory(runtime/cli)
+add_subdirectory(runtime/apps)
 
 if(RAPTEAM_BUILD_EXAMPLES)
   add_subdirectory(examples)

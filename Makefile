@@ -5,7 +5,7 @@
 JOBS ?= $(shell nproc)
 
 run: build
-	./build/release/runtime/cli/rapteam run
+	./build/release/runtime/apps/rapteam run
 
 test: build
 	ctest --preset release -j $(JOBS)

@@ -1,5 +1,13 @@
 # RAP adapters and the coordination libraries they wrap. Each folder is a plain library usable
 # without a proxy, plus the command and the adapter that fill its coordination role.
-add_subdirectory(sdv)
-add_subdirectory(camera)
-add_subdirectory(rescue)
+# Each is optional (RAPTEAM_WITH_*) and finds its own dependencies; rescue is a domain that
+# composes the other two.
+if(RAPTEAM_WITH_SDV)
+  add_subdirectory(sdv)
+endif()
+if(RAPTEAM_WITH_CAMERA)
+  add_subdirectory(camera)
+endif()
+if(RAPTEAM_WITH_RESCUE)
+  add_subdirectory(rescue)
+endif()

@@ -86,7 +86,7 @@ class Chief final : public RapAdapter {
 };
 
 template <typename T>
-std::shared_ptr<const T> load_or_exit(top::Loaded<T> loaded) {
+std::shared_ptr<const T> load_or_exit(rapteam::Loaded<T> loaded) {
   if (!loaded.ok()) {
     for (const auto& error : loaded.errors) {
       std::fprintf(stderr, "%s\n", error.str().c_str());

@@ -1,18 +1,23 @@
-# rapteam::runtime: the proxy (State, Coordination, Adjustable Autonomy, role allocation,
-# Communication) and the Team-Oriented Program model. One folder per component, each adding its
-# own sources with target_sources(); public headers in include/rapteam/<component>/.
-rapteam_add_library(rapteam_runtime ALIAS rapteam::runtime INSTALL)
-target_link_libraries(rapteam_runtime
-  PUBLIC rapteam::interfaces
-  PRIVATE XercesC::XercesC fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json)
-
+# The runtime, one CMake target per layer (docs/architecture.md, "Layers"). Each layer links only
+# the layers below it, and each has its own include/ folder, so a header of a higher layer cannot
+# even be found from a lower one; the CTest check `layers.includes` enforces the same rule over
+# every source of the project.
+#
+#   core -> xml -> top -> semantics -> proxy -> harness -> command
+#
+# rapteam::runtime is what a deployment links: core to proxy, without the test harness.
+add_subdirectory(core)
 add_subdirectory(xml)
 add_subdirectory(top)
-add_subdirectory(state)
-add_subdirectory(comm)
-add_subdirectory(coordination)
-add_subdirectory(allocation)
-add_subdirectory(autonomy)
+add_subdirectory(semantics)
 add_subdirectory(proxy)
+
+add_library(rapteam_runtime INTERFACE)
+add_library(rapteam::runtime ALIAS rapteam_runtime)
+target_link_libraries(rapteam_runtime INTERFACE rapteam::proxy)
+set_target_properties(rapteam_runtime PROPERTIES EXPORT_NAME runtime)
+set_property(GLOBAL APPEND PROPERTY RAPTEAM_INSTALLED_TARGETS rapteam_runtime)
+
 add_subdirectory(harness)
 add_subdirectory(testing)
+add_subdirectory(command)

@@ -6,6 +6,7 @@ set -euo pipefail
 
 packages=(
   cmake ninja-build g++ pkg-config
+  python3               # scripts/check-layers.py (CTest layers.*)
   libxerces-c-dev       # XML parsing and XSD validation of plans, rosters, scenarios
   libboost-dev          # Asio, Beast, Geometry (header-only parts)
   libeigen3-dev         # vectors, covariances, grids

@@ -1,5 +1,8 @@
 # adapters/camera: frame selection for a shared pan-tilt-zoom camera (seed 002). rapteam::camera is
 # a plain library, usable without any proxy; rapteam_camera_cli adds `rapteam frame`.
+find_package(Boost 1.74 REQUIRED GLOBAL)
+find_package(SQLite3 REQUIRED GLOBAL)
+
 rapteam_add_library(rapteam_camera ALIAS rapteam::camera INSTALL SOURCES
   src/polygon.cpp
   src/problem.cpp
@@ -17,6 +20,7 @@ target_link_libraries(rapteam_camera
   PRIVATE Boost::headers fmt::fmt nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads)
 
 add_library(rapteam_camera_cli STATIC cli/frame_command.cpp)
-target_link_libraries(rapteam_camera_cli PRIVATE rapteam_cli_api rapteam::camera)
+target_include_directories(rapteam_camera_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
+target_link_libraries(rapteam_camera_cli PUBLIC rapteam::command PRIVATE rapteam::camera)
 rapteam_set_compile_options(rapteam_camera_cli)
 add_subdirectory(adapter)

@@ -3,6 +3,8 @@
 # RAP adapters, the fire chief, the capability model, scenario files, team runs, experiments and
 # their SQLite store) and the `rapteam run`, `experiment` and `report` commands.
 
+find_package(SQLite3 REQUIRED GLOBAL)
+
 # rapteam::rescue_sim: a plain, deterministic, step-based simulator with no proxy dependency.
 rapteam_add_library(rapteam_rescue_sim ALIAS rapteam::rescue_sim INSTALL
   SOURCES
@@ -68,6 +70,7 @@ add_library(rapteam_rescue_cli STATIC
   cli/report_command.cpp
   cli/cli_support.cpp
   cli/scenario_check.cpp)
-target_link_libraries(rapteam_rescue_cli PRIVATE rapteam_cli_api rapteam::rescue_team fmt::fmt
+target_include_directories(rapteam_rescue_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
+target_link_libraries(rapteam_rescue_cli PUBLIC rapteam::command PRIVATE rapteam::rescue_team fmt::fmt
                                                  nlohmann_json::nlohmann_json)
 rapteam_set_compile_options(rapteam_rescue_cli)

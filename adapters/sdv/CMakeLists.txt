@@ -2,6 +2,9 @@
 # without any proxy: voter interest functions, the ensemble on a grid, consensus regions, the
 # majority region, leadership and collaboration, voting sessions and their SQLite store, the JSON
 # format of `rapteam sdv` and its SVG drawing. rapteam_sdv_cli adds the command to `rapteam`.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE GLOBAL)
+find_package(SQLite3 REQUIRED GLOBAL)
+
 rapteam_add_library(rapteam_sdv ALIAS rapteam::sdv INSTALL SOURCES
   src/image_grid.cpp
   src/covariance.cpp
@@ -20,7 +23,8 @@ target_link_libraries(rapteam_sdv
   PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json SQLite::SQLite3)
 
 add_library(rapteam_sdv_cli STATIC cli/sdv_command.cpp)
-target_link_libraries(rapteam_sdv_cli PRIVATE rapteam_cli_api rapteam::sdv)
+target_include_directories(rapteam_sdv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
+target_link_libraries(rapteam_sdv_cli PUBLIC rapteam::command PRIVATE rapteam::sdv)
 rapteam_set_compile_options(rapteam_sdv_cli)
 
 # The crowd RAP adapter that fills coordination roles with the library (needs the runtime).

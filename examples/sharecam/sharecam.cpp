@@ -248,7 +248,7 @@ int main(int argc, char** argv) {
       periods = static_cast<std::size_t>(n);
     }
     return run(out, periods);
-  } catch (const top::LoadError& e) {
+  } catch (const rapteam::LoadError& e) {
     for (const auto& d : e.diagnostics()) {
       std::fprintf(stderr, "%s\n", d.str().c_str());
     }

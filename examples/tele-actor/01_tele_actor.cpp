@@ -147,12 +147,12 @@ struct Decisions final : sdv_adapter::CrowdListener {
   std::vector<Decision> all;
 };
 
-struct Loaded {
+struct LoadedTeam {
   std::shared_ptr<const top::PlanLibrary> plans;
   std::shared_ptr<const top::Roster> roster;
 };
 
-bool load(const std::filesystem::path& dir, Loaded& out) {
+bool load(const std::filesystem::path& dir, LoadedTeam& out) {
   auto plans = top::load_plans({dir / "tele-actor.xml"});
   auto roster = top::load_roster(dir / "tele-actor-roster.xml");
   bool ok = true;
@@ -188,7 +188,7 @@ struct Session {
 
 // One team from the roster and plans, run from step `first` to step `last`; the audience's
 // scores are read from and written to `store_file`.
-Session run_team(const Loaded& loaded, Lab& lab, const std::filesystem::path& store_file,
+Session run_team(const LoadedTeam& loaded, Lab& lab, const std::filesystem::path& store_file,
                  std::int64_t first, std::int64_t last) {
   Session out;
   Decisions decisions;
@@ -262,7 +262,7 @@ int main(int argc, char** argv) {
   const std::filesystem::path out_dir = argc > 1 ? argv[1] : ".";
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
-  Loaded loaded;
+  LoadedTeam loaded;
   if (!load(dir, loaded)) {
     return 1;
   }

@@ -353,7 +353,7 @@ namespace {
 
 /// A plan-test file with the roster and plans it names, loaded and checked together.
 struct LoadedTests {
-  std::vector<top::Diagnostic> errors;
+  std::vector<rapteam::Diagnostic> errors;
   std::optional<xml::Document> document;
   std::shared_ptr<const top::PlanLibrary> plans;
   std::shared_ptr<const top::Roster> roster;

@@ -8,16 +8,16 @@ namespace rapteam::testing {
 
 namespace {
 
-void throw_if_any(std::vector<top::Diagnostic> diagnostics) {
+void throw_if_any(std::vector<rapteam::Diagnostic> diagnostics) {
   if (!diagnostics.empty()) {
-    throw top::LoadError(std::move(diagnostics));
+    throw rapteam::LoadError(std::move(diagnostics));
   }
 }
 
 template <typename T>
-std::shared_ptr<const T> take(top::Loaded<T> loaded) {
+std::shared_ptr<const T> take(rapteam::Loaded<T> loaded) {
   if (!loaded.ok()) {
-    throw top::LoadError(std::move(loaded.errors));
+    throw rapteam::LoadError(std::move(loaded.errors));
   }
   return std::make_shared<const T>(std::move(*loaded.value));
 }

@@ -1,7 +1,8 @@
-# The proxy: the Semantics (rules in coordination/, allocation/, autonomy/), the Proxy that wires
-# it to its seams, and a whole simulated team.
-target_sources(rapteam_runtime PRIVATE
-  semantics.cpp
-  message_handlers.cpp
+# Layer proxy: the Proxy that wires the Semantics to its seams (transport, executor, RAP adapter,
+# log sink), the transports and executors (comm/), and a whole simulated team.
+rapteam_add_library(rapteam_proxy ALIAS rapteam::proxy INSTALL SOURCES
+  comm/simulated_executor.cpp
+  comm/in_process_transport.cpp
   proxy.cpp
   simulated_team.cpp)
+target_link_libraries(rapteam_proxy PUBLIC rapteam::semantics PRIVATE fmt::fmt)

@@ -1,7 +1,5 @@
-# The TOP model (plans and rosters) and its XML loader.
-target_sources(rapteam_runtime PRIVATE
-  source_location.cpp
-  diagnostic.cpp
+# Layer top: the read-only models of plans and rosters and their loaders.
+rapteam_add_library(rapteam_top ALIAS rapteam::top INSTALL SOURCES
   plan_model.cpp
   roster_model.cpp
   schemas.cpp
@@ -11,10 +9,11 @@ target_sources(rapteam_runtime PRIVATE
   roster_loader.cpp
   roster_check.cpp
   document_kind.cpp)
+target_link_libraries(rapteam_top PUBLIC rapteam::xml PRIVATE fmt::fmt)
 
 # The schemas are compiled into the library, so that loading never depends on where (or whether)
 # plans/schema/ is installed.
-rapteam_embed_text(rapteam_runtime FILE ${PROJECT_SOURCE_DIR}/plans/schema/team-plans.xsd
+rapteam_embed_text(rapteam_top FILE ${PROJECT_SOURCE_DIR}/plans/schema/team-plans.xsd
                    FUNCTION team_plans_xsd NAMESPACE rapteam::top::embedded)
-rapteam_embed_text(rapteam_runtime FILE ${PROJECT_SOURCE_DIR}/plans/schema/roster.xsd
+rapteam_embed_text(rapteam_top FILE ${PROJECT_SOURCE_DIR}/plans/schema/roster.xsd
                    FUNCTION roster_xsd NAMESPACE rapteam::top::embedded)

@@ -15,13 +15,10 @@ DocumentKind sniff_document_kind(const std::filesystem::path& file) {
   if (root->name == "Roster") {
     return DocumentKind::Roster;
   }
-  if (root->name == "Scenario") {
-    return DocumentKind::Scenario;
-  }
   if (root->name == "PlanTests") {
     return DocumentKind::PlanTests;
   }
-  return DocumentKind::Unknown;
+  return DocumentKind::Other;
 }
 
 }  // namespace rapteam::top

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include <rapteam/top/diagnostic.hpp>
+#include <rapteam/core/diagnostic.hpp>
 #include <rapteam/top/plan_model.hpp>
 
 namespace rapteam::top::detail {

@@ -221,7 +221,7 @@ std::optional<std::size_t> AttributeReader::choice_index(std::string_view name,
     }
   }
   const std::vector<std::string> names(texts.begin(), texts.end());
-  const auto best = top::did_you_mean(std::string(value), names);
+  const auto best = rapteam::did_you_mean(std::string(value), names);
   bad_value(*a, detail::list_of(names),
             best ? fmt::format("; did you mean '{}'?", *best) : std::string());
   return std::nullopt;
@@ -233,7 +233,7 @@ void AttributeReader::reject_unread() {
     if (read_.count(a.name) != 0 || a.name.find(':') != std::string::npos) {
       continue;
     }
-    const auto best = top::did_you_mean(a.name, known);
+    const auto best = rapteam::did_you_mean(a.name, known);
     errors_.push_back(
         {a.where, fmt::format("unknown attribute '{}' on <{}>{}", a.name, element_.name,
                               best ? fmt::format("; did you mean '{}'?", *best) : std::string())});

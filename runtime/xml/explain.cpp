@@ -8,10 +8,10 @@ namespace rapteam::xml::detail {
 
 namespace {
 
-using top::Diagnostic;
+using rapteam::Diagnostic;
 
 std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {
-  if (auto best = top::did_you_mean(word, candidates)) {
+  if (auto best = rapteam::did_you_mean(word, candidates)) {
     return fmt::format("; did you mean '{}'?", *best);
   }
   return {};
@@ -115,7 +115,7 @@ class Explainer {
   void add(const TextPosition& at, std::string message) {
     out_.push_back({built_.location(at), std::move(message)});
   }
-  void add(const top::SourceLocation& at, std::string message) {
+  void add(const rapteam::SourceLocation& at, std::string message) {
     out_.push_back({at, std::move(message)});
   }
 
@@ -333,7 +333,7 @@ std::string list_of(const std::vector<std::string>& names) {
   return fmt::format("one of {}", fmt::join(names, ", "));
 }
 
-std::vector<top::Diagnostic> explain(const TreeBuilder& built, const Schema::Impl* schema,
+std::vector<rapteam::Diagnostic> explain(const TreeBuilder& built, const Schema::Impl* schema,
                                      const Limits& limits) {
   std::vector<Diagnostic> out = Explainer(built, schema).run();
   if (built.errors.size() >= limits.max_errors && !out.empty()) {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include <rapteam/top/diagnostic.hpp>
+#include <rapteam/core/diagnostic.hpp>
 
 #include "tree_builder.hpp"
 
@@ -14,7 +14,7 @@ namespace rapteam::xml::detail {
 /// Every diagnostic for a parse, sorted by position. Errors Xerces reported that the schema rules
 /// can explain are replaced by that explanation; the rest keep Xerces' words. Blank text inside an
 /// element that takes none is forgiven (Xerces reports it; plan authors indent their files).
-std::vector<top::Diagnostic> explain(const TreeBuilder& built, const Schema::Impl* schema,
+std::vector<rapteam::Diagnostic> explain(const TreeBuilder& built, const Schema::Impl* schema,
                                      const Limits& limits);
 
 /// "X", "X or Y", "one of X, Y, Z".

@@ -31,7 +31,7 @@ TreeBuilder::TreeBuilder(std::string_view text, std::string file, const Limits& 
                          const Schema::Impl* schema)
     : text_(text), file_(std::move(file)), limits_(limits), schema_(schema), cursor_(text) {}
 
-top::SourceLocation TreeBuilder::location(const TextPosition& p) const {
+rapteam::SourceLocation TreeBuilder::location(const TextPosition& p) const {
   return {file_, p.line, p.column};
 }
 

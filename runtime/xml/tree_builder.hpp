@@ -13,7 +13,7 @@
 
 #include <xercesc/sax2/DefaultHandler.hpp>
 
-#include <rapteam/top/diagnostic.hpp>
+#include <rapteam/core/diagnostic.hpp>
 #include <rapteam/xml/document.hpp>
 #include <rapteam/xml/parser.hpp>
 
@@ -75,9 +75,9 @@ class TreeBuilder : public xercesc::DefaultHandler {
   std::vector<Node> nodes;
   std::vector<RawError> errors;
   /// Errors the builder found itself (limits, DOCTYPE), already in words.
-  std::vector<top::Diagnostic> own_errors;
+  std::vector<rapteam::Diagnostic> own_errors;
 
-  top::SourceLocation location(const TextPosition& p) const;
+  rapteam::SourceLocation location(const TextPosition& p) const;
   /// The position where the parse stopped.
   const TextPosition& position() const { return cursor_.position(); }
 

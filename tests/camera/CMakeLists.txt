@@ -14,7 +14,7 @@ rapteam_add_test(camera_tests
 
 rapteam_add_test(camera_cli_tests
   SOURCES frame_command_test.cpp
-  LIBS rapteam_camera_cli rapteam_cli_api nlohmann_json::nlohmann_json)
+  LIBS rapteam_camera_cli nlohmann_json::nlohmann_json)
 
 rapteam_add_fuzz_target(fuzz_frame_json
   SOURCES fuzz_frame_json.cpp

@@ -21,7 +21,7 @@ top::RapSpec entry(std::string id, std::string adapter,
   spec.adapter = std::move(adapter);
   spec.parameters = std::move(parameters);
   spec.capabilities = {{"WatchFire", 1.0}};
-  spec.where = top::SourceLocation{"roster.xml", 7, 3};
+  spec.where = rapteam::SourceLocation{"roster.xml", 7, 3};
   return spec;
 }
 

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "commands.hpp"
+#include <rapteam/camera_cli/commands.hpp>
 
 namespace {
 

@@ -16,7 +16,7 @@ rapteam_add_test(rapteam_sdv_tests
 
 rapteam_add_test(rapteam_sdv_command_tests
   SOURCES sdv_command_test.cpp
-  LIBS rapteam_sdv_cli rapteam_cli_api rapteam::sdv)
+  LIBS rapteam_sdv_cli rapteam::sdv)
 
 # The JSON input parser, fuzzed; its corpus replays under CTest in every build.
 rapteam_add_fuzz_target(rapteam_sdv_request_fuzz

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "commands.hpp"
+#include <rapteam/sdv_cli/commands.hpp>
 
 namespace {
 

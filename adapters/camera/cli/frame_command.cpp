@@ -13,7 +13,7 @@
 #include <rapteam/camera/frame_selection.hpp>
 #include <rapteam/camera/svg.hpp>
 
-#include "commands.hpp"
+#include <rapteam/camera_cli/commands.hpp>
 
 namespace rapteam::cli {
 namespace {

@@ -10,7 +10,7 @@
 
 #include <rapteam/rescue_team/scenario_file.hpp>
 
-#include "commands.hpp"
+#include <rapteam/rescue_cli/commands.hpp>
 
 namespace rapteam::cli::rescue {
 

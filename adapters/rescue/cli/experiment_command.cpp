@@ -13,7 +13,7 @@
 #include <rapteam/rescue_team/run_store.hpp>
 
 #include "cli_support.hpp"
-#include "commands.hpp"
+#include <rapteam/rescue_cli/commands.hpp>
 
 namespace rapteam::cli {
 

@@ -18,7 +18,7 @@
 #include <rapteam/rescue_team/summary_json.hpp>
 
 #include "cli_support.hpp"
-#include "commands.hpp"
+#include <rapteam/rescue_cli/commands.hpp>
 
 namespace rapteam::cli {
 

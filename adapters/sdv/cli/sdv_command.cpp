@@ -10,7 +10,7 @@
 #include <rapteam/sdv/json_format.hpp>
 #include <rapteam/sdv/svg.hpp>
 
-#include "commands.hpp"
+#include <rapteam/sdv_cli/commands.hpp>
 
 namespace rapteam::cli {
 

@@ -20,9 +20,9 @@ TEST(DocumentKind, FromTheRootElement) {
             DocumentKind::Plans);
   EXPECT_EQ(kind_of("k2.xml", "<TeamPlanTemplate Name=\"A\">"), DocumentKind::Plans);
   EXPECT_EQ(kind_of("k3.xml", "<Roster>"), DocumentKind::Roster);
-  EXPECT_EQ(kind_of("k4.xml", "<Scenario>"), DocumentKind::Scenario);
+  EXPECT_EQ(kind_of("k4.xml", "<Scenario>"), DocumentKind::Other);
   EXPECT_EQ(kind_of("k5.xml", "<PlanTests>"), DocumentKind::PlanTests);
-  EXPECT_EQ(kind_of("k6.xml", "<Something/>"), DocumentKind::Unknown);
+  EXPECT_EQ(kind_of("k6.xml", "<Something/>"), DocumentKind::Other);
   EXPECT_EQ(kind_of("k7.xml", ""), DocumentKind::Unknown);
   EXPECT_EQ(kind_of("k8.xml", std::string("\x89PNG\r\n\x1a\n\0\0", 10)), DocumentKind::Unknown);
   EXPECT_EQ(kind_of("k9.xml", "<!DOCTYPE x><Roster/>"), DocumentKind::Unknown);

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include <rapteam/camera_adapter/roster_options.hpp>
-#include <rapteam/top/diagnostic.hpp>
+#include <rapteam/core/diagnostic.hpp>
 
 namespace rapteam::camera_adapter {
 
@@ -23,7 +23,7 @@ class Parameters {
         continue;
       }
       std::string message = "unknown parameter '" + name + "'";
-      if (auto near = top::did_you_mean(name, known)) {
+      if (auto near = rapteam::did_you_mean(name, known)) {
         message += "; did you mean '" + *near + "'?";
       } else {
         std::string all;

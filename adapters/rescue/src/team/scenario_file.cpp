@@ -28,7 +28,7 @@ using rescue::CityParams;
 using rescue::CivilianParams;
 using rescue::FireParams;
 using rescue::UnitParams;
-using top::Diagnostic;
+using rapteam::Diagnostic;
 using xml::AttributeReader;
 using xml::Element;
 using xml::Need;
@@ -564,8 +564,8 @@ class ScenarioReader {
   std::map<std::string, xml::SourceLocation> where_;
 };
 
-top::Loaded<ScenarioFile> read_document(top::Loaded<xml::Document> parsed) {
-  top::Loaded<ScenarioFile> out;
+rapteam::Loaded<ScenarioFile> read_document(rapteam::Loaded<xml::Document> parsed) {
+  rapteam::Loaded<ScenarioFile> out;
   if (!parsed.ok()) {
     out.errors = std::move(parsed.errors);
     return out;
@@ -580,13 +580,13 @@ top::Loaded<ScenarioFile> read_document(top::Loaded<xml::Document> parsed) {
 
 }  // namespace
 
-top::Loaded<ScenarioFile> load_scenario(const std::filesystem::path& file) {
+rapteam::Loaded<ScenarioFile> load_scenario(const std::filesystem::path& file) {
   xml::ParseOptions options;
   options.schema = &schema();
   return read_document(xml::parse_file(file, options));
 }
 
-top::Loaded<ScenarioFile> load_scenario_from_text(std::string_view text, std::string_view name) {
+rapteam::Loaded<ScenarioFile> load_scenario_from_text(std::string_view text, std::string_view name) {
   xml::ParseOptions options;
   options.schema = &schema();
   return read_document(xml::parse_text(text, name, options));
@@ -597,7 +597,7 @@ top::Loaded<ScenarioFile> load_scenario_from_text(std::string_view text, std::st
 namespace rapteam::rescue_team {
 
 std::size_t check_scenario_files(const std::vector<std::filesystem::path>& files,
-                                 std::vector<top::Diagnostic>& errors) {
+                                 std::vector<rapteam::Diagnostic>& errors) {
   std::size_t good = 0;
   for (const auto& file : files) {
     auto loaded = load_scenario(file);

@@ -6,7 +6,7 @@
 
 #include <rapteam/sdv/covariance.hpp>
 #include <rapteam/sdv_adapter/roster_options.hpp>
-#include <rapteam/top/diagnostic.hpp>
+#include <rapteam/core/diagnostic.hpp>
 
 namespace rapteam::sdv_adapter {
 
@@ -29,7 +29,7 @@ class Parameters {
       const auto& known = known_parameters();
       if (std::find(known.begin(), known.end(), name) == known.end()) {
         std::string message = "unknown parameter '" + name + "'";
-        if (auto near = top::did_you_mean(name, known)) {
+        if (auto near = rapteam::did_you_mean(name, known)) {
           message += "; did you mean '" + *near + "'?";
         } else {
           message += "; a crowd RAP knows " + join(known);

@@ -32,7 +32,7 @@ class PlanTest : public ::testing::Test {
     try {
       harness_ = std::make_unique<TeamHarness>(
           TeamHarness::from_text(roster_xml, plans_xml, std::move(options)));
-    } catch (const top::LoadError& error) {
+    } catch (const rapteam::LoadError& error) {
       std::string text;
       for (const auto& d : error.diagnostics()) {
         text += d.str() + "\n";

@@ -11,22 +11,22 @@
 #include <vector>
 
 #include <rapteam/rescue_team/parameters.hpp>
-#include <rapteam/top/diagnostic.hpp>
+#include <rapteam/core/diagnostic.hpp>
 
 namespace rapteam::rescue_team {
 
 /// Loads a scenario file. It starts from the default scenario (rescue::default_scenario(),
 /// TeamParameters{}): attributes left out keep its values, a <City> replaces its hand-placed
 /// buildings, any <Ignition> replaces its ignitions and a <Team> its starting positions.
-top::Loaded<ScenarioFile> load_scenario(const std::filesystem::path& file);
+rapteam::Loaded<ScenarioFile> load_scenario(const std::filesystem::path& file);
 /// The same from text; `name` stands for the file name in diagnostics.
-top::Loaded<ScenarioFile> load_scenario_from_text(std::string_view xml,
+rapteam::Loaded<ScenarioFile> load_scenario_from_text(std::string_view xml,
                                                   std::string_view name = "<inline>");
 
 /// For `rapteam validate`: loads each scenario file, appends every error to `errors`, and
 /// returns how many files loaded without one.
 std::size_t check_scenario_files(const std::vector<std::filesystem::path>& files,
-                                 std::vector<top::Diagnostic>& errors);
+                                 std::vector<rapteam::Diagnostic>& errors);
 
 /// The scenario as a file that load_scenario reads back to an equal scenario.
 std::string to_scenario_xml(const ScenarioFile& file);

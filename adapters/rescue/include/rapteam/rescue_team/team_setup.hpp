@@ -34,7 +34,7 @@ const std::vector<PlanText>& rescue_plans();
 /// crowd (params.crowd.enabled), and Watch Fire when it has a camera (params.camera.enabled).
 const std::vector<PlanText>& rescue_plans(const TeamParameters& params);
 
-/// rescue_plans(params) as one library. Throws top::LoadError if they do not load (a build
+/// rescue_plans(params) as one library. Throws rapteam::LoadError if they do not load (a build
 /// mistake).
 std::shared_ptr<const top::PlanLibrary> load_rescue_plans(const TeamParameters& params = {});
 

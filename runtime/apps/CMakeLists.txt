@@ -1,0 +1,18 @@
+# The `rapteam` program: the composition root. It gathers the runtime's own commands (validate,
+# test, bench) and those of every component this build has; no library depends on this folder.
+add_executable(rapteam
+  main.cpp
+  validate_command.cpp
+  test_command.cpp
+  bench_command.cpp)
+target_link_libraries(rapteam PRIVATE rapteam::command rapteam::harness fmt::fmt)
+target_compile_definitions(rapteam PRIVATE RAPTEAM_VERSION="${PROJECT_VERSION}")
+foreach(component IN ITEMS sdv camera rescue)
+  string(TOUPPER ${component} upper)
+  if(RAPTEAM_WITH_${upper})
+    target_link_libraries(rapteam PRIVATE rapteam_${component}_cli)
+    target_compile_definitions(rapteam PRIVATE RAPTEAM_WITH_${upper}=1)
+  endif()
+endforeach()
+rapteam_set_compile_options(rapteam)
+install(TARGETS rapteam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

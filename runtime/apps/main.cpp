@@ -1,0 +1,51 @@
+// rapteam: the command-line tool. One subcommand per job; see `rapteam --help`. This file is the
+// composition root: each component of this build adds its own commands here.
+#include <cstdio>
+#include <exception>
+#include <vector>
+
+#include "commands.hpp"
+
+#if RAPTEAM_WITH_SDV
+#include <rapteam/sdv_cli/commands.hpp>
+#endif
+#if RAPTEAM_WITH_CAMERA
+#include <rapteam/camera_cli/commands.hpp>
+#endif
+#if RAPTEAM_WITH_RESCUE
+#include <rapteam/rescue_cli/commands.hpp>
+#endif
+
+int main(int argc, char** argv) {
+  CLI::App app{"rapteam: a runtime for teams of robots, agents and people"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "rapteam " RAPTEAM_VERSION);
+
+  std::vector<rapteam::command::DocumentType> documents;
+#if RAPTEAM_WITH_RESCUE
+  rapteam::cli::add_run_command(app);
+  rapteam::cli::add_experiment_command(app);
+  rapteam::cli::add_report_command(app);
+  documents.push_back(rapteam::cli::scenario_document_type());
+#endif
+  rapteam::cli::add_validate_command(app, std::move(documents));
+  rapteam::cli::add_test_command(app);
+  rapteam::cli::add_bench_command(app);
+#if RAPTEAM_WITH_SDV
+  rapteam::cli::add_sdv_command(app);
+#endif
+#if RAPTEAM_WITH_CAMERA
+  rapteam::cli::add_frame_command(app);
+#endif
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    // Commands handle their own expected failures; this is the last line against a crash.
+    std::fprintf(stderr, "rapteam: error: %s\n", e.what());
+    return rapteam::command::kExitUsage;
+  }
+  return 0;
+}

@@ -1,0 +1,253 @@
+// `rapteam validate FILE...`: checks team plans, rosters, plan tests and scenarios (any mix, in
+// any order) the way the runtime will load them, prints every mistake as FILE:LINE:COL: error:
+// MESSAGE on stderr, and exits non-zero if there is any. Each file's kind comes from its root
+// element; all plan files form one library (so duplicates and sub-plans are checked across files),
+// and plans are checked against every roster given with them.
+//
+// A new kind of document is one check function and one row in kChecks; a component adds its own
+// kinds (the rescue component's scenarios) as command::DocumentType.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include <rapteam/testing/plan_test_runner.hpp>
+#include <rapteam/top/loader.hpp>
+#include <rapteam/xml/parser.hpp>
+
+#include "commands.hpp"
+
+namespace rapteam::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using rapteam::Diagnostic;
+using top::DocumentKind;
+
+/// What the checks of one run share: the errors, what loaded, and a summary line per kind.
+struct Session {
+  std::vector<Diagnostic> errors;
+  std::vector<std::string> summary;
+  std::optional<top::PlanLibrary> plans;
+  std::vector<std::pair<fs::path, top::Roster>> rosters;
+  std::vector<command::DocumentType> component_types;  // the kinds the components of this build load
+
+  void add(std::vector<Diagnostic> more) {
+    errors.insert(errors.end(), std::make_move_iterator(more.begin()),
+                  std::make_move_iterator(more.end()));
+  }
+};
+
+std::string count(std::size_t n, std::string_view one, std::string_view many) {
+  return fmt::format("{} {}", n, n == 1 ? one : many);
+}
+
+void check_plans(const std::vector<fs::path>& files, Session& session) {
+  auto loaded = top::load_plans(files);
+  if (!loaded.ok()) {
+    session.add(std::move(loaded.errors));
+    return;
+  }
+  session.summary.push_back(fmt::format("{} ({})", count(files.size(), "plan file", "plan files"),
+                                        count(loaded.value->templates().size(), "plan", "plans")));
+  session.plans = std::move(*loaded.value);
+}
+
+void check_rosters(const std::vector<fs::path>& files, Session& session) {
+  std::size_t teams = 0;
+  std::size_t raps = 0;
+  for (const auto& file : files) {
+    auto loaded = top::load_roster(file);
+    if (!loaded.ok()) {
+      session.add(std::move(loaded.errors));
+      continue;
+    }
+    teams += loaded.value->teams().size();
+    raps += loaded.value->raps().size();
+    session.rosters.emplace_back(file, std::move(*loaded.value));
+  }
+  if (!session.rosters.empty()) {
+    session.summary.push_back(
+        fmt::format("{} ({}, {})", count(session.rosters.size(), "roster", "rosters"),
+                    count(teams, "team", "teams"), count(raps, "RAP", "RAPs")));
+  }
+}
+
+// Plan-test files: the file itself, and the roster and plans it names, checked together.
+void check_plan_tests(const std::vector<fs::path>& files, Session& session) {
+  std::size_t tests = 0;
+  std::size_t good = 0;
+  for (const auto& file : files) {
+    auto check = testing::check_plan_test_file(file);
+    if (!check.errors.empty()) {
+      session.add(std::move(check.errors));
+      continue;
+    }
+    tests += check.tests;
+    ++good;
+  }
+  if (good > 0) {
+    session.summary.push_back(fmt::format("{} ({})",
+                                          count(good, "plan test file", "plan test files"),
+                                          count(tests, "test", "tests")));
+  }
+}
+
+// Documents of a kind a component loads (the rescue component's scenarios): each goes to the
+// component whose root element it has; the rest are unknown.
+void check_unknown(const std::vector<fs::path>& files, Session& session);
+
+void check_others(const std::vector<fs::path>& files, Session& session) {
+  std::vector<fs::path> unknown;
+  for (const auto& type : session.component_types) {
+    std::vector<fs::path> mine;
+    for (const auto& file : files) {
+      const auto root = xml::peek_root_element(file);
+      if (root && root->name == type.root_element) {
+        mine.push_back(file);
+      }
+    }
+    if (mine.empty()) {
+      continue;
+    }
+    if (const std::size_t good = type.check(mine, session.errors); good > 0) {
+      session.summary.push_back(count(good, type.one, type.many));
+    }
+  }
+  for (const auto& file : files) {
+    const auto root = xml::peek_root_element(file);
+    const bool owned = root && std::any_of(session.component_types.begin(), session.component_types.end(),
+                                           [&](const auto& t) { return t.root_element == root->name; });
+    if (!owned) {
+      unknown.push_back(file);
+    }
+  }
+  if (!unknown.empty()) {
+    check_unknown(unknown, session);
+  }
+}
+
+// Not a document we know: say why (it is not XML, or its root is something else).
+void check_unknown(const std::vector<fs::path>& files, Session& session) {
+  for (const auto& file : files) {
+    auto parsed = xml::parse_file(file);
+    if (!parsed.ok()) {
+      session.add(std::move(parsed.errors));
+      continue;
+    }
+    const xml::Element& root = parsed.value->root;
+    std::vector<std::string> known = {"TeamPlanTemplate", "TeamPlans", "Roster", "PlanTests"};
+    std::string listed = "TeamPlanTemplate, TeamPlans (plans), Roster";
+    for (const auto& type : session.component_types) {
+      known.push_back(type.root_element);
+      listed += ", " + type.root_element;
+    }
+    const auto best = rapteam::did_you_mean(root.name, known);
+    session.errors.push_back(
+        {root.where, fmt::format("unknown document: root element <{}> is none of {} or PlanTests{}",
+                                 root.name, listed,
+                                 best ? fmt::format("; did you mean <{}>?", *best) : "")});
+  }
+}
+
+struct KindCheck {
+  DocumentKind kind;
+  void (*check)(const std::vector<fs::path>&, Session&);
+};
+
+// In the order they run: rosters may be checked against the plans loaded before them.
+const KindCheck kChecks[] = {
+    {DocumentKind::Plans, check_plans},
+    {DocumentKind::Roster, check_rosters},
+    {DocumentKind::PlanTests, check_plan_tests},
+    {DocumentKind::Other, check_others},
+    {DocumentKind::Unknown, check_unknown},
+};
+
+// A plan set and each roster it will run with.
+void check_together(Session& session) {
+  if (!session.plans || session.rosters.empty()) {
+    return;
+  }
+  for (const auto& [file, roster] : session.rosters) {
+    auto errors = top::check_plans_against_roster(*session.plans, roster);
+    if (session.rosters.size() > 1) {
+      for (auto& e : errors) {
+        e.message += fmt::format(" (with roster {})", file.string());
+      }
+    }
+    session.add(std::move(errors));
+  }
+  session.summary.push_back("checked together");
+}
+
+// Diagnostics in the order the files were named, then by position.
+void sort_by_file(std::vector<Diagnostic>& errors, const std::vector<std::string>& files) {
+  std::map<std::string, std::size_t> order;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    order.emplace(files[i], i);
+  }
+  auto rank = [&](const Diagnostic& d) {
+    auto it = order.find(d.where.file);
+    return std::make_tuple(it == order.end() ? files.size() : it->second, d.where.line,
+                           d.where.column);
+  };
+  std::stable_sort(errors.begin(), errors.end(),
+                   [&](const Diagnostic& a, const Diagnostic& b) { return rank(a) < rank(b); });
+}
+
+void run_validate(const std::vector<std::string>& names,
+                  const std::vector<command::DocumentType>& more) {
+  std::map<DocumentKind, std::vector<fs::path>> by_kind;
+  for (const auto& name : names) {
+    by_kind[top::sniff_document_kind(name)].push_back(name);
+  }
+  Session session;
+  session.component_types = more;
+  for (const auto& [kind, check] : kChecks) {
+    if (auto it = by_kind.find(kind); it != by_kind.end()) {
+      check(it->second, session);
+    }
+  }
+  check_together(session);
+  if (!session.errors.empty()) {
+    sort_by_file(session.errors, names);
+    for (const auto& e : session.errors) {
+      std::fprintf(stderr, "%s\n", e.str().c_str());
+    }
+    std::fprintf(stderr, "rapteam validate: %s\n",
+                 count(session.errors.size(), "error", "errors").c_str());
+    throw CLI::RuntimeError(command::kExitFailed);
+  }
+  std::printf("ok: %s\n", fmt::format("{}", fmt::join(session.summary, ", ")).c_str());
+}
+
+}  // namespace
+
+void add_validate_command(CLI::App& app, std::vector<command::DocumentType> more) {
+  auto* cmd = app.add_subcommand(
+      "validate",
+      "Check team plans, rosters, plan tests and scenarios: every mistake is printed as "
+      "FILE:LINE:COL: error: MESSAGE");
+  auto files = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("files", *files,
+                  "Plan files (<TeamPlanTemplate>, <TeamPlans>), rosters (<Roster>), plan tests "
+                  "(<PlanTests>) and scenarios (<Scenario>), in any order; plans are checked "
+                  "against each roster given")
+      ->required();
+  cmd->footer(
+      "Exit status: 0 if every file is valid, 1 if any error was found.\n"
+      "All plan files are loaded as one library; each is rejected whole if it has an error.");
+  cmd->callback([files, more = std::move(more)] { run_validate(*files, more); });
+}
+
+}  // namespace rapteam::cli

@@ -1,3 +1,0 @@
-# Adjustable autonomy (Algorithm 2).
-target_sources(rapteam_runtime PRIVATE
-  autonomy_rules.cpp)

@@ -1,0 +1,7 @@
+# Layer core: the vocabulary every other layer speaks. The interfaces (messages, transport,
+# executor, RAP adapter, log sink), located diagnostics and results, and the helpers that would
+# otherwise be written again in each component.
+rapteam_add_library(rapteam_core ALIAS rapteam::core INSTALL SOURCES
+  source_location.cpp
+  diagnostic.cpp)
+target_link_libraries(rapteam_core PUBLIC rapteam::interfaces PRIVATE fmt::fmt)

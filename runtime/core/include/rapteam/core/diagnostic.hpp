@@ -1,0 +1,59 @@
+// Load errors in plans, rosters and scenarios: each names FILE:LINE:COL, what was found and what was
+// expected. A file with any error is rejected whole.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <rapteam/core/source_location.hpp>
+
+namespace rapteam {
+
+struct Diagnostic {
+  SourceLocation where;
+  std::string message;
+
+  /// "FILE:LINE:COL: error: MESSAGE", the one format every tool prints.
+  std::string str() const;
+};
+
+/// The result of loading a file: the model, or every error found (never both).
+template <typename T>
+struct [[nodiscard]] Loaded {
+  std::optional<T> value;
+  std::vector<Diagnostic> errors;
+
+  bool ok() const { return value.has_value() && errors.empty(); }
+  explicit operator bool() const { return ok(); }
+  /// The model; throws LoadError with the diagnostics when loading failed.
+  T& get();
+};
+
+/// Thrown by Loaded::get() and by APIs that cannot return a Loaded: a mistake in a file the user
+/// must fix (as opposed to a run-time fault).
+class LoadError : public std::runtime_error {
+ public:
+  explicit LoadError(std::vector<Diagnostic> diagnostics);
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+template <typename T>
+T& Loaded<T>::get() {
+  if (!ok()) {
+    throw LoadError(errors);
+  }
+  return *value;
+}
+
+/// The closest of `candidates` to `word` by edit distance, if close enough to be a likely typo
+/// ("did you mean 'FightFire'?").
+std::optional<std::string> did_you_mean(const std::string& word,
+                                        const std::vector<std::string>& candidates);
+
+}  // namespace rapteam

@@ -1,0 +1,258 @@
+// The operational semantics of a proxy: every rule of seed 003's Algorithms 1-3 and of STEAM's
+// joint commitments, each a named function traced to the section it implements. A newcomer finds
+// "what happens when a postcondition holds" by its name (terminate_achieved) and "what happens when
+// a RAP says no" by its (conclude). The Proxy feeds events in; the rules change the ProxyState and
+// act through Effects (messages, the RAP, timers).
+//
+// Processing is the architecture's loop: an event posts beliefs or changes; every change triggers
+// Coordination and Adjustable Autonomy, whose results are changes in turn, until nothing changes.
+// Changes are handled first in, first out, so a run is deterministic. More than
+// Params::settle_bound changes from one event stop the loop with an error (logged and counted;
+// the proxy keeps running).
+//
+// The rules, in the order a plan meets them:
+//   Coordination (Algorithm 1, STEAM)
+//     instantiate            a precondition holds for a new binding (startTeamPlan?)
+//     establish              establishJointCommitment: tell the team, if communicate? says so
+//     join                   a teammate established a plan: take part in its commitment
+//     start_roles            open the plan's roles (Sequence and XOR constraints), start sub-plans
+//     terminate_achieved     an achieved postcondition holds (endTeamPlan?)
+//     terminate_unachievable an unachievable postcondition holds
+//     terminate_irrelevant   an irrelevant postcondition holds
+//     end_commitment         endJointCommitment: tell every member, release roles, end sub-plans
+//     time_limit_reached     a time-limited plan becomes a meta-reasoning question
+//     communicate_capability CapabilityInformation, sent when communicate? says so
+//     communicate_progress   RoleProgress, sent when communicate? says so (done always)
+//   Role allocation (Algorithm 3)
+//     allocate               an unassigned role gets a role-allocation role held here (lines 1-4)
+//     pursue                 offer the role to this proxy's own RAP (lines 5-7)
+//     conclude               the RAP's answer: take the role, pass it on, or escalate (8-15)
+//     pass_on                give the role-allocation role to select(capable \ asked) (line 12)
+//     escalate               de-assign and allocate the role-allocation role itself (14-15)
+//     wait_and_retry         nobody left to ask: keep the role and try again later
+//     perform_allocation     an expert's RAP (or proxy) assigns, holds or drops the role
+//     expert_assign          give a role to a chosen RAP directly ("new role")
+//     reallocate_on_failure  a RAP rejected a role later, failed or left: allocate it again
+//     resolve_conflict       two RAPs claim one role: the earlier claim keeps it
+//   Adjustable autonomy (Algorithm 2)
+//     offer_to_rap           a role offer: ask the RAP or decide (lines 2-9)
+//     accept_autonomously    "accept autonomously?": capability, priority, load
+//     take_back_control      transfer of control: the RAP did not answer in time
+//     tell_rap               a new role: tell the RAP it has it (lines 10-11; AND waits)
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <rapteam/allocation/capability_model.hpp>
+#include <rapteam/coordination/params.hpp>
+#include <rapteam/interfaces/executor.hpp>
+#include <rapteam/interfaces/log_sink.hpp>
+#include <rapteam/interfaces/message.hpp>
+#include <rapteam/interfaces/rap_adapter.hpp>
+#include <rapteam/semantics/proxy_state.hpp>
+#include <rapteam/state/team_context.hpp>
+
+namespace rapteam::proxy {
+
+/// A timer the semantics set.
+struct Timer {
+  enum class Kind {
+    OfferTimeout,     ///< transfer of control: the RAP did not answer (Algorithm 2)
+    RetryAllocation,  ///< a waiting role-allocation role tries again
+    PerformTimeout,   ///< an expert RAP did not act on an allocation role in time
+    TimeLimit,        ///< a plan's time limit ran out
+    DecisionTimeout,  ///< nobody answered a plan's time-limit question
+  };
+  Kind kind;
+  RoleRef role;  ///< for role timers; plan-only timers use role.plan
+  OfferId offer = 0;
+};
+
+/// What the semantics does to the world outside the ProxyState. Implemented by the Proxy.
+class Effects {
+ public:
+  virtual ~Effects() = default;
+  virtual void send(Message message) = 0;  ///< `from` is filled in by the proxy
+  virtual void ask_rap(OfferId offer, const RoleInfo& role) = 0;
+  virtual void withdraw_offer(OfferId offer) = 0;
+  virtual void tell_rap(const RoleInfo& role) = 0;
+  virtual void revoke_rap(const RoleInfo& role, RevokeReason reason) = 0;
+  /// Runs `timer` on this proxy after `delay` (through its event loop, then settles).
+  virtual Executor::TimerId schedule(Duration delay, Timer timer) = 0;
+  virtual void cancel(Executor::TimerId id) = 0;
+  virtual TimePoint now() const = 0;
+  virtual void log(LogLevel level, std::string_view text) = 0;
+};
+
+class Semantics {
+ public:
+  Semantics(ProxyState& state, const state::TeamContext& team, const coordination::Params& params,
+            const allocation::CapabilityModel& capabilities, Effects& effects);
+
+  // Events from the RAP (RapContext) ------------------------------------------------------------
+  void on_observation(Belief belief);
+  void on_rap_answer(OfferId offer, bool accept);
+  void on_rap_progress(const RoleRef& role, double fraction, bool done);
+  void on_rap_give_up(const RoleRef& role, const std::string& reason);
+  void on_rap_capability(const std::string& capability, double value);
+  void on_rap_state(std::vector<Field> state);
+  void on_rap_failed(const std::string& reason);
+  void on_rap_assign(const RoleRef& role, const RapId& rap);
+  void on_rap_drop(const RoleRef& role);
+  void on_rap_decide(const std::string& plan, bool end, Termination how);
+  /// Beliefs put on the blackboard by the proxy's owner (a test, a scenario), as if sensed.
+  void on_injected(Belief belief, state::Origin origin);
+
+  // Events from teammates and timers --------------------------------------------------------------
+  void on_message(const Message& message);
+  void on_timer(const Timer& timer);
+
+  /// Processes queued changes until none is left (or the settle bound is hit).
+  void settle();
+
+  /// What the proxy knows of the teammates that could take `role`, most capable first.
+  std::vector<TeammateView> teammates(const RoleRef& role) const;
+  /// The RoleInfo of a role of a known plan (for adapters and tests).
+  std::optional<RoleInfo> role_info(const RoleRef& role, RoleKind kind, std::uint32_t level) const;
+
+ private:
+  // Changes: what happened inside the proxy, queued until settle() hands them to the rules.
+  struct BeliefChanged {
+    std::string cls, id;
+  };
+  struct PlanStarted {
+    std::string plan;
+  };
+  struct RoleOpened {
+    RoleRef role;
+  };
+  struct TaskReady {
+    RoleRef role;
+  };
+  struct RoleTaken {
+    RoleRef role;
+  };
+  struct HolderKnown {
+    RoleRef role;
+  };
+  struct OwnStateChanged {};
+  using Change = std::variant<BeliefChanged, PlanStarted, RoleOpened, TaskReady, RoleTaken,
+                              HolderKnown, OwnStateChanged>;
+  void push(Change change) { changes_.push_back(std::move(change)); }
+  void dispatch(const Change& change);
+
+  // Coordination (Algorithm 1, STEAM) ------------------------------------------------------------
+  void coordinate_belief(const state::BeliefRecord& record);
+  void instantiate(const top::PlanTemplate& plan, Binding binding, const std::string& parent);
+  void establish(state::PlanInstance& plan);
+  state::PlanInstance* join(const PlanDescriptor& descriptor, const RapId& from, bool member);
+  void start_roles(state::PlanInstance& plan);
+  void start_subplans(state::PlanInstance& plan);
+  void check_postconditions(state::PlanInstance& plan);
+  void terminate_achieved(state::PlanInstance& plan, std::vector<Evidence> evidence);
+  void terminate_unachievable(state::PlanInstance& plan, std::vector<Evidence> evidence);
+  void terminate_irrelevant(state::PlanInstance& plan, std::vector<Evidence> evidence);
+  void end_commitment(state::PlanInstance& plan, Termination how, std::vector<Evidence> evidence,
+                      std::vector<RapId> told);
+  void time_limit_reached(state::PlanInstance& plan);
+  void apply_time_limit_default(state::PlanInstance& plan);
+  void continue_after_time_limit(state::PlanInstance& plan);
+  void communicate_capability();
+  void communicate_progress(const state::PlanInstance& plan, std::size_t role, bool done);
+  /// communicate? (STEAM's rule): p_unknown x cost_of_miscoordination > recipients x cost.
+  bool communicate(const top::TeamSpec* team, std::size_t recipients) const;
+
+  // Role allocation (Algorithm 3) ----------------------------------------------------------------
+  void allocate(const RoleRef& role);
+  void pursue(AllocationTask& task);
+  void conclude(const RoleRef& role, bool accepted);
+  void pass_on(AllocationTask& task);
+  void escalate(AllocationTask& task);
+  void wait_and_retry(AllocationTask& task);
+  void perform_allocation(AllocationTask& task);
+  void perform_allocation_autonomously(AllocationTask& task);
+  void expert_assign(AllocationTask& task, const RapId& rap);
+  void reallocate_on_failure(const RoleRef& role, const std::string& reason);
+  /// Returns true when `claimant`'s claim (taken `at`) wins over the current holder's.
+  bool resolve_conflict(state::PlanInstance& plan, std::size_t role, const RapId& claimant,
+                        TimePoint at);
+  void on_allocation_pass(const RapId& from, const msg::AllocationPass& pass);
+  void on_role_assigned(const RapId& from, const msg::RoleAssigned& assigned);
+
+  /// select(capable(r) \ asked(r)) (Algorithm 3, line 12): the most capable teammate not yet
+  /// asked, from what this proxy knows; ties broken by a rotation derived from the role, so that
+  /// equally capable RAPs share the load. Empty when there is nobody.
+  std::optional<std::size_t> select(const state::PlanInstance& plan, std::size_t role,
+                                    std::uint32_t level, const std::vector<RapId>& asked) const;
+  /// |capable(r)|: the RAPs of the plan's team that could ever take the role (at `level`).
+  std::size_t capable_count(const state::PlanInstance& plan, std::size_t role,
+                            std::uint32_t level) const;
+  /// Whether |asked(r) ∩ capable(r)| < maxAsked, i.e. whether to pass on rather than escalate.
+  bool may_pass_on(const AllocationTask& task, const state::PlanInstance& plan,
+                   std::size_t role) const;
+
+  // Adjustable autonomy (Algorithm 2) -----------------------------------------------------------
+  enum class Decision { Accepted, Rejected, Asked };
+  Decision offer_to_rap(AllocationTask& task, state::PlanInstance& plan, std::size_t role);
+  bool accept_autonomously(const state::PlanInstance& plan, std::size_t role, std::uint32_t level,
+                           std::optional<RoleRef>* displace);
+  void take_back_control(OfferId offer);
+  void tell_rap(const RoleRef& role);
+
+  // Shared bookkeeping --------------------------------------------------------------------------
+  void take_role(state::PlanInstance& plan, std::size_t role, bool announce, const RapId& extra);
+  void set_holder(state::PlanInstance& plan, std::size_t role, const RapId& holder, TimePoint at);
+  void clear_holder(state::PlanInstance& plan, std::size_t role);
+  void release_own_role(state::PlanInstance& plan, std::size_t role, RevokeReason reason);
+  /// Ends this proxy's allocation task for `role`, withdrawing an offer and telling an expert
+  /// RAP that held it, for `reason`.
+  void drop_task(const RoleRef& role, RevokeReason reason);
+  void send_role_accepted(const state::PlanInstance& plan, std::size_t role,
+                          std::vector<RapId> told, const RapId& extra);
+  /// Relays a teammate's RoleAccepted to the members it did not reach.
+  void send_role_accepted_as(const state::PlanInstance& plan, const msg::RoleAccepted& m,
+                             const RapId& from);
+  void withdraw_xor_siblings(state::PlanInstance& plan, std::size_t role);
+  void open_sequence_successor(state::PlanInstance& plan, std::size_t role, bool allocate_here);
+  void retry_performing_tasks();
+
+  // Queries ------------------------------------------------------------------------------------
+  const top::TeamSpec* team_of(const state::PlanInstance& plan) const;
+  top::MaxAsked max_asked(const top::TeamSpec* team) const;
+  bool is_allocation_role(const state::PlanInstance& plan, std::size_t role,
+                          std::uint32_t level) const;
+  std::string capability_name(const state::PlanInstance& plan, std::size_t role,
+                              std::uint32_t level) const;
+  double capability_of(std::size_t rap, const state::PlanInstance& plan, std::size_t role,
+                       std::uint32_t level) const;
+  double priority_of(const state::PlanInstance& plan, std::size_t role) const;
+  double value_of(const RoleRef& role) const;  ///< capability x priority of an own role
+  /// Whether every key of `condition` holds on beliefs about `binding` updated at or after
+  /// `since`; the witnesses are added to `evidence` when given.
+  bool holds(const top::Condition& condition, const Binding& binding, TimePoint since,
+             std::vector<Evidence>* evidence) const;
+  RoleInfo make_role_info(const state::PlanInstance& plan, std::size_t role, RoleKind kind,
+                          std::uint32_t level) const;
+  std::size_t index_of(const RapId& rap) const;
+  const RapId& my_id() const { return state_.me.spec->id; }
+  std::pair<state::PlanInstance*, std::size_t> find_role(const RoleRef& role);
+  void log(LogLevel level, std::string text) { effects_.log(level, text); }
+
+  ProxyState& state_;
+  const state::TeamContext& team_;
+  const coordination::Params& params_;
+  const allocation::CapabilityModel& capabilities_;
+  Effects& effects_;
+  std::deque<Change> changes_;
+  bool settling_ = false;
+  TimePoint passes_expired_at_{};
+};
+
+}  // namespace rapteam::proxy
