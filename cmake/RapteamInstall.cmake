@@ -10,7 +10,9 @@ install(TARGETS ${installed_targets}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 foreach(target IN LISTS installed_targets)
   get_target_property(dir ${target} SOURCE_DIR)
-  install(DIRECTORY ${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  if(IS_DIRECTORY ${dir}/include)  # rapteam::runtime, an aggregate of the layers, has none
+    install(DIRECTORY ${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  endif()
 endforeach()
 
 install(EXPORT rapteamTargets NAMESPACE rapteam:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rapteam)

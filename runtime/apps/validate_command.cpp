@@ -146,15 +146,18 @@ void check_unknown(const std::vector<fs::path>& files, Session& session) {
     }
     const xml::Element& root = parsed.value->root;
     std::vector<std::string> known = {"TeamPlanTemplate", "TeamPlans", "Roster", "PlanTests"};
-    std::string listed = "TeamPlanTemplate, TeamPlans (plans), Roster";
+    std::vector<std::string> listed = {"TeamPlanTemplate", "TeamPlans (plans)", "Roster",
+                                       "PlanTests"};
     for (const auto& type : session.component_types) {
       known.push_back(type.root_element);
-      listed += ", " + type.root_element;
+      listed.push_back(type.root_element);
     }
+    const std::string last = listed.back();
+    listed.pop_back();
     const auto best = rapteam::did_you_mean(root.name, known);
     session.errors.push_back(
-        {root.where, fmt::format("unknown document: root element <{}> is none of {} or PlanTests{}",
-                                 root.name, listed,
+        {root.where, fmt::format("unknown document: root element <{}> is none of {} or {}{}",
+                                 root.name, fmt::join(listed, ", "), last,
                                  best ? fmt::format("; did you mean <{}>?", *best) : "")});
   }
 }
