@@ -1,6 +1,6 @@
 # The two commands a newcomer needs, and a few more. Every target installs missing Debian packages
 # first (idempotent), then configures and builds with the CMake presets in CMakePresets.json.
-.PHONY: run test deps build test-asan build-asan bench format clean
+.PHONY: run test deps build test-asan build-asan test-tsan build-tsan bench format tidy clean
 
 JOBS ?= $(shell nproc)
 
@@ -24,8 +24,22 @@ build-asan: deps
 test-asan: build-asan
 	ctest --preset asan -j $(JOBS)
 
+# ThreadSanitizer over the tests that use threads (the frame selector's worker pool, one schema
+# shared by parsers on several threads); only those test programs are built.
+build-tsan: deps
+	cmake --preset tsan
+	cmake --build --preset tsan -j $(JOBS)
+
+test-tsan: build-tsan
+	ctest --preset tsan -j $(JOBS)
+
 bench: build
 	./scripts/run-benchmarks.sh
+
+# clang-tidy with the checks in .clang-tidy over our sources (needs the release build's
+# compile_commands.json).
+tidy: build
+	./scripts/run-clang-tidy.sh
 
 format:
 	git ls-files '*.hpp' '*.cpp' | xargs clang-format -i

@@ -23,6 +23,10 @@ function(rapteam_set_compile_options target)
                                              -fno-sanitize-recover=undefined)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
+  if(RAPTEAM_SANITIZE_THREAD)
+    target_compile_options(${target} PRIVATE -fsanitize=thread)
+    target_link_options(${target} PRIVATE -fsanitize=thread)
+  endif()
 endfunction()
 
 # rapteam_add_library(<name> ALIAS <alias> [INSTALL] SOURCES ... ): a static library with its
