@@ -39,7 +39,8 @@ struct Session {
   std::vector<std::string> summary;
   std::optional<top::PlanLibrary> plans;
   std::vector<std::pair<fs::path, top::Roster>> rosters;
-  std::vector<command::DocumentType> component_types;  // the kinds the components of this build load
+  std::vector<command::DocumentType>
+      component_types;  // the kinds the components of this build load
 
   void add(std::vector<Diagnostic> more) {
     errors.insert(errors.end(), std::make_move_iterator(more.begin()),
@@ -125,8 +126,9 @@ void check_others(const std::vector<fs::path>& files, Session& session) {
   }
   for (const auto& file : files) {
     const auto root = xml::peek_root_element(file);
-    const bool owned = root && std::any_of(session.component_types.begin(), session.component_types.end(),
-                                           [&](const auto& t) { return t.root_element == root->name; });
+    const bool owned =
+        root && std::any_of(session.component_types.begin(), session.component_types.end(),
+                            [&](const auto& t) { return t.root_element == root->name; });
     if (!owned) {
       unknown.push_back(file);
     }
@@ -169,10 +171,8 @@ struct KindCheck {
 
 // In the order they run: rosters may be checked against the plans loaded before them.
 const KindCheck kChecks[] = {
-    {DocumentKind::Plans, check_plans},
-    {DocumentKind::Roster, check_rosters},
-    {DocumentKind::PlanTests, check_plan_tests},
-    {DocumentKind::Other, check_others},
+    {DocumentKind::Plans, check_plans},          {DocumentKind::Roster, check_rosters},
+    {DocumentKind::PlanTests, check_plan_tests}, {DocumentKind::Other, check_others},
     {DocumentKind::Unknown, check_unknown},
 };
 
@@ -234,18 +234,34 @@ void run_validate(const std::vector<std::string>& names,
   std::printf("ok: %s\n", fmt::format("{}", fmt::join(session.summary, ", ")).c_str());
 }
 
+// ", scenarios" (or " and scenarios (<Scenario>)"): the kinds this build's components add.
+std::string component_kinds(const std::vector<command::DocumentType>& types, std::string_view last,
+                            bool with_root = false) {
+  std::string text;
+  for (std::size_t i = 0; i < types.size(); ++i) {
+    text += i + 1 == types.size() ? std::string(last) : std::string(", ");
+    text += types[i].many;
+    if (with_root) {
+      text += fmt::format(" (<{}>)", types[i].root_element);
+    }
+  }
+  return text;
+}
+
 }  // namespace
 
 void add_validate_command(CLI::App& app, std::vector<command::DocumentType> more) {
   auto* cmd = app.add_subcommand(
       "validate",
-      "Check team plans, rosters, plan tests and scenarios: every mistake is printed as "
-      "FILE:LINE:COL: error: MESSAGE");
+      fmt::format("Check team plans, rosters, plan tests{}: every mistake is printed as "
+                  "FILE:LINE:COL: error: MESSAGE",
+                  component_kinds(more, " and ")));
   auto files = std::make_shared<std::vector<std::string>>();
   cmd->add_option("files", *files,
-                  "Plan files (<TeamPlanTemplate>, <TeamPlans>), rosters (<Roster>), plan tests "
-                  "(<PlanTests>) and scenarios (<Scenario>), in any order; plans are checked "
-                  "against each roster given")
+                  fmt::format("Plan files (<TeamPlanTemplate>, <TeamPlans>), rosters (<Roster>), "
+                              "plan tests (<PlanTests>){}, in any order; plans are checked "
+                              "against each roster given",
+                              component_kinds(more, " and ", true)))
       ->required();
   cmd->footer(
       "Exit status: 0 if every file is valid, 1 if any error was found.\n"

@@ -13,7 +13,8 @@ rapteam_add_test(top_tests
 rapteam_add_test(validate_command_tests
   SOURCES validate_command_test.cpp
   LIBS rapteam::runtime)
-target_compile_definitions(validate_command_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>")
+target_compile_definitions(validate_command_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>"
+                           RAPTEAM_WITH_RESCUE=$<BOOL:${RAPTEAM_WITH_RESCUE}>)
 add_dependencies(validate_command_tests rapteam)
 
 # Fuzz targets for the two loaders; in ordinary builds CTest replays their corpora.

@@ -123,9 +123,16 @@ TEST(ValidateCommand, MissingBinaryAndUnknownFiles) {
   EXPECT_EQ(r.status, 1);
   EXPECT_THAT(r.err, HasSubstr("/nonexistent/plans.xml:1:1: error: cannot read the file"));
   EXPECT_THAT(r.err, HasSubstr(binary + ":1:8: error: a NUL byte"));
-  EXPECT_THAT(r.err, HasSubstr(other + ":1:1: error: unknown document: root element <Rostr> is "
-                                       "none of TeamPlanTemplate, TeamPlans (plans), Roster, "
-                                       "PlanTests or Scenario; did you mean <Roster>?"));
+  // The kinds the runtime loads, then those of the components this build has.
+#if RAPTEAM_WITH_RESCUE
+  const std::string kinds = "Roster, PlanTests or Scenario";
+#else
+  const std::string kinds = "Roster or PlanTests";
+#endif
+  EXPECT_THAT(r.err, HasSubstr(other +
+                               ":1:1: error: unknown document: root element <Rostr> is "
+                               "none of TeamPlanTemplate, TeamPlans (plans), " +
+                               kinds + "; did you mean <Roster>?"));
   EXPECT_THAT(r.err, HasSubstr("rapteam validate: 3 errors\n"));
 }
 
@@ -145,6 +152,8 @@ TEST(ValidateCommand, ChecksPlanTestFilesAndWhatTheyName) {
   EXPECT_THAT(bad.err, HasSubstr("no-such-roster.xml:1:1: error: cannot read the file"));
 }
 
+#if RAPTEAM_WITH_RESCUE
+// Scenarios are the rescue component's documents, lent to `rapteam validate`.
 TEST(ValidateCommand, ChecksScenarioFilesAsRapteamRunLoadsThem) {
   const std::string scenarios = std::string(RAPTEAM_SOURCE_DIR) + "/plans/rescue/scenarios/";
   const Result ok = validate({scenarios + "single-fire.xml", scenarios + "city-camera.xml"});
@@ -155,6 +164,7 @@ TEST(ValidateCommand, ChecksScenarioFilesAsRapteamRunLoadsThem) {
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err, bad + ":1:27: error: steps: -4 must be at least 0\nrapteam validate: 1 error\n");
 }
+#endif
 
 TEST(ValidateCommand, NeedsAtLeastOneFile) {
   const Result r = validate({});
