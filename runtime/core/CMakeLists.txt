@@ -3,5 +3,6 @@
 # otherwise be written again in each component.
 rapteam_add_library(rapteam_core ALIAS rapteam::core INSTALL SOURCES
   source_location.cpp
-  diagnostic.cpp)
+  diagnostic.cpp
+  parameters.cpp)
 target_link_libraries(rapteam_core PUBLIC rapteam::interfaces PRIVATE fmt::fmt)

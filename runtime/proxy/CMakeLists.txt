@@ -4,5 +4,6 @@ rapteam_add_library(rapteam_proxy ALIAS rapteam::proxy INSTALL SOURCES
   comm/simulated_executor.cpp
   comm/in_process_transport.cpp
   proxy.cpp
-  simulated_team.cpp)
+  simulated_team.cpp
+  adapter_registry.cpp)
 target_link_libraries(rapteam_proxy PUBLIC rapteam::semantics PRIVATE fmt::fmt)

@@ -174,6 +174,7 @@ class RosterReader {
           continue;
         }
         r.parameters.emplace(*name, *value);
+        r.parameter_where.emplace(*name, c.where);
       }
     }
     if (r.teams.empty() && errors_.size() == before) {

@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include <rapteam/core/time.hpp>
 #include <rapteam/core/source_location.hpp>
+#include <rapteam/core/time.hpp>
 
 namespace rapteam::top {
 
@@ -78,13 +78,15 @@ struct TeamSpec {
 struct RapSpec {
   std::string id;
   RapKind kind = RapKind::Agent;
-  std::string adapter;                           ///< the name the adapter registered under
+  std::string adapter;  ///< the name the adapter registered under
   std::map<std::string, double, std::less<>> capabilities;  ///< capability -> [0, 1]
-  std::size_t capacity = 1;                      ///< domain roles held at once
+  std::size_t capacity = 1;                                 ///< domain roles held at once
   AutonomyPolicy autonomy;
   bool allocation_expert = false;  ///< may take role-allocation roles (a fire chief)
   std::vector<std::string> teams;  ///< the teams it belongs to
   std::map<std::string, std::string, std::less<>> parameters;  ///< adapter settings, as written
+  /// Where each <Parameter> is written (absent for a RapSpec made in code).
+  std::map<std::string, SourceLocation, std::less<>> parameter_where;
   SourceLocation where;
 
   /// c_i for a capability name, from the roster alone (0 when absent).
