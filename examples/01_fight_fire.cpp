@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include <rapteam/proxy/adapter_registry.hpp>
 #include <rapteam/proxy/simulated_team.hpp>
 #include <rapteam/top/loader.hpp>
 
@@ -103,17 +104,22 @@ int main(int argc, char** argv) {
   auto plans = load_or_exit(top::load_plans({dir / "fight-fire.xml"}));
   auto roster = load_or_exit(top::load_roster(dir / "roster.xml"));
 
-  // Every RAP gets the adapter its roster entry names.
-  proxy::AdapterFactory adapters = [](const top::RapSpec& rap) -> std::unique_ptr<RapAdapter> {
-    if (rap.adapter == "rescue.chief") {
-      return std::make_unique<Chief>();
-    }
-    return std::make_unique<Brigade>();
-  };
+  // Every RAP gets the adapter its roster entry names: each adapter registers under its name,
+  // with the manifest of the roster parameters it reads (none here). A name nobody registered
+  // is an error when the team is built.
+  proxy::AdapterRegistry adapters;
+  adapters.add({.name = "rescue.brigade", .doc = "this example's fire brigade", .parameters = {}},
+               [](const top::RapSpec&, const std::shared_ptr<const top::Roster>&) {
+                 return std::make_unique<Brigade>();
+               });
+  adapters.add({.name = "rescue.chief", .doc = "this example's fire chief", .parameters = {}},
+               [](const top::RapSpec&, const std::shared_ptr<const top::Roster>&) {
+                 return std::make_unique<Chief>();
+               });
   Narrator narrator;
   proxy::SimulatedTeamOptions options;
   options.log = &narrator;
-  proxy::SimulatedTeam team(plans, roster, adapters, options);
+  proxy::SimulatedTeam team(plans, roster, adapters.factory(roster), options);
   narrator.watch(team.executor());
   team.start();
 

@@ -41,6 +41,7 @@ rapteam_add_library(rapteam_rescue_team ALIAS rapteam::rescue_team
     src/team/crowd_priority.cpp
     src/team/city_camera.cpp
     src/team/patrol.cpp
+    src/team/adapters.cpp
     src/team/team_run.cpp
     src/team/summary_json.cpp
     src/team/run_store.cpp

@@ -125,12 +125,16 @@ int run(const std::filesystem::path& out, std::size_t periods) {
   auto store = std::make_shared<camera::FrameStore>(db.string());
   // The search time shown per period: the example may read a clock, the library may not.
   const auto start = std::chrono::steady_clock::now();
-  camera_adapter::CameraAdapters adapters(roster, {store, [start] {
-                                                     return std::chrono::duration_cast<Duration>(
-                                                         std::chrono::steady_clock::now() - start);
-                                                   }});
-  proxy::SimulatedTeam team(plans, roster,
-                            [&](const top::RapSpec& spec) { return adapters.make(spec); });
+  auto made = std::make_shared<camera_adapter::CameraAdapters>(
+      roster, camera_adapter::DirectorDefaults{store, [start] {
+                                                 return std::chrono::duration_cast<Duration>(
+                                                     std::chrono::steady_clock::now() - start);
+                                               }});
+  camera_adapter::CameraAdapters& adapters = *made;
+  // The camera component registers both adapters, made through `made` so that we can reach them.
+  proxy::AdapterRegistry registry;
+  camera_adapter::register_adapters(registry, made);
+  proxy::SimulatedTeam team(plans, roster, registry.factory(roster));
   team.start();
   CameraDirector& director = *adapters.director("director");
   const camera::Camera cam = director.options().camera;

@@ -196,24 +196,29 @@ Session run_team(const LoadedTeam& loaded, Lab& lab, const std::filesystem::path
   CrowdRap* audience = nullptr;
   auto store = std::make_shared<sdv::SdvStore>(store_file);
 
-  proxy::SimulatedTeam team(
-      loaded.plans, loaded.roster, [&](const top::RapSpec& spec) -> std::unique_ptr<RapAdapter> {
-        if (spec.adapter == sdv_adapter::kCrowdAdapter) {
-          sdv_adapter::CrowdRapOptions options = sdv_adapter::crowd_rap_options(spec);
-          options.store = store;
-          // The doors in view are what the decision is about; only the program knows them.
-          options.decision("DecideDirection")->candidates = [&lab](const RoleInfo& role) {
-            return lab.scene(step_of(role)).doors;
-          };
-          auto rap = std::make_unique<CrowdRap>(std::move(options));
-          audience = rap.get();
-          return rap;
-        }
-        if (spec.adapter == "tele-actor") {
-          return std::make_unique<TeleActorRap>(last, out.path);
-        }
-        return nullptr;
+  // The adapters this program knows, each under the name a roster gives it: the sdv component's
+  // crowd (its manifest, but a maker of ours: only we know the doors in view) and our actor.
+  proxy::AdapterRegistry adapters;
+  sdv_adapter::register_adapters(adapters);
+  adapters.replace_maker(
+      sdv_adapter::kCrowdAdapter,
+      [&](const top::RapSpec& spec,
+          const std::shared_ptr<const top::Roster>&) -> std::unique_ptr<RapAdapter> {
+        sdv_adapter::CrowdRapOptions options = sdv_adapter::crowd_rap_options(spec);
+        options.store = store;
+        // The doors in view are what the decision is about; only the program knows them.
+        options.decision("DecideDirection")->candidates = [&lab](const RoleInfo& role) {
+          return lab.scene(step_of(role)).doors;
+        };
+        auto rap = std::make_unique<CrowdRap>(std::move(options));
+        audience = rap.get();
+        return rap;
       });
+  adapters.add({.name = "tele-actor", .doc = "the actor who walks the lab", .parameters = {}},
+               [&](const top::RapSpec&, const std::shared_ptr<const top::Roster>&) {
+                 return std::make_unique<TeleActorRap>(last, out.path);
+               });
+  proxy::SimulatedTeam team(loaded.plans, loaded.roster, adapters.factory(loaded.roster));
 
   sdv_adapter::SimulatedCrowdOptions crowd;
   crowd.seed = kSeed + static_cast<std::uint64_t>(first);

@@ -274,20 +274,25 @@ int main(int argc, char** argv) {
   std::array<Decisions, 2> decisions;
   std::array<std::unique_ptr<sdv_adapter::SimulatedCrowd>, 2> voters;  // outlive the team
   std::array<CrowdRap*, 2> crowds{};
-  proxy::SimulatedTeam team(
-      plans, roster, [&](const top::RapSpec& spec) -> std::unique_ptr<RapAdapter> {
-        if (spec.adapter == sdv_adapter::kCrowdAdapter) {
-          sdv_adapter::CrowdRapOptions options = sdv_adapter::crowd_rap_options(spec);
-          options.store = store;  // both teams in one file, each under its own crowd name
-          auto rap = std::make_unique<CrowdRap>(std::move(options));
-          crowds[spec.id == "red-team" ? kRed : kBlue] = rap.get();
-          return rap;
-        }
-        if (spec.adapter == "twister") {
-          return std::make_unique<TwisterRap>(spec.id == "red-twister" ? kRed : kBlue, game);
-        }
-        return nullptr;
+  // The adapters this program knows: the sdv component's crowd (its manifest, our maker) and
+  // the twisters.
+  proxy::AdapterRegistry adapters;
+  sdv_adapter::register_adapters(adapters);
+  adapters.replace_maker(
+      sdv_adapter::kCrowdAdapter,
+      [&](const top::RapSpec& spec,
+          const std::shared_ptr<const top::Roster>&) -> std::unique_ptr<RapAdapter> {
+        sdv_adapter::CrowdRapOptions options = sdv_adapter::crowd_rap_options(spec);
+        options.store = store;  // both teams in one file, each under its own crowd name
+        auto rap = std::make_unique<CrowdRap>(std::move(options));
+        crowds[spec.id == "red-team" ? kRed : kBlue] = rap.get();
+        return rap;
       });
+  adapters.add({.name = "twister", .doc = "a player on the mat", .parameters = {}},
+               [&](const top::RapSpec& spec, const std::shared_ptr<const top::Roster>&) {
+                 return std::make_unique<TwisterRap>(spec.id == "red-twister" ? kRed : kBlue, game);
+               });
+  proxy::SimulatedTeam team(plans, roster, adapters.factory(roster));
   for (Player p : {kRed, kBlue}) {
     sdv_adapter::SimulatedCrowdOptions o;
     o.seed = kSeed + static_cast<std::uint64_t>(p) + 1;

@@ -87,4 +87,21 @@ bool ScriptedRap::holds(const RoleRef& role) const {
   return std::any_of(held.begin(), held.end(), [&](const RoleInfo& r) { return r.role == role; });
 }
 
+void register_adapters(proxy::AdapterRegistry& registry) {
+  registry.add(
+      {.name = std::string(kScriptedAdapter),
+       .doc = "a RAP a test drives by hand or by script (rapteam::testing::ScriptedRap)",
+       .parameters = {}},
+      [](const top::RapSpec& /*spec*/, const std::shared_ptr<const top::Roster>& /*roster*/) {
+        return std::make_unique<ScriptedRap>();
+      });
+}
+
+std::shared_ptr<const proxy::AdapterRegistry> scripted_registry() {
+  auto registry = std::make_shared<proxy::AdapterRegistry>();
+  register_adapters(*registry);
+  registry->serve_unnamed_with(kScriptedAdapter);
+  return registry;
+}
+
 }  // namespace rapteam::testing

@@ -50,14 +50,15 @@ TeamHarness::TeamHarness(std::shared_ptr<const top::PlanLibrary> plans,
                          std::shared_ptr<const top::Roster> roster, HarnessOptions options)
     : settle_limit_(options.settle_limit) {
   auto custom = options.adapters;
+  auto registry = options.registry ? options.registry : scripted_registry();
   proxy::AdapterFactory factory =
-      [custom](const top::RapSpec& spec) -> std::unique_ptr<RapAdapter> {
+      [custom, registry, roster](const top::RapSpec& spec) -> std::unique_ptr<RapAdapter> {
     if (custom) {
       if (auto adapter = custom(spec)) {
         return adapter;
       }
     }
-    return std::make_unique<ScriptedRap>();
+    return registry->make(spec, roster);
   };
   team_ = std::make_unique<proxy::SimulatedTeam>(std::move(plans), std::move(roster),
                                                  std::move(factory), options.team);

@@ -8,4 +8,4 @@ rapteam_add_library(rapteam_camera_adapter ALIAS rapteam::camera_adapter INSTALL
   src/camera_rap.cpp
   src/director.cpp
   src/roster_options.cpp)
-target_link_libraries(rapteam_camera_adapter PUBLIC rapteam::runtime rapteam::camera)
+target_link_libraries(rapteam_camera_adapter PUBLIC rapteam::runtime rapteam::camera PRIVATE fmt::fmt)

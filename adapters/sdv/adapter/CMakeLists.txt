@@ -8,4 +8,4 @@ rapteam_add_library(rapteam_sdv_adapter ALIAS rapteam::sdv_adapter INSTALL SOURC
   src/crowd_rap.cpp
   src/roster_options.cpp
   src/simulated_crowd.cpp)
-target_link_libraries(rapteam_sdv_adapter PUBLIC rapteam::runtime rapteam::sdv)
+target_link_libraries(rapteam_sdv_adapter PUBLIC rapteam::runtime rapteam::sdv PRIVATE fmt::fmt)

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include <rapteam/camera_adapter/roster_options.hpp>
 #include <rapteam/core/diagnostic.hpp>
 
@@ -13,130 +15,210 @@ namespace rapteam::camera_adapter {
 
 namespace {
 
-// One RAP's parameters, checked against the names its adapter knows, with errors that say where.
-class Parameters {
- public:
-  Parameters(const top::RapSpec& spec, std::string what, std::vector<std::string> known)
-      : spec_(spec), what_(std::move(what)) {
-    for (const auto& [name, value] : spec.parameters) {
-      if (std::find(known.begin(), known.end(), name) != known.end()) {
-        continue;
-      }
-      std::string message = "unknown parameter '" + name + "'";
-      if (auto near = rapteam::did_you_mean(name, known)) {
-        message += "; did you mean '" + *near + "'?";
-      } else {
-        std::string all;
-        for (const auto& k : known) {
-          all += (all.empty() ? "" : ", ") + k;
-        }
-        message += "; a " + what_ + " knows " + all;
-      }
-      fail(message);
-    }
-  }
-
-  [[nodiscard]] const std::string* text(std::string_view name) const {
-    auto it = spec_.parameters.find(name);
-    return it == spec_.parameters.end() ? nullptr : &it->second;
-  }
-
-  [[nodiscard]] std::string string(std::string_view name, std::string fallback,
-                                   bool may_be_empty = false) const {
-    const std::string* value = text(name);
-    if (value != nullptr && value->empty() && !may_be_empty) {
-      fail("parameter '" + std::string(name) + "' must not be empty");
-    }
-    return value ? *value : fallback;
-  }
-
-  /// A finite number, > low (or >= low when closed), <= high.
-  [[nodiscard]] double number(std::string_view name, double fallback, double low, double high,
-                              bool closed_low, const char* what) const {
-    const std::string* value = text(name);
-    if (value == nullptr) {
-      return fallback;
-    }
-    double out = 0.0;
-    const char* end = value->data() + value->size();
-    auto [ptr, ec] = std::from_chars(value->data(), end, out);
-    const bool ok = !value->empty() && ec == std::errc() && ptr == end && std::isfinite(out) &&
-                    (closed_low ? out >= low : out > low) && out <= high;
-    if (!ok) {
-      fail("parameter '" + std::string(name) + "' must be " + what + "; found '" + *value + "'");
-    }
-    return out;
-  }
-
-  [[noreturn]] void fail(const std::string& message) const {
-    throw std::invalid_argument(spec_.where.str() + ": " + what_ + " '" + spec_.id +
-                                "': " + message);
-  }
-
- private:
-  const top::RapSpec& spec_;
-  std::string what_;
-};
-
-std::vector<std::string> words(const std::string& text) {
-  std::vector<std::string> out;
-  std::string word;
-  for (char c : text + " ") {
-    if (std::isspace(static_cast<unsigned char>(c))) {
-      if (!word.empty()) {
-        out.push_back(word);
-      }
-      word.clear();
-    } else {
-      word += c;
-    }
-  }
-  return out;
-}
+using Type = ParameterType;
+using Parameters = ParameterReader;
 
 constexpr double kBig = 1e12;  // well inside what rapteam::camera accepts as a coordinate
 
+ParameterSpec positive(std::string name, std::string default_value, std::string doc) {
+  return {.name = std::move(name),
+          .type = Type::Number,
+          .low = 0,
+          .low_open = true,
+          .high = kBig,
+          .default_value = std::move(default_value),
+          .doc = std::move(doc),
+          .expects = "a positive number"};
+}
+
+ParameterSpec name_of(std::string name, std::string default_value, std::string doc) {
+  return {.name = std::move(name),
+          .may_be_empty = false,
+          .default_value = std::move(default_value),
+          .doc = std::move(doc)};
+}
+
+// The camera's ranges (camera::Camera), read by both adapters.
+std::vector<ParameterSpec> range_parameters() {
+  const camera::Camera c = CameraSpec{}.ranges;
+  auto side = [](std::string name, double value, std::string doc) {
+    return ParameterSpec{.name = std::move(name),
+                         .type = Type::Number,
+                         .low = 0,
+                         .high = kBig,
+                         .default_value = fmt::format("{}", value),
+                         .doc = std::move(doc),
+                         .expects = "a number from 0 to 10^12"};
+  };
+  return {side("w", c.w, "width of the area the camera can frame"),
+          side("h", c.h, "height of that area"),
+          positive("zmin", fmt::format("{}", c.zmin), "the narrowest frame's width (most zoom)"),
+          positive("zmax", fmt::format("{}", c.zmax), "the widest frame's width"),
+          positive("kx", fmt::format("{}", c.kx), "frame width per unit of zoom"),
+          positive("ky", fmt::format("{}", c.ky), "frame height per unit of zoom")};
+}
+
+AdapterManifest make_camera_manifest() {
+  AdapterManifest m;
+  m.name = std::string(kCameraAdapter);
+  m.doc = "a simulated pan-tilt-zoom camera (rapteam::camera_adapter::CameraRap)";
+  m.parameters = range_parameters();
+  const std::vector<ParameterSpec> more = {
+      {.name = "servo",
+       .type = Type::Number,
+       .low = 0,
+       .high = 1e6,
+       .default_value = "1",
+       .doc = "seconds the camera takes to move",
+       .expects = "a number of seconds from 0"},
+      {.name = "x",
+       .type = Type::Number,
+       .low = -kBig,
+       .high = kBig,
+       .default_value = "w/2",
+       .doc = "the starting frame's centre",
+       .expects = "a number"},
+      {.name = "y",
+       .type = Type::Number,
+       .low = -kBig,
+       .high = kBig,
+       .default_value = "h/2",
+       .doc = "the starting frame's centre",
+       .expects = "a number"},
+      positive("z", "zmax", "the starting frame's width"),
+      name_of("belief", CameraSpec{}.state_class, "the class of the belief it posts its frame as"),
+      name_of("points", CameraSpec{}.point_capability, "the capability of the roles that point it"),
+  };
+  m.parameters.insert(m.parameters.end(), more.begin(), more.end());
+  return m;
+}
+
+AdapterManifest make_director_manifest() {
+  AdapterManifest m;
+  m.name = std::string(kDirectorAdapter);
+  m.doc = "chooses a camera's frame for many requests (rapteam::camera_adapter::CameraDirector)";
+  m.parameters = {
+      name_of("name", "the RAP's id", "the director's name in the store"),
+      {.name = "period",
+       .type = Type::Number,
+       .low = 0,
+       .low_open = true,
+       .high = 1e6,
+       .default_value = "1",
+       .doc = "seconds between frame choices",
+       .expects = "a positive number of seconds"},
+      {.name = "eps",
+       .type = Type::Number,
+       .low = 0,
+       .low_open = true,
+       .high = 1,
+       .high_open = true,
+       .default_value = "0.1",
+       .doc = "the search's approximation bound",
+       .expects = "a number between 0 and 1"},
+      {.name = "algorithm",
+       .choices = {"bnb", "lattice"},
+       .default_value = "bnb",
+       .doc = "the frame search",
+       .expects = "'bnb' (Algorithm 2) or 'lattice' (Algorithm 1)"},
+      {.name = "threads",
+       .type = Type::Integer,
+       .low = 0,
+       .high = 256,
+       .default_value = "0",
+       .doc = "search threads (0: one per core)",
+       .expects = "a whole number from 0 to 256"},
+  };
+  for (auto& p : range_parameters()) {
+    p.default_value = "the camera's, else " + p.default_value;
+    m.parameters.push_back(std::move(p));
+  }
+  const std::vector<ParameterSpec> more = {
+      {.name = "watches",
+       .type = Type::Words,
+       .default_value = "every capability it has",
+       .doc = "the capabilities of the roles it frames"},
+      name_of("x-field", "x", "the role binding's field for x"),
+      name_of("y-field", "y", "the role binding's field for y"),
+      name_of("z-field", "z", "the role binding's field for the wanted width"),
+      positive("request-width", "40", "the width a role's request asks to see"),
+      positive("request-height", "30", "the height a role's request asks to see"),
+      positive("request-z", "zmin", "the frame width a role's request asks for"),
+      name_of("belief", "CameraFrame", "the class of the belief it posts each frame as"),
+      {.name = "coverage-belief", .doc = "the class of a coverage belief (none when empty)"},
+      {.name = "store", .doc = "an SQLite file that keeps every request and frame"},
+      {.name = "camera", .doc = "the id of the camera.ptz RAP it commands"},
+  };
+  m.parameters.insert(m.parameters.end(), more.begin(), more.end());
+  return m;
+}
+
 camera::Camera read_ranges(const Parameters& p, camera::Camera c) {
-  c.w = p.number("w", c.w, 0, kBig, true, "a number from 0 to 10^12");
-  c.h = p.number("h", c.h, 0, kBig, true, "a number from 0 to 10^12");
-  c.zmin = p.number("zmin", c.zmin, 0, kBig, false, "a positive number");
-  c.zmax = p.number("zmax", c.zmax, 0, kBig, false, "a positive number");
-  c.kx = p.number("kx", c.kx, 0, kBig, false, "a positive number");
-  c.ky = p.number("ky", c.ky, 0, kBig, false, "a positive number");
+  c.w = p.number("w", c.w);
+  c.h = p.number("h", c.h);
+  c.zmin = p.number("zmin", c.zmin);
+  c.zmax = p.number("zmax", c.zmax);
+  c.kx = p.number("kx", c.kx);
+  c.ky = p.number("ky", c.ky);
   if (auto why = camera::check_camera(c)) {
     p.fail(*why);
   }
   return c;
 }
 
-const std::vector<std::string>& camera_parameters() {
-  static const std::vector<std::string> names = {"w",     "h", "zmin", "zmax", "kx",     "ky",
-                                                 "servo", "x", "y",    "z",    "belief", "points"};
-  return names;
-}
-
-const std::vector<std::string>& director_parameters() {
-  static const std::vector<std::string> names = {
-      "name",           "period",    "eps",     "algorithm",
-      "threads",        "w",         "h",       "zmin",
-      "zmax",           "kx",        "ky",      "watches",
-      "x-field",        "y-field",   "z-field", "request-width",
-      "request-height", "request-z", "belief",  "coverage-belief",
-      "store",          "camera"};
-  return names;
-}
-
 }  // namespace
 
+const AdapterManifest& camera_manifest() {
+  static const AdapterManifest manifest = make_camera_manifest();
+  return manifest;
+}
+
+const AdapterManifest& director_manifest() {
+  static const AdapterManifest manifest = make_director_manifest();
+  return manifest;
+}
+
+void register_adapters(proxy::AdapterRegistry& registry, DirectorDefaults defaults) {
+  // One CameraAdapters per roster a team is built from, so that each director finds the camera
+  // its roster names; made afresh when the registry builds a team from another roster.
+  struct PerRoster {
+    DirectorDefaults defaults;
+    std::weak_ptr<const top::Roster> roster;
+    std::shared_ptr<CameraAdapters> adapters;
+  };
+  auto state = std::make_shared<PerRoster>();
+  state->defaults = std::move(defaults);
+  auto make = [state](const top::RapSpec& spec, const std::shared_ptr<const top::Roster>& roster) {
+    if (state->adapters == nullptr || state->roster.lock() != roster) {
+      state->adapters = std::make_shared<CameraAdapters>(roster, state->defaults);
+      state->roster = roster;
+    }
+    return state->adapters->make(spec);
+  };
+  registry.add(camera_manifest(), make);
+  registry.add(director_manifest(), make);
+}
+
+void register_adapters(proxy::AdapterRegistry& registry, std::shared_ptr<CameraAdapters> adapters) {
+  if (!adapters) {
+    throw std::invalid_argument("register_adapters needs a CameraAdapters");
+  }
+  auto make = [adapters](const top::RapSpec& spec,
+                         const std::shared_ptr<const top::Roster>& /*roster*/) {
+    return adapters->make(spec);
+  };
+  registry.add(camera_manifest(), make);
+  registry.add(director_manifest(), make);
+}
+
 CameraSpec camera_spec(const top::RapSpec& spec) {
-  const Parameters p(spec, "camera RAP", camera_parameters());
+  const Parameters p(camera_manifest(), spec.parameters, spec.where, "camera RAP", spec.id);
   CameraSpec c;
   c.ranges = read_ranges(p, c.ranges);
-  c.servo = seconds(p.number("servo", 1.0, 0, 1e6, true, "a number of seconds from 0"));
+  c.servo = seconds(p.number("servo", 1.0));
   if (p.text("x") || p.text("y") || p.text("z")) {
-    c.start = camera::Frame{p.number("x", c.ranges.w / 2, -kBig, kBig, true, "a number"),
-                            p.number("y", c.ranges.h / 2, -kBig, kBig, true, "a number"),
-                            p.number("z", c.ranges.zmax, 0, kBig, false, "a positive number")};
+    c.start = camera::Frame{p.number("x", c.ranges.w / 2), p.number("y", c.ranges.h / 2),
+                            p.number("z", c.ranges.zmax)};
   }
   c.state_class = p.string("belief", c.state_class);
   c.point_capability = p.string("points", c.point_capability);
@@ -144,7 +226,7 @@ CameraSpec camera_spec(const top::RapSpec& spec) {
 }
 
 DirectorOptions director_options(const top::RapSpec& spec, const top::Roster* roster) {
-  const Parameters p(spec, "camera director", director_parameters());
+  const Parameters p(director_manifest(), spec.parameters, spec.where, "camera director", spec.id);
   DirectorOptions o;
   o.name = p.string("name", spec.id);
   camera::Camera base = o.camera;
@@ -159,31 +241,18 @@ DirectorOptions director_options(const top::RapSpec& spec, const top::Roster* ro
     }
   }
   o.camera = read_ranges(p, base);
-  o.period = seconds(p.number("period", 1.0, 0, 1e6, false, "a positive number of seconds"));
+  o.period = seconds(p.number("period", 1.0));
   if (o.period <= Duration::zero()) {
     p.fail("parameter 'period' must be at least a microsecond");
   }
-  o.search.epsilon = p.number("eps", 0.1, 0, 1, false, "a number between 0 and 1");
-  if (o.search.epsilon >= 1) {
-    p.fail("parameter 'eps' must be a number between 0 and 1; found '" + *p.text("eps") + "'");
-  }
-  const std::string algorithm = p.string("algorithm", "bnb");
-  if (algorithm == "bnb") {
-    o.search.algorithm = camera::Algorithm::branch_and_bound;
-  } else if (algorithm == "lattice") {
-    o.search.algorithm = camera::Algorithm::exhaustive_lattice;
-  } else {
-    p.fail("parameter 'algorithm' must be 'bnb' (Algorithm 2) or 'lattice' (Algorithm 1); found '" +
-           algorithm + "'");
-  }
-  const double threads = p.number("threads", 0, 0, 256, true, "a whole number from 0 to 256");
-  if (threads != std::floor(threads)) {
-    p.fail("parameter 'threads' must be a whole number from 0 to 256");
-  }
-  o.search.threads = static_cast<unsigned>(threads);
+  o.search.epsilon = p.number("eps", 0.1);
+  o.search.algorithm = p.string("algorithm", "bnb") == "lattice"
+                           ? camera::Algorithm::exhaustive_lattice
+                           : camera::Algorithm::branch_and_bound;
+  o.search.threads = static_cast<unsigned>(p.integer("threads", 0));
 
-  if (const std::string* text = p.text("watches")) {
-    o.roles.capabilities = words(*text);
+  if (p.text("watches") != nullptr) {
+    o.roles.capabilities = p.words("watches");
   } else {
     for (const auto& [capability, value] : spec.capabilities) {
       if (value > 0) {
@@ -194,11 +263,11 @@ DirectorOptions director_options(const top::RapSpec& spec, const top::Roster* ro
   o.roles.x_field = p.string("x-field", "x");
   o.roles.y_field = p.string("y-field", "y");
   o.roles.z_field = p.string("z-field", "z");
-  o.roles.width = p.number("request-width", 40, 0, kBig, false, "a positive number");
-  o.roles.height = p.number("request-height", 30, 0, kBig, false, "a positive number");
-  o.roles.z = p.number("request-z", o.camera.zmin, 0, kBig, false, "a positive number");
+  o.roles.width = p.number("request-width", 40);
+  o.roles.height = p.number("request-height", 30);
+  o.roles.z = p.number("request-z", o.camera.zmin);
   o.frame_class = p.string("belief", "CameraFrame");
-  o.coverage_class = p.string("coverage-belief", "", true);
+  o.coverage_class = p.string("coverage-belief", "");
   if (const std::string* file = p.text("store")) {
     if (file->empty()) {
       p.fail("parameter 'store' must name a file");

@@ -2,6 +2,8 @@
 #include <set>
 #include <stdexcept>
 
+#include <rapteam/camera_adapter/roster_options.hpp>
+#include <rapteam/rescue_team/adapters.hpp>
 #include <rapteam/rescue_team/chief.hpp>
 #include <rapteam/rescue_team/city_camera.hpp>
 #include <rapteam/rescue_team/crowd_priority.hpp>
@@ -11,6 +13,7 @@
 #include <rapteam/rescue_team/team_run.hpp>
 #include <rapteam/rescue_team/team_setup.hpp>
 #include <rapteam/rescue_team/unit_adapters.hpp>
+#include <rapteam/sdv_adapter/roster_options.hpp>
 
 namespace rapteam::rescue_team {
 
@@ -66,35 +69,36 @@ TeamRun::TeamRun(ScenarioFile file, TeamRunOptions options)
 
   units_.assign(sim_->units().size(), nullptr);
   const int brigades = file_.scenario.team.brigades;
-  auto factory = [this, brigades, roster](const top::RapSpec& spec) -> std::unique_ptr<RapAdapter> {
-    if (crowd_ && spec.id == kCrowdId) {
-      return crowd_->make_adapter(spec);
-    }
-    if (camera_) {
-      if (auto adapter = camera_->make_adapter(spec, roster)) {
-        return adapter;
+  // Every RAP of the generated roster is made through a registry of this run's adapters: the
+  // city's units and the chief bound to this simulation, the crowd and the camera to the parts
+  // of this run that drive them. A name nobody registered is an error.
+  proxy::AdapterRegistry registry;
+  auto make_chief =
+      [this](const top::RapSpec& spec,
+             const std::shared_ptr<const top::Roster>& /*roster*/) -> std::unique_ptr<RapAdapter> {
+    switch (file_.team.chief.mode) {
+      case ChiefMode::Simulated: {
+        auto chief = std::make_unique<SimulatedChief>(spec.id, file_.team.chief.profile,
+                                                      team_seed(file_) + 1, journal_);
+        chief->set_watcher(camera_.get());
+        return chief;
       }
-    }
-    if (spec.id == kChiefId) {
-      switch (file_.team.chief.mode) {
-        case ChiefMode::Simulated: {
-          auto chief = std::make_unique<SimulatedChief>(spec.id, file_.team.chief.profile,
-                                                        team_seed(file_) + 1, journal_);
-          chief->set_watcher(camera_.get());
-          return chief;
-        }
-        case ChiefMode::Terminal: {
-          auto chief = std::make_unique<TerminalChief>(
-              spec.id, *options_.terminal_in, *options_.terminal_out, journal_, capabilities_);
-          interactive_ = chief.get();
-          return chief;
-        }
-        case ChiefMode::Autonomous:
-        case ChiefMode::None:
-          return nullptr;  // Perform="autonomous": his proxy performs his allocation roles
+      case ChiefMode::Terminal: {
+        auto chief = std::make_unique<TerminalChief>(
+            spec.id, *options_.terminal_in, *options_.terminal_out, journal_, capabilities_);
+        interactive_ = chief.get();
+        return chief;
       }
-      return nullptr;
+      case ChiefMode::Autonomous:
+      case ChiefMode::None:
+        return nullptr;  // Perform="autonomous": his proxy performs his allocation roles
     }
+    return nullptr;
+  };
+  auto make_unit =
+      [this, brigades](
+          const top::RapSpec& spec,
+          const std::shared_ptr<const top::Roster>& /*roster*/) -> std::unique_ptr<RapAdapter> {
     const auto unit = sim_->find_unit(spec.id);
     if (!unit) {
       return nullptr;
@@ -116,6 +120,30 @@ TeamRun::TeamRun(ScenarioFile file, TeamRunOptions options)
     units_[static_cast<std::size_t>(*unit)] = adapter.get();
     return adapter;
   };
+  register_adapters(registry, {.unit = make_unit, .chief = make_chief});
+  registry.add(
+      sdv_adapter::crowd_manifest(),
+      [this](const top::RapSpec& spec,
+             const std::shared_ptr<const top::Roster>& /*r*/) -> std::unique_ptr<RapAdapter> {
+        if (!crowd_) {
+          throw std::logic_error("a crowd RAP in a run without a crowd");
+        }
+        return crowd_->make_adapter(spec);
+      });
+  auto make_camera =
+      [this](const top::RapSpec& spec,
+             const std::shared_ptr<const top::Roster>& team_roster) -> std::unique_ptr<RapAdapter> {
+    if (!camera_) {
+      throw std::logic_error("a camera RAP in a run without a camera");
+    }
+    return camera_->make_adapter(spec, team_roster);
+  };
+  registry.add(camera_adapter::camera_manifest(), make_camera);
+  registry.add(camera_adapter::director_manifest(), make_camera);
+  if (auto errors = registry.check(*roster); !errors.empty()) {
+    throw LoadError(std::move(errors));
+  }
+  auto factory = registry.factory(roster);
 
   proxy::SimulatedTeamOptions team_options;
   team_options.seed = team_seed(file_);

@@ -4,123 +4,142 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
+#include <rapteam/core/diagnostic.hpp>
 #include <rapteam/sdv/covariance.hpp>
 #include <rapteam/sdv_adapter/roster_options.hpp>
-#include <rapteam/core/diagnostic.hpp>
 
 namespace rapteam::sdv_adapter {
 
 namespace {
 
-const std::vector<std::string>& known_parameters() {
-  static const std::vector<std::string> names = {
-      "crowd",           "decides",       "period",     "retries", "width",
-      "height",          "grid",          "sigma",      "cut",     "ratio",
-      "connectivity",    "window",        "alpha",      "belief",  "choice-field",
-      "candidate-class", "candidate-key", "candidates", "store",   "max-votes-per-voter"};
-  return names;
+using Type = ParameterType;
+
+AdapterManifest make_manifest() {
+  AdapterManifest m;
+  m.name = std::string(kCrowdAdapter);
+  m.doc =
+      "a crowd of voters that decides by spatial dynamic voting (rapteam::sdv_adapter::CrowdRap)";
+  m.parameters = {
+      {.name = "crowd",
+       .may_be_empty = false,
+       .default_value = "the RAP's id",
+       .doc = "the crowd's name in the store and in reports"},
+      {.name = "decides",
+       .type = Type::Words,
+       .default_value = "every capability it has",
+       .doc = "the capabilities whose roles it decides"},
+      {.name = "period",
+       .type = Type::Number,
+       .low = 0,
+       .low_open = true,
+       .high = 1e9,
+       .default_value = "30",
+       .doc = "seconds a voting period lasts",
+       .expects = "a number of seconds greater than 0"},
+      {.name = "retries",
+       .type = Type::Integer,
+       .low = 0,
+       .high = 1000,
+       .default_value = "2",
+       .doc = "periods run again when a period ends without consensus",
+       .expects = "a whole number from 0 to 1000"},
+      {.name = "width",
+       .type = Type::Number,
+       .low = 0,
+       .low_open = true,
+       .high = 1e12,
+       .default_value = "320",
+       .doc = "the voting image's width",
+       .expects = "a positive number"},
+      {.name = "height",
+       .type = Type::Number,
+       .low = 0,
+       .low_open = true,
+       .high = 1e12,
+       .default_value = "240",
+       .doc = "the voting image's height",
+       .expects = "a positive number"},
+      {.name = "grid",
+       .type = Type::Integer,
+       .low = 1,
+       .high = sdv::kMaxGridSide,
+       .default_value = "160",
+       .doc = "cells along each side of the image",
+       .expects = fmt::format("a whole number from 1 to {}", sdv::kMaxGridSide)},
+      {.name = "sigma",
+       .type = Type::Number,
+       .low = 0,
+       .low_open = true,
+       .default_value = "1/32 of the larger side",
+       .doc = "a vote's spread (isotropic), in pixels",
+       .expects = "a positive number no larger than 10^6 image sides"},
+      {.name = "cut",
+       .choices = {"volume", "peak"},
+       .default_value = "volume",
+       .doc = "how the consensus region is cut",
+       .expects = "'volume' (seed 000) or 'peak' (seed 001)"},
+      {.name = "ratio",
+       .type = Type::Number,
+       .low = 0,
+       .low_open = true,
+       .high = 1,
+       .high_open = true,
+       .default_value = "0.1",
+       .doc = "the cut's ratio",
+       .expects = "a number between 0 and 1"},
+      {.name = "connectivity",
+       .type = Type::Integer,
+       .low = 4,
+       .high = 8,
+       .choices = {"4", "8"},
+       .default_value = "8",
+       .doc = "cell neighbourhood of the consensus region",
+       .expects = "4 or 8"},
+      {.name = "window",
+       .type = Type::Integer,
+       .low = 1,
+       .high = 1'000'000,
+       .default_value = "10",
+       .doc = "periods in the leadership window",
+       .expects = "a whole number from 1 to 1000000"},
+      {.name = "alpha",
+       .type = Type::Number,
+       .low = 0,
+       .low_open = true,
+       .high = 1,
+       .default_value = "0.1",
+       .doc = "the leadership low-pass filter's weight",
+       .expects = "a number greater than 0 and at most 1"},
+      {.name = "belief",
+       .may_be_empty = false,
+       .default_value = "Consensus",
+       .doc = "the class of the belief a decision posts"},
+      {.name = "choice-field",
+       .default_value = "choice",
+       .doc = "the field of that belief that names the choice"},
+      {.name = "candidate-class", .doc = "the belief class whose instances are the candidates"},
+      {.name = "candidate-key", .doc = "the field that names a candidate in those beliefs"},
+      {.name = "candidates", .doc = "fixed candidates, 'name@x,y' separated by white space"},
+      {.name = "store", .doc = "an SQLite file that keeps every vote and decision"},
+      {.name = "max-votes-per-voter",
+       .type = Type::Integer,
+       .low = 1,
+       .high = 1'000'000,
+       .default_value = "1000",
+       .doc = "votes one voter may cast in a period",
+       .expects = "a whole number from 1 to 1000000"},
+  };
+  return m;
 }
 
-// Reads one RAP's parameters, each at most once, with errors that say where and what.
-class Parameters {
- public:
-  explicit Parameters(const top::RapSpec& spec) : spec_(spec) {
-    for (const auto& [name, value] : spec.parameters) {
-      const auto& known = known_parameters();
-      if (std::find(known.begin(), known.end(), name) == known.end()) {
-        std::string message = "unknown parameter '" + name + "'";
-        if (auto near = rapteam::did_you_mean(name, known)) {
-          message += "; did you mean '" + *near + "'?";
-        } else {
-          message += "; a crowd RAP knows " + join(known);
-        }
-        fail(message);
-      }
-    }
-  }
-
-  [[nodiscard]] const std::string* text(std::string_view name) const {
-    auto it = spec_.parameters.find(name);
-    return it == spec_.parameters.end() ? nullptr : &it->second;
-  }
-
-  [[nodiscard]] std::string string(std::string_view name, std::string fallback) const {
-    const std::string* value = text(name);
-    return value ? *value : fallback;
-  }
-
-  /// A finite number in [low, high] (exclusive bounds when `open`).
-  [[nodiscard]] double number(std::string_view name, double fallback, double low, double high,
-                              bool open_low, const char* what) const {
-    const std::string* value = text(name);
-    if (value == nullptr) {
-      return fallback;
-    }
-    double out = 0.0;
-    const char* end = value->data() + value->size();
-    auto [ptr, ec] = std::from_chars(value->data(), end, out);
-    const bool ok = !value->empty() && ec == std::errc() && ptr == end && std::isfinite(out) &&
-                    (open_low ? out > low : out >= low) && out <= high;
-    if (!ok) {
-      fail("parameter '" + std::string(name) + "' must be " + what + "; found '" + *value + "'");
-    }
-    return out;
-  }
-
-  [[nodiscard]] int integer(std::string_view name, int fallback, int low, int high) const {
-    const std::string* value = text(name);
-    if (value == nullptr) {
-      return fallback;
-    }
-    int out = 0;
-    const char* end = value->data() + value->size();
-    auto [ptr, ec] = std::from_chars(value->data(), end, out);
-    if (value->empty() || ec != std::errc() || ptr != end || out < low || out > high) {
-      fail("parameter '" + std::string(name) + "' must be a whole number from " +
-           std::to_string(low) + " to " + std::to_string(high) + "; found '" + *value + "'");
-    }
-    return out;
-  }
-
-  [[noreturn]] void fail(const std::string& message) const {
-    throw std::invalid_argument(spec_.where.str() + ": crowd RAP '" + spec_.id + "': " + message);
-  }
-
-  static std::string join(const std::vector<std::string>& names) {
-    std::string out;
-    for (const auto& n : names) {
-      out += (out.empty() ? "" : ", ") + n;
-    }
-    return out;
-  }
-
- private:
-  const top::RapSpec& spec_;
-};
-
-std::vector<std::string> words(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) {
-      ++i;
-    }
-    std::size_t j = i;
-    while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j]))) {
-      ++j;
-    }
-    if (j > i) {
-      out.push_back(text.substr(i, j - i));
-    }
-    i = j;
-  }
-  return out;
-}
+using Parameters = ParameterReader;
 
 // "left@40,120 ahead@160,60": a name, '@', x, ',', y, each entry separated by white space.
 std::vector<Candidate> parse_candidates(const Parameters& p, const std::string& text) {
   std::vector<Candidate> out;
-  for (const std::string& word : words(text)) {
+  for (const std::string& word : split_words(text)) {
     const auto at = word.find('@');
     const auto comma = word.find(',', at == std::string::npos ? 0 : at);
     Candidate c;
@@ -151,65 +170,59 @@ std::vector<Candidate> parse_candidates(const Parameters& p, const std::string& 
 
 }  // namespace
 
+const AdapterManifest& crowd_manifest() {
+  static const AdapterManifest manifest = make_manifest();
+  return manifest;
+}
+
+void register_adapters(proxy::AdapterRegistry& registry) {
+  registry.add(crowd_manifest(),
+               [](const top::RapSpec& spec, const std::shared_ptr<const top::Roster>& /*roster*/) {
+                 return std::unique_ptr<RapAdapter>(make_crowd_rap(spec));
+               });
+}
+
 CrowdRapOptions crowd_rap_options(const top::RapSpec& spec) {
-  const Parameters p(spec);
+  const Parameters p(crowd_manifest(), spec.parameters, spec.where, "crowd RAP", spec.id);
   CrowdRapOptions o;
   o.crowd = p.string("crowd", spec.id);
-  if (o.crowd.empty()) {
-    p.fail("parameter 'crowd' must not be empty");
-  }
 
   sdv::SessionOptions& session = o.analysis.session;
   // Seed 001 V: the tele-actor's camera captures 320 x 240.
-  session.grid.width = p.number("width", 320.0, 0.0, 1e12, true, "a positive number");
-  session.grid.height = p.number("height", 240.0, 0.0, 1e12, true, "a positive number");
-  const int grid = p.integer("grid", 160, 1, sdv::kMaxGridSide);
+  session.grid.width = p.number("width", 320.0);
+  session.grid.height = p.number("height", 240.0);
+  const int grid = p.integer("grid", 160);
   session.grid.cols = grid;
   session.grid.rows = grid;
   const double side = std::max(session.grid.width, session.grid.height);
   // The papers give no sigma; 1/32 of the larger side is 10 px on seed 001's 320 x 240 image,
   // a click's worth of uncertainty, and spans 5 cells of the seed's 160-cell grid.
-  const double sigma = p.number("sigma", side / 32.0, 0.0, side * sdv::kMaxSigmaPerImageSide, true,
-                                "a positive number no larger than 10^6 image sides");
+  const double sigma = p.number("sigma", side / 32.0);
+  if (sigma > side * sdv::kMaxSigmaPerImageSide) {
+    p.fail("parameter 'sigma' must be " + crowd_manifest().find("sigma")->expectation() +
+           "; found '" + *p.text("sigma") + "'");
+  }
   session.covariance = sdv::Covariance::isotropic(sigma);
 
   if (const std::string* cut = p.text("cut")) {
-    if (*cut == "volume") {
-      session.consensus.cut = sdv::Cut::volume;
-    } else if (*cut == "peak") {
-      session.consensus.cut = sdv::Cut::peak;
-    } else {
-      p.fail("parameter 'cut' must be 'volume' (seed 000) or 'peak' (seed 001); found '" + *cut +
-             "'");
-    }
+    session.consensus.cut = *cut == "peak" ? sdv::Cut::peak : sdv::Cut::volume;
   }
-  session.consensus.ratio = p.number("ratio", 0.10, 0.0, 1.0, true, "a number between 0 and 1");
-  if (session.consensus.ratio >= 1.0) {
-    p.fail("parameter 'ratio' must be a number between 0 and 1; found '" + *p.text("ratio") + "'");
-  }
-  const int connectivity = p.integer("connectivity", 8, 4, 8);
-  if (connectivity != 4 && connectivity != 8) {
-    p.fail("parameter 'connectivity' must be 4 or 8; found '" + *p.text("connectivity") + "'");
-  }
+  session.consensus.ratio = p.number("ratio", 0.10);
+  const int connectivity = p.integer("connectivity", 8);
   session.consensus.connectivity =
       connectivity == 4 ? sdv::Connectivity::four : sdv::Connectivity::eight;
 
-  o.analysis.leadership.window = static_cast<std::size_t>(p.integer("window", 10, 1, 1'000'000));
-  o.analysis.leadership.alpha =
-      p.number("alpha", 0.1, 0.0, 1.0, true, "a number greater than 0 and at most 1");
-  o.max_votes_per_voter = p.integer("max-votes-per-voter", 1000, 1, 1'000'000);
+  o.analysis.leadership.window = static_cast<std::size_t>(p.integer("window", 10));
+  o.analysis.leadership.alpha = p.number("alpha", 0.1);
+  o.max_votes_per_voter = p.integer("max-votes-per-voter", 1000);
 
   DecisionSpec common;
-  common.period =
-      seconds(p.number("period", 30.0, 0.0, 1e9, true, "a number of seconds greater than 0"));
+  common.period = seconds(p.number("period", 30.0));
   if (common.period <= Duration::zero()) {
     p.fail("parameter 'period' must be at least a microsecond");
   }
-  common.retries = p.integer("retries", 2, 0, 1000);
+  common.retries = p.integer("retries", 2);
   common.beliefs.decision_class = p.string("belief", "Consensus");
-  if (common.beliefs.decision_class.empty()) {
-    p.fail("parameter 'belief' must not be empty");
-  }
   common.beliefs.choice_field = p.string("choice-field", "choice");
   common.beliefs.candidate_class = p.string("candidate-class", "");
   common.beliefs.candidate_key = p.string("candidate-key", "");
@@ -218,8 +231,8 @@ CrowdRapOptions crowd_rap_options(const top::RapSpec& spec) {
   }
 
   std::vector<std::string> decides;
-  if (const std::string* text = p.text("decides")) {
-    decides = words(*text);
+  if (p.text("decides") != nullptr) {
+    decides = p.words("decides");
     if (decides.empty()) {
       p.fail("parameter 'decides' names no capability");
     }

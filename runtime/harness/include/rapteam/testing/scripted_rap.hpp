@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <rapteam/interfaces/rap_adapter.hpp>
+#include <rapteam/proxy/adapter_registry.hpp>
 
 namespace rapteam::testing {
 
@@ -77,5 +78,15 @@ class ScriptedRap final : public RapAdapter {
   std::vector<Told> told_;
   std::vector<Revocation> revocations_;
 };
+
+/// The adapter name of a ScriptedRap in a roster.
+inline constexpr std::string_view kScriptedAdapter = "scripted";
+
+/// Registers kScriptedAdapter (a ScriptedRap; it takes no parameters) into `registry`.
+void register_adapters(proxy::AdapterRegistry& registry);
+
+/// A registry with kScriptedAdapter alone, which also serves RAPs that name no adapter: what a
+/// TeamHarness builds its team with unless told otherwise.
+[[nodiscard]] std::shared_ptr<const proxy::AdapterRegistry> scripted_registry();
 
 }  // namespace rapteam::testing

@@ -1,7 +1,8 @@
-// A simulated team built from a roster and plans (files or inline XML), every RAP a ScriptedRap
-// unless a factory says otherwise, with queries by name: the plans a proxy knows, who holds a
-// role, how many messages of a type were sent. The C++ fixture (rapteam/testing.hpp) and the
-// declarative plan tests (`rapteam test`) are both built on it. No GoogleTest here.
+// A simulated team built from a roster and plans (files or inline XML), each RAP's adapter made
+// through an adapter registry (by default Adapter="scripted", a ScriptedRap), with queries by name:
+// the plans a proxy knows, who holds a role, how many messages of a type were sent. The C++ fixture
+// (rapteam/testing.hpp) and the declarative plan tests (`rapteam test`) are both built on it. No
+// GoogleTest here.
 #pragma once
 
 #include <cstddef>
@@ -19,8 +20,11 @@ namespace rapteam::testing {
 
 struct HarnessOptions {
   proxy::SimulatedTeamOptions team;
-  /// Adapters for RAPs a test wants to be something other than a ScriptedRap; return null to
-  /// fall back to a ScriptedRap.
+  /// The adapters the team is built with, by each RAP's Adapter="..."; null: scripted_registry()
+  /// (Adapter="scripted", which also serves RAPs that name none). A name it does not register
+  /// is an error (rapteam::LoadError, located, with a did-you-mean), never a silent fallback.
+  std::shared_ptr<const proxy::AdapterRegistry> registry;
+  /// Adapters a test makes itself, asked first; return null to leave a RAP to the registry.
   proxy::AdapterFactory adapters;
   /// Bound on tasks run by settle(): a team that keeps itself busy forever fails the test
   /// rather than hanging it.

@@ -11,6 +11,8 @@
 
 #include <rapteam/camera_adapter/camera_rap.hpp>
 #include <rapteam/camera_adapter/director.hpp>
+#include <rapteam/core/parameters.hpp>
+#include <rapteam/proxy/adapter_registry.hpp>
 #include <rapteam/top/roster_model.hpp>
 
 namespace rapteam::camera_adapter {
@@ -76,5 +78,17 @@ class CameraAdapters {
   std::map<std::string, std::shared_ptr<SimulatedPtz>, std::less<>> cameras_;
   std::map<std::string, CameraDirector*, std::less<>> directors_;
 };
+
+/// The parameters a camera RAP (kCameraAdapter) and a director (kDirectorAdapter) read, each with
+/// its type, range, default and meaning; `rapteam adapters` lists them.
+[[nodiscard]] const AdapterManifest& camera_manifest();
+[[nodiscard]] const AdapterManifest& director_manifest();
+
+/// Registers kCameraAdapter and kDirectorAdapter into `registry`. Each roster a team is built
+/// from gets its own CameraAdapters (so a director commands the camera its roster names), with
+/// `defaults` for every director.
+void register_adapters(proxy::AdapterRegistry& registry, DirectorDefaults defaults = {});
+/// The same through `adapters`, for a program that reaches the cameras and directors it made.
+void register_adapters(proxy::AdapterRegistry& registry, std::shared_ptr<CameraAdapters> adapters);
 
 }  // namespace rapteam::camera_adapter

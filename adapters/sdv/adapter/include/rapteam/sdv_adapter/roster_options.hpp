@@ -6,6 +6,8 @@
 #include <memory>
 #include <string_view>
 
+#include <rapteam/core/parameters.hpp>
+#include <rapteam/proxy/adapter_registry.hpp>
 #include <rapteam/sdv_adapter/crowd_rap.hpp>
 #include <rapteam/top/roster_model.hpp>
 
@@ -14,10 +16,16 @@ namespace rapteam::sdv_adapter {
 /// The Adapter name a roster gives a crowd RAP.
 inline constexpr std::string_view kCrowdAdapter = "sdv.crowd";
 
-/// Options from a roster entry's parameters (docs/sdv.md lists each with its default):
-///   crowd, decides, period, retries, width, height, grid, sigma, cut, ratio, connectivity,
-///   window, alpha, belief, choice-field, candidate-class, candidate-key, candidates, store,
-///   max-votes-per-voter.
+/// The parameters a crowd RAP reads, each with its type, range, default and meaning (docs/sdv.md;
+/// `rapteam adapters` lists them): crowd, decides, period, retries, width, height, grid, sigma,
+/// cut, ratio, connectivity, window, alpha, belief, choice-field, candidate-class, candidate-key,
+/// candidates, store, max-votes-per-voter.
+[[nodiscard]] const AdapterManifest& crowd_manifest();
+
+/// Registers kCrowdAdapter (make_crowd_rap) into `registry`: what a composition root calls.
+void register_adapters(proxy::AdapterRegistry& registry);
+
+/// Options from a roster entry's parameters, read through crowd_manifest().
 /// Without `decides`, the crowd decides every capability the roster gives it. Every decision gets
 /// the same period, retries, beliefs and candidates; set DecisionSpec::candidates afterwards for
 /// candidates only the program knows. `store` opens (or creates) that SQLite file. Throws
