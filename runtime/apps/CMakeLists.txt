@@ -3,14 +3,22 @@
 add_executable(rapteam
   main.cpp
   validate_command.cpp
+  adapters_command.cpp
   test_command.cpp
   bench_command.cpp)
-target_link_libraries(rapteam PRIVATE rapteam::command rapteam::harness fmt::fmt)
+target_link_libraries(rapteam PRIVATE rapteam::command rapteam::harness fmt::fmt
+                                      nlohmann_json::nlohmann_json)
 target_compile_definitions(rapteam PRIVATE RAPTEAM_VERSION="${PROJECT_VERSION}")
 foreach(component IN ITEMS sdv camera rescue)
   string(TOUPPER ${component} upper)
   if(RAPTEAM_WITH_${upper})
     target_link_libraries(rapteam PRIVATE rapteam_${component}_cli)
+    # The component's adapters, registered by main.cpp (rescue_team for rescue).
+    if(component STREQUAL "rescue")
+      target_link_libraries(rapteam PRIVATE rapteam_rescue_team)
+    else()
+      target_link_libraries(rapteam PRIVATE rapteam_${component}_adapter)
+    endif()
     target_compile_definitions(rapteam PRIVATE RAPTEAM_WITH_${upper}=1)
   endif()
 endforeach()

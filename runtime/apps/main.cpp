@@ -2,19 +2,48 @@
 // composition root: each component of this build adds its own commands here.
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <vector>
+
+#include <rapteam/proxy/adapter_registry.hpp>
+#include <rapteam/testing/scripted_rap.hpp>
 
 #include "commands.hpp"
 
 #if RAPTEAM_WITH_SDV
+#include <rapteam/sdv_adapter/roster_options.hpp>
 #include <rapteam/sdv_cli/commands.hpp>
 #endif
 #if RAPTEAM_WITH_CAMERA
+#include <rapteam/camera_adapter/roster_options.hpp>
 #include <rapteam/camera_cli/commands.hpp>
 #endif
 #if RAPTEAM_WITH_RESCUE
 #include <rapteam/rescue_cli/commands.hpp>
+#include <rapteam/rescue_team/adapters.hpp>
 #endif
+
+namespace {
+
+// The adapters of this build, each component registering its own: what `validate` checks
+// rosters against and `adapters` lists. (`rapteam run` builds its team through a registry of its
+// own, bound to the city it simulates.)
+std::shared_ptr<const rapteam::proxy::AdapterRegistry> adapters_of_this_build() {
+  auto registry = std::make_shared<rapteam::proxy::AdapterRegistry>();
+  rapteam::testing::register_adapters(*registry);  // Adapter="scripted", for plan tests
+#if RAPTEAM_WITH_SDV
+  rapteam::sdv_adapter::register_adapters(*registry);
+#endif
+#if RAPTEAM_WITH_CAMERA
+  rapteam::camera_adapter::register_adapters(*registry);
+#endif
+#if RAPTEAM_WITH_RESCUE
+  rapteam::rescue_team::register_adapters(*registry);
+#endif
+  return registry;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"rapteam: a runtime for teams of robots, agents and people"};
@@ -28,7 +57,9 @@ int main(int argc, char** argv) {
   rapteam::cli::add_report_command(app);
   documents.push_back(rapteam::cli::scenario_document_type());
 #endif
-  rapteam::cli::add_validate_command(app, std::move(documents));
+  const auto adapters = adapters_of_this_build();
+  rapteam::cli::add_validate_command(app, std::move(documents), adapters);
+  rapteam::cli::add_adapters_command(app, adapters);
   rapteam::cli::add_test_command(app);
   rapteam::cli::add_bench_command(app);
 #if RAPTEAM_WITH_SDV

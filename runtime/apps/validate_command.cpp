@@ -39,7 +39,9 @@ struct Session {
   std::vector<std::string> summary;
   std::optional<top::PlanLibrary> plans;
   std::vector<std::pair<fs::path, top::Roster>> rosters;
-  std::vector<command::DocumentType> component_types;  // the kinds the components of this build load
+  std::vector<command::DocumentType>
+      component_types;  // the kinds the components of this build load
+  std::shared_ptr<const proxy::AdapterRegistry> adapters;  // what the components register
 
   void add(std::vector<Diagnostic> more) {
     errors.insert(errors.end(), std::make_move_iterator(more.begin()),
@@ -70,6 +72,10 @@ void check_rosters(const std::vector<fs::path>& files, Session& session) {
     if (!loaded.ok()) {
       session.add(std::move(loaded.errors));
       continue;
+    }
+    // Adapter names and parameters against the manifests of this build's adapters.
+    if (session.adapters) {
+      session.add(session.adapters->check(*loaded.value));
     }
     teams += loaded.value->teams().size();
     raps += loaded.value->raps().size();
@@ -125,8 +131,9 @@ void check_others(const std::vector<fs::path>& files, Session& session) {
   }
   for (const auto& file : files) {
     const auto root = xml::peek_root_element(file);
-    const bool owned = root && std::any_of(session.component_types.begin(), session.component_types.end(),
-                                           [&](const auto& t) { return t.root_element == root->name; });
+    const bool owned =
+        root && std::any_of(session.component_types.begin(), session.component_types.end(),
+                            [&](const auto& t) { return t.root_element == root->name; });
     if (!owned) {
       unknown.push_back(file);
     }
@@ -153,9 +160,9 @@ void check_unknown(const std::vector<fs::path>& files, Session& session) {
     }
     const auto best = rapteam::did_you_mean(root.name, known);
     session.errors.push_back(
-        {root.where, fmt::format("unknown document: root element <{}> is none of {} or PlanTests{}",
-                                 root.name, listed,
-                                 best ? fmt::format("; did you mean <{}>?", *best) : "")});
+        {root.where,
+         fmt::format("unknown document: root element <{}> is none of {} or PlanTests{}", root.name,
+                     listed, best ? fmt::format("; did you mean <{}>?", *best) : "")});
   }
 }
 
@@ -166,10 +173,8 @@ struct KindCheck {
 
 // In the order they run: rosters may be checked against the plans loaded before them.
 const KindCheck kChecks[] = {
-    {DocumentKind::Plans, check_plans},
-    {DocumentKind::Roster, check_rosters},
-    {DocumentKind::PlanTests, check_plan_tests},
-    {DocumentKind::Other, check_others},
+    {DocumentKind::Plans, check_plans},          {DocumentKind::Roster, check_rosters},
+    {DocumentKind::PlanTests, check_plan_tests}, {DocumentKind::Other, check_others},
     {DocumentKind::Unknown, check_unknown},
 };
 
@@ -206,13 +211,15 @@ void sort_by_file(std::vector<Diagnostic>& errors, const std::vector<std::string
 }
 
 void run_validate(const std::vector<std::string>& names,
-                  const std::vector<command::DocumentType>& more) {
+                  const std::vector<command::DocumentType>& more,
+                  const std::shared_ptr<const proxy::AdapterRegistry>& adapters) {
   std::map<DocumentKind, std::vector<fs::path>> by_kind;
   for (const auto& name : names) {
     by_kind[top::sniff_document_kind(name)].push_back(name);
   }
   Session session;
   session.component_types = more;
+  session.adapters = adapters;
   for (const auto& [kind, check] : kChecks) {
     if (auto it = by_kind.find(kind); it != by_kind.end()) {
       check(it->second, session);
@@ -233,7 +240,8 @@ void run_validate(const std::vector<std::string>& names,
 
 }  // namespace
 
-void add_validate_command(CLI::App& app, std::vector<command::DocumentType> more) {
+void add_validate_command(CLI::App& app, std::vector<command::DocumentType> more,
+                          std::shared_ptr<const proxy::AdapterRegistry> adapters) {
   auto* cmd = app.add_subcommand(
       "validate",
       "Check team plans, rosters, plan tests and scenarios: every mistake is printed as "
@@ -246,8 +254,12 @@ void add_validate_command(CLI::App& app, std::vector<command::DocumentType> more
       ->required();
   cmd->footer(
       "Exit status: 0 if every file is valid, 1 if any error was found.\n"
+      "A roster's adapter names and parameters are checked against the adapters this build "
+      "registers (rapteam adapters lists them).\n"
       "All plan files are loaded as one library; each is rejected whole if it has an error.");
-  cmd->callback([files, more = std::move(more)] { run_validate(*files, more); });
+  cmd->callback([files, more = std::move(more), adapters = std::move(adapters)] {
+    run_validate(*files, more, adapters);
+  });
 }
 
 }  // namespace rapteam::cli
