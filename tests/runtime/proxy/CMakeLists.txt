@@ -8,3 +8,6 @@ rapteam_add_test(plan_semantics_tests
     constraints_test.cpp
     determinism_test.cpp
   LIBS rapteam::testing)
+
+# The adapter registry and its manifests (and the harness built through it).
+rapteam_add_test(adapter_registry_tests SOURCES adapter_registry_test.cpp LIBS rapteam::testing)

@@ -15,6 +15,10 @@ rapteam_add_test(validate_command_tests
   LIBS rapteam::runtime)
 target_compile_definitions(validate_command_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>")
 add_dependencies(validate_command_tests rapteam)
+if(RAPTEAM_WITH_SDV AND RAPTEAM_WITH_CAMERA)
+  # Rosters naming sdv.crowd and camera.director, checked against those components' manifests.
+  target_compile_definitions(validate_command_tests PRIVATE RAPTEAM_TEST_COMPONENT_ADAPTERS=1)
+endif()
 
 # Fuzz targets for the two loaders; in ordinary builds CTest replays their corpora.
 rapteam_add_fuzz_target(fuzz_plan_loader

@@ -162,4 +162,72 @@ TEST(ValidateCommand, NeedsAtLeastOneFile) {
   EXPECT_THAT(r.err, HasSubstr("files"));
 }
 
+// A roster whose adapters are checked against the manifests of this build's adapters.
+std::string roster_with(const std::string& name, const std::string& rap) {
+  return temp_file(name, "<Roster>\n  <Team Name=\"T\"/>\n  <Rap Id=\"r1\" Kind=\"person\" " + rap +
+                             "\n  </Rap>\n</Roster>\n");
+}
+
+TEST(ValidateCommand, AMisspeltAdapterNameIsLocatedWithDidYouMean) {
+  const std::string file =
+      roster_with("misspelt-adapter.xml", "Adapter=\"scriptd\">\n    <Member Team=\"T\"/>");
+  const Result r = validate({file});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, HasSubstr(file + ":3:3: error: RAP 'r1' names adapter 'scriptd', which this "
+                                      "program does not register; did you mean 'scripted'?"));
+}
+
+#if RAPTEAM_TEST_COMPONENT_ADAPTERS
+TEST(ValidateCommand, AMisspeltParameterIsLocatedWithDidYouMean) {
+  const std::string file = roster_with("misspelt-parameter.xml",
+                                       "Adapter=\"sdv.crowd\">\n    <Member Team=\"T\"/>\n    "
+                                       "<Parameter Name=\"peroid\" Value=\"3\"/>");
+  const Result r = validate({file});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, HasSubstr(file + ":5:5: error: RAP 'r1': unknown parameter 'peroid'; did "
+                                      "you mean 'period'?"));
+}
+
+TEST(ValidateCommand, AValueOutOfItsManifestsRangeIsLocated) {
+  const std::string file = roster_with("out-of-range.xml",
+                                       "Adapter=\"camera.director\">\n    <Member Team=\"T\"/>\n"
+                                       "    <Parameter Name=\"eps\" Value=\"1.5\"/>\n"
+                                       "    <Parameter Name=\"threads\" Value=\"many\"/>");
+  const Result r = validate({file});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, HasSubstr(file + ":5:5: error: RAP 'r1': parameter 'eps' must be a number "
+                                      "between 0 and 1; found '1.5'"));
+  EXPECT_THAT(r.err, HasSubstr(file + ":6:5: error: RAP 'r1': parameter 'threads' must be a "
+                                      "whole number from 0 to 256; found 'many'"));
+}
+
+Result run_adapters(const std::string& flags) {
+  const std::string base = ::testing::TempDir() + "/adapters_" + std::to_string(::getpid());
+  const std::string command = std::string("'") + RAPTEAM_CLI + "' adapters " + flags + " >'" +
+                              base + ".out' 2>'" + base + ".err'";
+  const int raw = std::system(command.c_str());
+  Result r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = slurp(base + ".out");
+  r.err = slurp(base + ".err");
+  return r;
+}
+
+TEST(AdaptersCommand, ListsTheSdvAndCameraAdaptersWithTheirParameters) {
+  const Result text = run_adapters("");
+  EXPECT_EQ(text.status, 0) << text.err;
+  EXPECT_THAT(text.out, HasSubstr("sdv.crowd: "));
+  EXPECT_THAT(text.out, HasSubstr("camera.director: "));
+  EXPECT_THAT(text.out, HasSubstr("camera.ptz: "));
+  EXPECT_THAT(text.out, HasSubstr("scripted: "));
+  EXPECT_THAT(text.out, HasSubstr("  period               number   a number of seconds greater "
+                                  "than 0; default 30"));
+  const Result json = run_adapters("--json");
+  EXPECT_EQ(json.status, 0) << json.err;
+  EXPECT_THAT(json.out, HasSubstr("\"name\": \"sdv.crowd\""));
+  EXPECT_THAT(json.out, HasSubstr("\"name\": \"eps\""));
+  EXPECT_THAT(json.out, HasSubstr("\"high_open\": true"));
+}
+#endif
+
 }  // namespace
