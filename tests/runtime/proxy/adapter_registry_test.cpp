@@ -133,7 +133,7 @@ const char* kPlans = R"(<TeamPlans>
 TEST(TeamHarnessAdapters, AnUnknownAdapterNameIsAnError) {
   const char* roster_xml = R"(<Roster>
   <Team Name="T"/>
-  <Rap Id="r1" Kind="robot" Adapter="scriptd"><Member Team="T"/></Rap>
+  <Rap Id="r1" Kind="robot" Adapter="scriptd"><Member Team="T"/><Capability Name="Walk" Value="1"/></Rap>
 </Roster>
 )";
   try {
@@ -147,8 +147,8 @@ TEST(TeamHarnessAdapters, AnUnknownAdapterNameIsAnError) {
 TEST(TeamHarnessAdapters, ScriptedAndUnnamedRapsAreScripted) {
   const char* roster_xml = R"(<Roster>
   <Team Name="T"/>
-  <Rap Id="r1" Kind="robot" Adapter="scripted"><Member Team="T"/></Rap>
-  <Rap Id="r2" Kind="robot"><Member Team="T"/></Rap>
+  <Rap Id="r1" Kind="robot" Adapter="scripted"><Member Team="T"/><Capability Name="Walk" Value="1"/></Rap>
+  <Rap Id="r2" Kind="robot"><Member Team="T"/><Capability Name="Walk" Value="1"/></Rap>
 </Roster>
 )";
   auto team = testing::TeamHarness::from_text(roster_xml, kPlans);
