@@ -41,6 +41,7 @@ struct Session {
   std::vector<std::pair<fs::path, top::Roster>> rosters;
   std::vector<command::DocumentType>
       component_types;  // the kinds the components of this build load
+  std::shared_ptr<const proxy::AdapterRegistry> adapters;  // what the components register
 
   void add(std::vector<Diagnostic> more) {
     errors.insert(errors.end(), std::make_move_iterator(more.begin()),
@@ -71,6 +72,10 @@ void check_rosters(const std::vector<fs::path>& files, Session& session) {
     if (!loaded.ok()) {
       session.add(std::move(loaded.errors));
       continue;
+    }
+    // Adapter names and parameters against the manifests of this build's adapters.
+    if (session.adapters) {
+      session.add(session.adapters->check(*loaded.value));
     }
     teams += loaded.value->teams().size();
     raps += loaded.value->raps().size();
@@ -209,13 +214,15 @@ void sort_by_file(std::vector<Diagnostic>& errors, const std::vector<std::string
 }
 
 void run_validate(const std::vector<std::string>& names,
-                  const std::vector<command::DocumentType>& more) {
+                  const std::vector<command::DocumentType>& more,
+                  const std::shared_ptr<const proxy::AdapterRegistry>& adapters) {
   std::map<DocumentKind, std::vector<fs::path>> by_kind;
   for (const auto& name : names) {
     by_kind[top::sniff_document_kind(name)].push_back(name);
   }
   Session session;
   session.component_types = more;
+  session.adapters = adapters;
   for (const auto& [kind, check] : kChecks) {
     if (auto it = by_kind.find(kind); it != by_kind.end()) {
       check(it->second, session);
@@ -250,7 +257,8 @@ std::string component_kinds(const std::vector<command::DocumentType>& types, std
 
 }  // namespace
 
-void add_validate_command(CLI::App& app, std::vector<command::DocumentType> more) {
+void add_validate_command(CLI::App& app, std::vector<command::DocumentType> more,
+                          std::shared_ptr<const proxy::AdapterRegistry> adapters) {
   auto* cmd = app.add_subcommand(
       "validate",
       fmt::format("Check team plans, rosters, plan tests{}: every mistake is printed as "
@@ -265,8 +273,12 @@ void add_validate_command(CLI::App& app, std::vector<command::DocumentType> more
       ->required();
   cmd->footer(
       "Exit status: 0 if every file is valid, 1 if any error was found.\n"
+      "A roster's adapter names and parameters are checked against the adapters this build "
+      "registers (rapteam adapters lists them).\n"
       "All plan files are loaded as one library; each is rejected whole if it has an error.");
-  cmd->callback([files, more = std::move(more)] { run_validate(*files, more); });
+  cmd->callback([files, more = std::move(more), adapters = std::move(adapters)] {
+    run_validate(*files, more, adapters);
+  });
 }
 
 }  // namespace rapteam::cli
