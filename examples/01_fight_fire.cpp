@@ -128,6 +128,6 @@ int main(int argc, char** argv) {
   const auto& counters = team.transport().counters();
   std::printf("\n%llu messages; every plan ended: %s\n",
               static_cast<unsigned long long>(counters.total_sent()),
-              team.proxy("brigade-1").state().plans.active_count() == 0 ? "yes" : "no");
+              team.proxy("brigade-1").active_plan_count() == 0 ? "yes" : "no");
   return 0;
 }

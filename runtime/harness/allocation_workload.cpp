@@ -88,7 +88,7 @@ AllocationResult run_allocation_workload(const AllocationWorkload& w,
   auto allocated_so_far = [&] {
     std::size_t n = 0;
     for (const auto& p : team.proxies()) {
-      n += p->state().me.roles.size();
+      n += p->roles_held().size();
     }
     return n;
   };
@@ -106,7 +106,7 @@ AllocationResult run_allocation_workload(const AllocationWorkload& w,
   result.roles = w.roles;
   std::unordered_map<std::string, std::size_t> holders;
   for (const auto& p : team.proxies()) {
-    for (const RoleRef& role : p->state().me.roles) {
+    for (const RoleRef& role : p->roles_held()) {
       ++holders[role.plan];
     }
   }

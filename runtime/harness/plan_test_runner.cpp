@@ -75,7 +75,7 @@ std::optional<Value> field_value(const std::string& text, const std::string& typ
 /// "Fight Fire[location=b3]" -> the instance as a proxy knows it, if it does.
 const state::PlanInstance* find_plan(TeamHarness& team, const std::string& proxy,
                                      const std::string& id) {
-  return team.proxy(proxy).state().plans.find(id);
+  return team.proxy(proxy).plan(id);
 }
 
 std::optional<MessageType> message_type(std::string_view name) {
@@ -265,7 +265,7 @@ class TestRun {
     } else if (name == "ExpectHolders") {
       std::vector<std::string> holders;
       for (const auto& proxy : team.team().proxies()) {
-        if (proxy->state().me.roles.contains(RoleRef{attr(step, "Plan"), attr(step, "Role")})) {
+        if (proxy->roles_held().contains(RoleRef{attr(step, "Plan"), attr(step, "Role")})) {
           holders.push_back(proxy->id());
         }
       }

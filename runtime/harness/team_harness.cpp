@@ -78,10 +78,10 @@ bool TeamHarness::settle() {
 
 const state::PlanInstance* TeamHarness::plan(std::string_view proxy, std::string_view plan_template,
                                              const Binding& binding) {
-  const auto& plans = team_->proxy(proxy).state().plans;
+  const proxy::Proxy& p = team_->proxy(proxy);
   const state::PlanInstance* latest = nullptr;
   for (std::uint32_t incarnation = 1;; ++incarnation) {
-    const auto* instance = plans.find(state::plan_instance_id(plan_template, binding, incarnation));
+    const auto* instance = p.plan(state::plan_instance_id(plan_template, binding, incarnation));
     if (instance == nullptr) {
       return latest;
     }
@@ -115,7 +115,7 @@ std::vector<RapId> TeamHarness::holders(std::string_view plan_template, const Bi
     if (instance == nullptr || !instance->active()) {
       continue;
     }
-    if (proxy->state().me.roles.contains(RoleRef{instance->id, std::string(label)})) {
+    if (proxy->roles_held().contains(RoleRef{instance->id, std::string(label)})) {
       out.push_back(proxy->id());
     }
   }
@@ -125,7 +125,7 @@ std::vector<RapId> TeamHarness::holders(std::string_view plan_template, const Bi
 std::vector<std::string> TeamHarness::active_plans(std::string_view plan_template) {
   std::set<std::string> ids;
   for (const auto& proxy : team_->proxies()) {
-    for (const auto& [id, instance] : proxy->state().plans.all()) {
+    for (const auto& [id, instance] : proxy->plans()) {
       if (instance.active() && instance.plan->name == plan_template) {
         ids.insert(id);
       }

@@ -6,3 +6,5 @@ rapteam_add_library(rapteam_proxy ALIAS rapteam::proxy INSTALL SOURCES
   proxy.cpp
   simulated_team.cpp)
 target_link_libraries(rapteam_proxy PUBLIC rapteam::semantics PRIVATE fmt::fmt)
+# The Semantics and ProxyState, which the Proxy hides behind its queries (not installed).
+target_include_directories(rapteam_proxy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../semantics/internal)

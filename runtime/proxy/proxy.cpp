@@ -3,8 +3,28 @@
 #include <fmt/format.h>
 
 #include <rapteam/proxy/proxy.hpp>
+#include <rapteam/semantics/proxy_state.hpp>
+#include <rapteam/semantics/semantics.hpp>
 
 namespace rapteam::proxy {
+
+namespace {
+
+// The null check comes before anything reads the team context.
+ProxyConfig checked(ProxyConfig config) {
+  if (!config.team) {
+    throw std::invalid_argument("a proxy needs a team context");
+  }
+  if (config.team->roster().find_rap(config.id) == nullptr) {
+    throw std::invalid_argument(fmt::format("RAP '{}' is not in the roster", config.id));
+  }
+  if (!config.capabilities) {
+    config.capabilities = std::make_shared<const allocation::RosterCapabilityModel>();
+  }
+  return config;
+}
+
+}  // namespace
 
 // The Effects of the Semantics, routed to the injected seams.
 class Proxy::Hooks final : public Effects {
@@ -35,15 +55,7 @@ class Proxy::Hooks final : public Effects {
       proxy_.adapter_->revoked(role, reason);
     }
   }
-  Executor::TimerId schedule(Duration delay, Timer timer) override {
-    return proxy_.services_.executor.schedule_after(
-        delay, [alive = std::weak_ptr<bool>(proxy_.alive_), proxy = &proxy_, timer] {
-          if (auto token = alive.lock(); token && *token) {
-            proxy->semantics_.on_timer(timer);
-            proxy->semantics_.settle();
-          }
-        });
-  }
+  Executor::TimerId schedule(Duration delay, Timer timer) override;
   void cancel(Executor::TimerId id) override { proxy_.services_.executor.cancel(id); }
   TimePoint now() const override { return proxy_.services_.executor.now(); }
   void log(LogLevel level, std::string_view text) override {
@@ -95,49 +107,53 @@ class Proxy::Context final : public RapContext {
   void drop(const RoleRef& role) override {
     proxy_.enqueue([=](Semantics& s) { s.on_rap_drop(role); });
   }
-  void decide(const std::string& plan, bool end, Termination how) override {
-    proxy_.enqueue([=](Semantics& s) { s.on_rap_decide(plan, end, how); });
+  void decide(const std::string& plan, std::optional<Termination> end) override {
+    proxy_.enqueue([=](Semantics& s) { s.on_rap_decide(plan, end); });
   }
-  std::vector<TeammateView> teammates(const RoleRef& role) const override {
-    return proxy_.semantics_.teammates(role);
-  }
+  std::vector<TeammateView> teammates(const RoleRef& role) const override;
 
  private:
   Proxy& proxy_;
 };
 
-namespace {
+// The state and rules behind the proxy's narrow face, with the seams they act through.
+struct Proxy::Impl {
+  Impl(Proxy& proxy, const ProxyConfig& config)
+      : state(config.team->input_fields()),
+        hooks(proxy),
+        semantics(state, *config.team, config.params, *config.capabilities, hooks),
+        context(proxy) {
+    state.me.spec = config.team->roster().find_rap(config.id);
+    state.me.index = *config.team->roster().rap_index(config.id);
+    state.team.attach(*config.team);
+  }
 
-const top::RapSpec& spec_of(const ProxyConfig& config) {
-  if (!config.team) {
-    throw std::invalid_argument("a proxy needs a team context");
-  }
-  const top::RapSpec* spec = config.team->roster().find_rap(config.id);
-  if (spec == nullptr) {
-    throw std::invalid_argument(fmt::format("RAP '{}' is not in the roster", config.id));
-  }
-  return *spec;
+  ProxyState state;
+  Hooks hooks;
+  Semantics semantics;
+  Context context;
+};
+
+Executor::TimerId Proxy::Hooks::schedule(Duration delay, Timer timer) {
+  return proxy_.services_.executor.schedule_after(
+      delay, [alive = std::weak_ptr<bool>(proxy_.alive_), proxy = &proxy_, timer] {
+        if (auto token = alive.lock(); token && *token) {
+          proxy->impl_->semantics.on_timer(timer);
+          proxy->impl_->semantics.settle();
+        }
+      });
 }
 
-}  // namespace
+std::vector<TeammateView> Proxy::Context::teammates(const RoleRef& role) const {
+  return proxy_.impl_->semantics.teammates(role);
+}
 
 Proxy::Proxy(ProxyConfig config, ProxyServices services, std::unique_ptr<RapAdapter> adapter)
-    : config_(std::move(config)),
+    : config_(checked(std::move(config))),
       services_(services),
       adapter_(std::move(adapter)),
-      capabilities_(config_.capabilities
-                        ? config_.capabilities
-                        : std::make_shared<const allocation::RosterCapabilityModel>()),
-      state_(config_.team ? config_.team->input_fields() : std::set<std::string, std::less<>>{}),
-      hooks_(std::make_unique<Hooks>(*this)),
-      semantics_(state_, *config_.team, config_.params, *capabilities_, *hooks_),
-      context_(std::make_unique<Context>(*this)),
-      alive_(std::make_shared<bool>(false)) {
-  const top::RapSpec& spec = spec_of(config_);
-  state_.me.spec = &spec;
-  state_.me.index = *config_.team->roster().rap_index(config_.id);
-  state_.team.attach(*config_.team);
-}
+      impl_(std::make_unique<Impl>(*this, config_)),
+      alive_(std::make_shared<bool>(false)) {}
 
 Proxy::~Proxy() {
   *alive_ = false;
@@ -154,7 +170,7 @@ void Proxy::start() {
   *alive_ = true;
   services_.transport.attach(config_.id, [this](Message message) { handle(message); });
   if (adapter_) {
-    adapter_->attach(*context_);
+    adapter_->attach(impl_->context);
   }
 }
 
@@ -168,7 +184,7 @@ void Proxy::stop() {
 }
 
 RapContext& Proxy::context() {
-  return *context_;
+  return impl_->context;
 }
 
 template <typename F>
@@ -176,8 +192,8 @@ void Proxy::enqueue(F&& event) {
   services_.executor.post(
       [alive = std::weak_ptr<bool>(alive_), this, event = std::forward<F>(event)]() mutable {
         if (auto token = alive.lock(); token && *token) {
-          event(semantics_);
-          semantics_.settle();
+          event(impl_->semantics);
+          impl_->semantics.settle();
         }
       });
 }
@@ -192,8 +208,64 @@ void Proxy::handle(const Message& message) {
   if (!*alive_) {
     return;
   }
-  semantics_.on_message(message);
-  semantics_.settle();
+  impl_->semantics.on_message(message);
+  impl_->semantics.settle();
+}
+
+// --- queries -------------------------------------------------------------------------------------
+
+const ProxyCounters& Proxy::counters() const {
+  return impl_->state.counters;
+}
+
+const state::BeliefRecord* Proxy::belief(std::string_view cls, std::string_view id) const {
+  return impl_->state.beliefs.find(cls, id);
+}
+
+void Proxy::for_each_belief(const std::function<void(const state::BeliefRecord&)>& visit) const {
+  impl_->state.beliefs.for_each(visit);
+}
+
+const state::PlanInstance* Proxy::plan(std::string_view id) const {
+  return impl_->state.plans.find(id);
+}
+
+const std::map<std::string, state::PlanInstance, std::less<>>& Proxy::plans() const {
+  return impl_->state.plans.all();
+}
+
+std::size_t Proxy::active_plan_count() const {
+  return impl_->state.plans.active_count();
+}
+
+std::optional<RapId> Proxy::holder(const RoleRef& role) const {
+  const state::PlanInstance* instance = plan(role.plan);
+  if (instance == nullptr) {
+    return std::nullopt;
+  }
+  const auto index = instance->role_index(role.label);
+  if (!index || *index >= instance->roles.size()) {
+    return std::nullopt;
+  }
+  const state::RoleState& role_state = instance->roles[*index];
+  if (role_state.status != state::RoleState::Status::Assigned &&
+      role_state.status != state::RoleState::Status::Done) {
+    return std::nullopt;
+  }
+  return role_state.holder;
+}
+
+const std::set<RoleRef>& Proxy::roles_held() const {
+  return impl_->state.me.roles;
+}
+
+std::vector<TaskView> Proxy::tasks() const {
+  std::vector<TaskView> out;
+  out.reserve(impl_->state.tasks.size());
+  for (const auto& [role, task] : impl_->state.tasks) {
+    out.push_back(TaskView{role, task.level, task.stage, task.round});
+  }
+  return out;
 }
 
 }  // namespace rapteam::proxy

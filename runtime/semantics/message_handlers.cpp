@@ -54,47 +54,7 @@ void Semantics::on_message(const Message& message) {
 
     void operator()(const msg::AllocationPass& m) const { s.on_allocation_pass(from, m); }
 
-    void operator()(const msg::RoleAccepted& m) const {
-      state::PlanInstance* plan = s.state_.plans.find(m.plan);
-      if (plan == nullptr) {
-        return;
-      }
-      if (!plan->active()) {
-        // A late claim on an ended plan: make sure the claimant learns it is over.
-        if (m.holder != s.my_id()) {
-          s.effects_.send(Message{
-              {}, m.holder, msg::PlanEnded{plan->id, *plan->ended, {s.my_id(), m.holder}, {}}});
-        }
-        return;
-      }
-      auto index = plan->role_index(m.label);
-      if (!index || !s.team_.roster().rap_index(m.holder)) {
-        return;
-      }
-      plan->members.insert(from);
-      plan->members.insert(m.holder);
-      const auto& role = plan->roles[*index];
-      if (role.status == Status::Assigned && role.holder == m.holder) {
-        return;  // nothing new: this proxy relayed (or announced) it when it learned it
-      }
-      if (s.resolve_conflict(*plan, *index, m.holder, m.at)) {
-        s.set_holder(*plan, *index, m.holder, m.at);
-        // Relay to members the sender did not reach, so everyone converges on one holder. Only
-        // news is relayed: a proxy passes each holder on once, so a claim floods the members
-        // once instead of echoing between every pair of them that already agree.
-        s.send_role_accepted_as(*plan, m, from);
-      } else if (role.holder == s.my_id()) {
-        // Our claim is the earlier one: make sure the other claimant hears it.
-        s.send_role_accepted(*plan, *index, {}, m.holder);
-      } else if (m.holder != s.my_id()) {
-        // A claim that loses to the holder this proxy knows: the claimant must hear that it lost
-        // (it may not know the winner's proxy), and then gives the role up.
-        s.effects_.send(Message{
-            {},
-            m.holder,
-            msg::RoleAccepted{plan->id, m.label, role.holder, role.assigned_at, {s.my_id()}}});
-      }
-    }
+    void operator()(const msg::RoleAccepted& m) const { s.resolve_claim(from, m); }
 
     void operator()(const msg::RoleReleased& m) const {
       auto [plan, index] = s.find_role(RoleRef{m.plan, m.label});
@@ -157,13 +117,58 @@ void Semantics::on_message(const Message& message) {
         return;
       }
       if (m.end) {
-        s.end_commitment(*plan, m.how, {}, {});
+        s.end_commitment(*plan, *m.end, {}, {});
       } else {
         s.continue_after_time_limit(*plan);
       }
     }
   };
   std::visit(Visitor{*this, from}, message.body);
+}
+
+// STEAM's one holder per role, on a teammate's role-accepted: the earlier claim keeps the role
+// (resolve_conflict); the winner is relayed to the members the sender did not reach, and a
+// claimant that lost is told who holds the role.
+void Semantics::resolve_claim(const RapId& from, const msg::RoleAccepted& claim) {
+  state::PlanInstance* plan = state_.plans.find(claim.plan);
+  if (plan == nullptr) {
+    return;
+  }
+  if (!plan->active()) {
+    // A late claim on an ended plan: make sure the claimant learns it is over.
+    if (claim.holder != my_id()) {
+      effects_.send(Message{
+          {}, claim.holder, msg::PlanEnded{plan->id, *plan->ended, {my_id(), claim.holder}, {}}});
+    }
+    return;
+  }
+  auto index = plan->role_index(claim.label);
+  if (!index || !team_.roster().rap_index(claim.holder)) {
+    return;
+  }
+  plan->members.insert(from);
+  plan->members.insert(claim.holder);
+  const auto& role = plan->roles[*index];
+  if (role.status == Status::Assigned && role.holder == claim.holder) {
+    return;  // nothing new: this proxy relayed (or announced) it when it learned it
+  }
+  if (resolve_conflict(*plan, *index, claim.holder, claim.at)) {
+    set_holder(*plan, *index, claim.holder, claim.at);
+    // Relay to members the sender did not reach, so everyone converges on one holder. Only
+    // news is relayed: a proxy passes each holder on once, so a claim floods the members
+    // once instead of echoing between every pair of them that already agree.
+    send_role_accepted_as(*plan, claim, from);
+  } else if (role.holder == my_id()) {
+    // Our claim is the earlier one: make sure the other claimant hears it.
+    send_role_accepted(*plan, *index, {}, claim.holder);
+  } else if (claim.holder != my_id()) {
+    // A claim that loses to the holder this proxy knows: the claimant must hear that it lost
+    // (it may not know the winner's proxy), and then gives the role up.
+    effects_.send(Message{
+        {},
+        claim.holder,
+        msg::RoleAccepted{plan->id, claim.label, role.holder, role.assigned_at, {my_id()}}});
+  }
 }
 
 void Semantics::send_role_accepted_as(const state::PlanInstance& plan, const msg::RoleAccepted& m,
@@ -189,6 +194,30 @@ void Semantics::send_role_accepted_as(const state::PlanInstance& plan, const msg
   }
 }
 
+// maxAsked = infinite (Algorithm 3 with no escalation): a new round, from the domain level, with
+// everyone (this RAP too) askable again.
+void Semantics::new_round(AllocationTask& task) {
+  task.stage = Stage::Deciding;
+  task.level = 1;
+  task.asked.clear();
+  ++task.round;
+  state_.team.expire_passes(effects_.now(), params_.pass_memory);
+  push(TaskReady{task.role});
+}
+
+// Transfer of control for the expert's task (Algorithm 2 applied to an allocation role): the RAP
+// did not act in time, so the proxy performs it as an autonomous expert would, once. An
+// assignment still waiting for its answer is left to finish.
+void Semantics::take_back_allocation(AllocationTask& task) {
+  if (!task.assigned_to.empty()) {
+    return;
+  }
+  log(LogLevel::Info, fmt::format("{} did not act on the allocation of {} in time; the proxy "
+                                  "performs it",
+                                  my_id(), task.role.str()));
+  perform_allocation_autonomously(task);
+}
+
 void Semantics::on_timer(const Timer& timer) {
   switch (timer.kind) {
     case Timer::Kind::OfferTimeout:
@@ -203,18 +232,9 @@ void Semantics::on_timer(const Timer& timer) {
       task.timer = 0;
       if (task.stage == Stage::Performing) {
         perform_allocation(task);
-        return;
+      } else if (task.stage == Stage::Waiting) {
+        new_round(task);
       }
-      if (task.stage != Stage::Waiting) {
-        return;
-      }
-      // A new round, from the domain level, with everyone (this RAP too) askable again.
-      task.stage = Stage::Deciding;
-      task.level = 1;
-      task.asked.clear();
-      ++task.round;
-      state_.team.expire_passes(effects_.now(), params_.pass_memory);
-      push(TaskReady{task.role});
       return;
     }
     case Timer::Kind::PerformTimeout: {
@@ -223,15 +243,7 @@ void Semantics::on_timer(const Timer& timer) {
         return;
       }
       it->second.timer = 0;
-      if (!it->second.assigned_to.empty()) {
-        return;
-      }
-      // Transfer of control for the expert's task: the proxy performs it as an autonomous expert
-      // would, once.
-      log(LogLevel::Info, fmt::format("{} did not act on the allocation of {} in time; the proxy "
-                                      "performs it",
-                                      my_id(), timer.role.str()));
-      perform_allocation_autonomously(it->second);
+      take_back_allocation(it->second);
       return;
     }
     case Timer::Kind::TimeLimit:

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <rapteam/semantics/priority.hpp>
 #include <rapteam/semantics/semantics.hpp>
 
 namespace rapteam::proxy {
@@ -127,20 +128,7 @@ void Semantics::dispatch(const Change& change) {
       s.tell_rap(c.role);
       s.communicate_capability();
     }
-    void operator()(const HolderKnown& c) const {
-      // An AND partner may now be assigned: roles of ours that waited may start.
-      auto [plan, index] = s.find_role(c.role);
-      if (plan == nullptr || !plan->active()) {
-        return;
-      }
-      for (std::size_t i = 0; i < plan->roles.size(); ++i) {
-        const auto& role = plan->roles[i];
-        if (role.status == state::RoleState::Status::Assigned && role.holder == s.my_id() &&
-            !role.started) {
-          s.tell_rap(RoleRef{plan->id, plan->label(i)});
-        }
-      }
-    }
+    void operator()(const HolderKnown& c) const { s.start_together(c.role); }
     void operator()(const OwnStateChanged&) const { s.communicate_capability(); }
   };
   std::visit(Visitor{*this}, change);
@@ -214,13 +202,13 @@ double Semantics::priority_of(const state::PlanInstance& plan, std::size_t role)
     return 1.0;  // a plan's time-limit question outranks its domain roles
   }
   // A "determine priority" coordination role (a fire chief, a crowd) may post a Priority belief
-  // about the plan's binding; it overrides the priority written in the plan.
+  // about the plan's binding; it overrides the priority written in the plan (priority.hpp).
   double priority = plan.plan->roles[role].priority;
   state_.beliefs.for_each_about(plan.binding, [&](const state::BeliefRecord& record) {
-    if (record.belief.cls() != "Priority") {
+    if (record.belief.cls() != kPriorityClass) {
       return;
     }
-    const Value* v = record.belief.get("priority");
+    const Value* v = record.belief.get(kPriorityField);
     if (v == nullptr) {
       return;
     }

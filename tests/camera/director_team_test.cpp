@@ -86,7 +86,7 @@ class CameraDirectorInATeam : public PlanTest {
   }
   CameraDirector& director() { return *adapters_->director("director"); }
   const Belief* belief(const std::string& proxy, const std::string& cls, const std::string& id) {
-    const auto* record = team().proxy(proxy).state().beliefs.find(cls, id);
+    const auto* record = team().proxy(proxy).belief(cls, id);
     return record ? &record->belief : nullptr;
   }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,7 +34,7 @@ class RecordingContext final : public RapContext {
   void failed(std::string) override {}
   void assign(const RoleRef&, const RapId&) override {}
   void drop(const RoleRef&) override {}
-  void decide(const std::string&, bool, Termination) override {}
+  void decide(const std::string&, std::optional<Termination>) override {}
   std::vector<TeammateView> teammates(const RoleRef&) const override { return {}; }
 
   /// The beliefs of one class, in the order observed.

@@ -60,8 +60,7 @@ TEST(RescueTeamCamera, WithoutACameraTheTeamHasNoneAndFiresCarryNoPosition) {
   const BuildingId b = *run.simulation().city().building_at(t.b);
   const auto* fire = run.team()
                          .proxy(rapteam::rescue_team::kChiefId)
-                         .state()
-                         .beliefs.find("Fire", rapteam::rescue_team::building_key(b));
+                         .belief("Fire", rapteam::rescue_team::building_key(b));
   ASSERT_NE(fire, nullptr) << "headquarters heard of it";
   EXPECT_EQ(fire->belief.get("x"), nullptr);
   EXPECT_FALSE(chief_severity(run.team(), b).has_value());

@@ -156,7 +156,7 @@ TEST(RescueTeam, RescueDoesNotStartUntilBothRobotAndParamedicAreAssigned) {
   const auto rescue = events_for(run, "Rescue Civilian[civilian=c0]/");
   EXPECT_TRUE(std::none_of(rescue.begin(), rescue.end(),
                            [](const auto& e) { return e.event == "assigned"; }));
-  const auto& plans = run.team().proxy("robot-1").state().plans.all();
+  const auto& plans = run.team().proxy("robot-1").plans();
   const auto plan = plans.find("Rescue Civilian[civilian=c0]");
   ASSERT_NE(plan, plans.end()) << "the robot found the civilian and started the plan";
   const auto robot_role = *plan->second.role_index("Robot");
@@ -272,12 +272,12 @@ std::string first_fire_fought(const TeamRun& run) {
 
 std::optional<double> priority_belief(const TeamRun& run, std::string_view proxy,
                                       BuildingId building) {
-  const auto* record = run.team().proxy(proxy).state().beliefs.find(
-      rapteam::rescue_team::kPriorityClass, rapteam::rescue_team::building_key(building));
+  const auto* record = run.team().proxy(proxy).belief(rapteam::rescue_team::kPriorityClass,
+                                                      rapteam::rescue_team::building_key(building));
   if (record == nullptr) {
     return std::nullopt;
   }
-  const auto* v = record->belief.get("priority");
+  const auto* v = record->belief.get(rapteam::proxy::kPriorityField);
   return v == nullptr ? std::nullopt : std::optional<double>(std::get<double>(*v));
 }
 
@@ -314,7 +314,7 @@ TEST(RescueTeamCrowd, TheCrowdsRegionRaisesItsFireAndTheBrigadeGoesThereFirst) {
   }
   // The crowd answered the Determine Priority role with a decision, the plan's postcondition.
   bool decided = false;
-  run.team().proxy("crowd").state().beliefs.for_each([&](const auto& record) {
+  run.team().proxy("crowd").for_each_belief([&](const auto& record) {
     const auto* v = record.belief.get("decided");
     decided = decided ||
               (record.belief.cls() == "PriorityDecision" && v != nullptr && std::get<bool>(*v));

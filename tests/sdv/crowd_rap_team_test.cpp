@@ -152,8 +152,8 @@ TEST_F(SdvCrowdInATeam, TheMajorityDecidesWhereTheWalkerGoes) {
   settle();
 
   // The consensus is on the crowd's blackboard, about the decision plan's instance.
-  const auto* record = team().proxy("crowd").state().beliefs.find(
-      "Consensus", "Decide Direction[step=1]/DecideDirection");
+  const auto* record =
+      team().proxy("crowd").belief("Consensus", "Decide Direction[step=1]/DecideDirection");
   ASSERT_NE(record, nullptr);
   EXPECT_EQ(*record->belief.get("direction"), Value(std::string("right")));
   EXPECT_EQ(*record->belief.get("votes"), Value(std::int64_t{3}));
@@ -236,8 +236,8 @@ TEST_F(SdvCrowdInATeam, NobodyVotingGivesTheRoleBackAndTheTeamAsksAgain) {
   advance(seconds(1));
   const TimePoint first_close = crowd().open_period()->closes_at;
   finish_period();
-  const auto* record = team().proxy("crowd").state().beliefs.find(
-      "Consensus", "Decide Direction[step=1]/DecideDirection");
+  const auto* record =
+      team().proxy("crowd").belief("Consensus", "Decide Direction[step=1]/DecideDirection");
   ASSERT_NE(record, nullptr);
   EXPECT_EQ(*record->belief.get("decided"), Value(false));
   EXPECT_EQ(*record->belief.get("outcome"), Value(std::string("no-votes")));
@@ -256,8 +256,7 @@ TEST_F(SdvCrowdInATeam, NobodyVotingGivesTheRoleBackAndTheTeamAsksAgain) {
   settle();
   EXPECT_EQ(*team()
                  .proxy("crowd")
-                 .state()
-                 .beliefs.find("Consensus", "Decide Direction[step=1]/DecideDirection")
+                 .belief("Consensus", "Decide Direction[step=1]/DecideDirection")
                  ->belief.get("decided"),
             Value(true));
   EXPECT_EQ(team().active_plans("Walk").size(), 1u);

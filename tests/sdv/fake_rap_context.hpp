@@ -2,6 +2,7 @@
 // an adapter's own behaviour call by call, without a proxy in between.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,7 +36,7 @@ class FakeRapContext final : public RapContext {
   void failed(std::string) override {}
   void assign(const RoleRef&, const RapId&) override {}
   void drop(const RoleRef&) override {}
-  void decide(const std::string&, bool, Termination) override {}
+  void decide(const std::string&, std::optional<Termination>) override {}
   std::vector<TeammateView> teammates(const RoleRef&) const override { return {}; }
 
   std::vector<Belief> observed;

@@ -84,7 +84,7 @@ void Semantics::conclude(const RoleRef& role, bool accepted) {
     if (task.level == 1) {
       // Line 9: the RAP executes role r; the role-allocation role is done.
       state_.tasks.erase(it);
-      take_role(*plan, index, true, {});
+      take_role(*plan, index, {});
     } else {
       // Line 9 one level up: this proxy's RAP, an allocation expert, took the role-allocation
       // role and performs it.
@@ -449,7 +449,7 @@ void Semantics::on_role_assigned(const RapId& from, const msg::RoleAssigned& ass
       reallocate_on_failure(displaced, "displaced by an expert's assignment");
     }
   }
-  take_role(*plan, *index, true, from);
+  take_role(*plan, *index, from);
 }
 
 // select(capable(r) \ asked(r)) (Algorithm 3, line 12), from what this proxy knows.
@@ -568,8 +568,7 @@ std::optional<std::size_t> Semantics::select(const state::PlanInstance& plan, st
 
 // --- bookkeeping shared by the rules -------------------------------------------------------------
 
-void Semantics::take_role(state::PlanInstance& plan, std::size_t role, bool announce,
-                          const RapId& extra) {
+void Semantics::take_role(state::PlanInstance& plan, std::size_t role, const RapId& extra) {
   const TimePoint now = effects_.now();
   if (!resolve_conflict(plan, role, my_id(), now)) {
     return;  // someone took it first
@@ -583,9 +582,7 @@ void Semantics::take_role(state::PlanInstance& plan, std::size_t role, bool anno
     ++state_.counters.roles_accepted;
   }
   push(RoleTaken{ref});
-  if (announce) {
-    send_role_accepted(plan, role, {}, extra);
-  }
+  send_role_accepted(plan, role, {}, extra);
 }
 
 void Semantics::set_holder(state::PlanInstance& plan, std::size_t role, const RapId& holder,

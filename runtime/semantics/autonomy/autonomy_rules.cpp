@@ -176,4 +176,19 @@ void Semantics::tell_rap(const RoleRef& ref) {
   effects_.tell_rap(make_role_info(*plan, index, RoleKind::Domain, 0));
 }
 
+// The AND start (Algorithm 2, "start together"): the holder of `ref` is now known, so an AND
+// partner may now be assigned and roles of this RAP that waited for it may start.
+void Semantics::start_together(const RoleRef& ref) {
+  auto [plan, index] = find_role(ref);
+  if (plan == nullptr || !plan->active()) {
+    return;
+  }
+  for (std::size_t i = 0; i < plan->roles.size(); ++i) {
+    const auto& role = plan->roles[i];
+    if (role.status == Status::Assigned && role.holder == my_id() && !role.started) {
+      tell_rap(RoleRef{plan->id, plan->label(i)});
+    }
+  }
+}
+
 }  // namespace rapteam::proxy

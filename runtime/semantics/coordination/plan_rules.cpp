@@ -447,7 +447,7 @@ void Semantics::continue_after_time_limit(state::PlanInstance& plan) {
   }
 }
 
-void Semantics::on_rap_decide(const std::string& plan_id, bool end, Termination how) {
+void Semantics::on_rap_decide(const std::string& plan_id, std::optional<Termination> end) {
   state::PlanInstance* plan = state_.plans.find(plan_id);
   if (plan == nullptr || !plan->active() || !plan->plan->time_limit) {
     log(LogLevel::Warning, fmt::format("decision on {} ignored: no such time-limited plan is "
@@ -456,12 +456,12 @@ void Semantics::on_rap_decide(const std::string& plan_id, bool end, Termination 
     return;
   }
   if (end) {
-    end_commitment(*plan, how, {}, {});
+    end_commitment(*plan, *end, {}, {});
     return;
   }
   for (const RapId& member : plan->members) {
     if (member != my_id()) {
-      effects_.send(Message{{}, member, msg::PlanDecision{plan->id, false, how, my_id()}});
+      effects_.send(Message{{}, member, msg::PlanDecision{plan->id, std::nullopt, my_id()}});
     }
   }
   continue_after_time_limit(*plan);

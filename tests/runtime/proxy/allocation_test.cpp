@@ -18,7 +18,7 @@ class Allocation : public PlanTest {
     sense("brigade-3", fire("b3"));
     settle();
     for (const char* brigade : {"brigade-1", "brigade-2", "brigade-3"}) {
-      ASSERT_EQ(team().proxy(brigade).state().me.roles.size(), 1u) << brigade;
+      ASSERT_EQ(team().proxy(brigade).roles_held().size(), 1u) << brigade;
     }
   }
 
@@ -65,8 +65,8 @@ TEST_F(Allocation, MaxAskedZeroEscalatesToTheChiefWithoutOfferingPeers) {
   EXPECT_EQ(passes(2), std::vector<std::string>{"brigade-1->chief"});
   // The chief's proxy, acting for him, gave it to the most capable free brigade.
   EXPECT_EQ(holder("brigade-1", "Fight Fire", at("b9"), "Primary"), "brigade-2");
-  EXPECT_EQ(team().proxy("chief").state().counters.allocation_roles_taken, 1u);
-  EXPECT_EQ(team().proxy("chief").state().counters.allocations_performed, 1u);
+  EXPECT_EQ(team().proxy("chief").counters().allocation_roles_taken, 1u);
+  EXPECT_EQ(team().proxy("chief").counters().allocations_performed, 1u);
 }
 
 TEST_F(Allocation, MaxAskedHundredPercentAsksEveryCapableRapOnceThenEscalates) {
@@ -79,9 +79,9 @@ TEST_F(Allocation, MaxAskedHundredPercentAsksEveryCapableRapOnceThenEscalates) {
                                                  "brigade-2->brigade-3"}));
   EXPECT_EQ(passes(2), std::vector<std::string>{"brigade-3->chief"});
   // Nobody is free: the chief holds the role.
-  const auto& tasks = team().proxy("chief").state().tasks;
+  const auto tasks = team().proxy("chief").tasks();
   ASSERT_EQ(tasks.size(), 1u);
-  EXPECT_EQ(tasks.begin()->second.stage, proxy::AllocationTask::Stage::Performing);
+  EXPECT_EQ(tasks.front().stage, proxy::TaskStage::Performing);
   EXPECT_FALSE(holder("observer", "Fight Fire", at("b9"), "Primary"));
 }
 
@@ -94,7 +94,7 @@ TEST_F(Allocation, TheChiefHoldsARoleUntilABrigadeIsFree) {
   sense("brigade-2", fire("b2", true));  // brigade-2's fire is out: it is free again
   advance(seconds(5));
   EXPECT_EQ(holder("observer", "Fight Fire", at("b9"), "Primary"), "brigade-2");
-  EXPECT_TRUE(team().proxy("chief").state().tasks.empty());
+  EXPECT_TRUE(team().proxy("chief").tasks().empty());
 }
 
 TEST_F(Allocation, MaxAskedInfiniteNeverEscalatesAndKeepsCirculating) {
@@ -110,10 +110,43 @@ TEST_F(Allocation, MaxAskedInfiniteNeverEscalatesAndKeepsCirculating) {
     });
     EXPECT_GE(received, 2) << brigade << " should have been offered the role again and again";
   }
-  EXPECT_EQ(team().proxy("chief").state().counters.allocation_roles_taken, 0u);
+  EXPECT_EQ(team().proxy("chief").counters().allocation_roles_taken, 0u);
   for (const auto& proxy : team().team().proxies()) {
-    EXPECT_EQ(proxy->state().counters.escalations, 0u) << proxy->id();
+    EXPECT_EQ(proxy->counters().escalations, 0u) << proxy->id();
   }
+}
+
+TEST_F(Allocation, EscalationStopsAtMaxMetaLevel) {
+  // MaxMetaLevel 1: a role-allocation role may not escalate to r'' (level 2), so with maxAsked
+  // 0% it never reaches the chief; the proxy keeps it at level 1 and tries again each round.
+  load(rescue_roster("0%\" MaxMetaLevel=\"1"), kFightFire, traced());
+  sense("brigade-1", fire("b1"));
+  settle();
+  sense("brigade-1", fire("b9"));  // brigade-1 is busy: it says no and cannot escalate
+  advance(seconds(5));
+  EXPECT_TRUE(passes(2).empty());
+  EXPECT_FALSE(holder("brigade-1", "Fight Fire", at("b9"), "Primary"));
+  EXPECT_EQ(team().proxy("chief").counters().allocation_roles_taken, 0u);
+  for (const auto& proxy : team().team().proxies()) {
+    EXPECT_EQ(proxy->counters().escalations, 0u) << proxy->id();
+  }
+  const auto tasks = team().proxy("brigade-1").tasks();
+  ASSERT_EQ(tasks.size(), 1u);
+  EXPECT_EQ(tasks.front().role, (RoleRef{"Fight Fire[location=b9]", "Primary"}));
+  EXPECT_EQ(tasks.front().level, 1u);
+  EXPECT_GE(tasks.front().round, 2u) << "retried every RecirculationDelay (1 s)";
+}
+
+TEST_F(Allocation, EscalationGoesUpToMaxMetaLevel) {
+  // The same with the default MaxMetaLevel 2: it escalates once, to the chief.
+  load(rescue_roster("0%"), kFightFire, traced());
+  sense("brigade-1", fire("b1"));
+  settle();
+  sense("brigade-1", fire("b9"));
+  settle();
+  EXPECT_EQ(passes(2), std::vector<std::string>{"brigade-1->chief"});
+  EXPECT_EQ(team().proxy("brigade-1").counters().escalations, 1u);
+  EXPECT_TRUE(team().proxy("brigade-1").tasks().empty());
 }
 
 TEST_F(Allocation, APersonChiefAssignsHoldsAndDrops) {
@@ -132,8 +165,8 @@ TEST_F(Allocation, APersonChiefAssignsHoldsAndDrops) {
   settle();
   EXPECT_EQ(holder("brigade-1", "Fight Fire", at("b8"), "Primary"), "brigade-3");
   EXPECT_FALSE(holder("brigade-1", "Fight Fire", at("b9"), "Primary"));
-  EXPECT_TRUE(team().proxy("chief").state().tasks.empty());
-  EXPECT_EQ(team().proxy("chief").state().counters.allocations_performed, 1u);
+  EXPECT_TRUE(team().proxy("chief").tasks().empty());
+  EXPECT_EQ(team().proxy("chief").counters().allocations_performed, 1u);
 }
 
 TEST_F(Allocation, AnExpertMayAssignABusyBrigadeWhoseOldRoleIsReallocated) {
@@ -162,7 +195,7 @@ TEST_F(Allocation, AFailedRapsRoleIsReallocated) {
   settle();
   EXPECT_EQ(holder("brigade-1", "Fight Fire", at("b3"), "Primary"), "brigade-2");
   EXPECT_EQ(holder("brigade-3", "Fight Fire", at("b3"), "Primary"), "brigade-2");
-  EXPECT_TRUE(team().proxy("brigade-1").state().me.roles.empty());
+  EXPECT_TRUE(team().proxy("brigade-1").roles_held().empty());
   EXPECT_EQ(passes(1), std::vector<std::string>{"brigade-1->brigade-2"});
 }
 

@@ -61,7 +61,37 @@ TEST_F(Autonomy, TheProxyTakesControlBackWhenThePersonDoesNotAnswerInTime) {
   // At 30 s the proxy decided for her: she is free and the most capable, so it accepted.
   EXPECT_TRUE(rap("alice").offers()[0].withdrawn);
   EXPECT_EQ(holder("observer", "Fight Fire", at("b3"), "Primary"), "alice");
-  EXPECT_EQ(team().proxy("alice").state().counters.rap_timeouts, 1u);
+  EXPECT_EQ(team().proxy("alice").counters().rap_timeouts, 1u);
+}
+
+TEST_F(Autonomy, AnAskThenDecideExpertWhoDoesNotActHasItsProxyAssign) {
+  // The chief performs allocation roles himself (Perform ask-then-decide), with 20 s to act.
+  load(rescue_roster("0%", "autonomous\" Perform=\"ask-then-decide\" Timeout=\"20"), kFightFire);
+  sense("brigade-1", fire("b1"));
+  settle();
+  sense("brigade-1", fire("b9"));  // brigade-1 is busy; maxAsked 0%: it goes to the chief
+  advance(seconds(1));
+  ASSERT_EQ(rap("chief").holding(RoleKind::Allocation).size(), 1u) << "the chief was told";
+  advance(seconds(18));
+  EXPECT_FALSE(holder("brigade-1", "Fight Fire", at("b9"), "Primary")) << "he still may act";
+  EXPECT_EQ(team().proxy("chief").counters().allocations_performed, 0u);
+  advance(seconds(3));
+  // He did not act in time: his proxy took control back and assigned the most capable free RAP.
+  EXPECT_EQ(holder("brigade-1", "Fight Fire", at("b9"), "Primary"), "brigade-2");
+  EXPECT_EQ(team().proxy("chief").counters().allocations_performed, 1u);
+  EXPECT_TRUE(team().proxy("chief").tasks().empty());
+}
+
+TEST_F(Autonomy, AnExpertWhoActsInTimeKeepsControl) {
+  load(rescue_roster("0%", "autonomous\" Perform=\"ask-then-decide\" Timeout=\"20"), kFightFire);
+  sense("brigade-1", fire("b1"));
+  settle();
+  sense("brigade-1", fire("b9"));
+  advance(seconds(5));
+  rap("chief").assign({"Fight Fire[location=b9]", "Primary"}, "brigade-3");
+  advance(seconds(30));
+  EXPECT_EQ(holder("brigade-1", "Fight Fire", at("b9"), "Primary"), "brigade-3");
+  EXPECT_EQ(team().proxy("chief").counters().allocations_performed, 1u);
 }
 
 TEST_F(Autonomy, AnAnswerAfterTheTimeoutIsIgnored) {

@@ -132,16 +132,14 @@ TEST_F(Constraints, ATimeLimitQuestionGoesToTheExpertWhoDecides) {
   advance(seconds(61));
   const auto questions = rap("chief").holding(RoleKind::MetaReasoning);
   ASSERT_EQ(questions.size(), 1u);
-  team().proxy("chief").context().decide("Search[building=b7]", false,
-                                         rapteam::Termination::Unachievable);
+  team().proxy("chief").context().decide("Search[building=b7]", std::nullopt);
   advance(seconds(50));
   EXPECT_TRUE(plan("robot-1", "Search", in("b7"))->active()) << "the chief said go on";
   EXPECT_TRUE(rap("chief").holding(RoleKind::MetaReasoning).empty());
   advance(seconds(20));
   // The limit started again when he decided (at 61 s), so the question is back at 121 s.
   ASSERT_EQ(rap("chief").holding(RoleKind::MetaReasoning).size(), 1u);
-  team().proxy("chief").context().decide("Search[building=b7]", true,
-                                         rapteam::Termination::Irrelevant);
+  team().proxy("chief").context().decide("Search[building=b7]", rapteam::Termination::Irrelevant);
   settle();
   EXPECT_EQ(plan("robot-1", "Search", in("b7"))->ended, rapteam::Termination::Irrelevant);
 }

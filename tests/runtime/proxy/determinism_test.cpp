@@ -48,7 +48,7 @@ TEST(SettleBound, APlanSetThatDoesNotSettleStopsWithAnErrorAndTheProxyGoesOn) {
   auto team = TeamHarness::from_text(rescue_roster(), kFightFire, options);
   team.sense("brigade-1", fire("b3"));
   ASSERT_TRUE(team.settle());
-  EXPECT_EQ(team.proxy("brigade-1").state().counters.settle_failures, 1u);
+  EXPECT_EQ(team.proxy("brigade-1").counters().settle_failures, 1u);
   ASSERT_FALSE(lines.errors.empty());
   EXPECT_NE(lines.errors[0].find("did not settle"), std::string::npos);
   // The proxy still works: a later event is handled.

@@ -28,7 +28,7 @@ TEST_F(Instantiation, AChangedBeliefAboutTheSameBuildingMakesNoSecondPlan) {
   sense("brigade-1", fire("b3").set("intensity", 0.7));
   settle();
   EXPECT_EQ(team().active_plans("Fight Fire").size(), 1u);
-  EXPECT_EQ(team().proxy("brigade-1").state().counters.plans_instantiated, 1u);
+  EXPECT_EQ(team().proxy("brigade-1").counters().plans_instantiated, 1u);
 }
 
 TEST_F(Instantiation, TwoProxiesThatSeeTheSameFireAtOnceEndUpWithOnePlanAndOneHolder) {

@@ -25,8 +25,8 @@ const char* const kEveryone[] = {"brigade-1", "brigade-2", "brigade-3", "chief",
 
 class Termination : public PlanTest {
  protected:
-  void start_fire() {
-    load(rescue_roster(), kTwoRolePlan);
+  void start_fire(HarnessOptions options = {}) {
+    load(rescue_roster(), kTwoRolePlan, std::move(options));
     sense("observer", fire("b3"));
     settle();
     ASSERT_EQ(holder("observer", "Fight Fire", at("b3"), "Primary"), "brigade-1");
@@ -38,8 +38,8 @@ class Termination : public PlanTest {
       const auto* instance = plan(proxy, "Fight Fire", at("b3"));
       ASSERT_NE(instance, nullptr) << proxy;
       EXPECT_EQ(instance->ended, how) << proxy;
-      EXPECT_TRUE(team().proxy(proxy).state().me.roles.empty()) << proxy;
-      EXPECT_TRUE(team().proxy(proxy).state().tasks.empty()) << proxy;
+      EXPECT_TRUE(team().proxy(proxy).roles_held().empty()) << proxy;
+      EXPECT_TRUE(team().proxy(proxy).tasks().empty()) << proxy;
     }
     for (const char* brigade : {"brigade-1", "brigade-2"}) {
       ASSERT_EQ(rap(brigade).revocations().size(), 1u) << brigade;
@@ -55,7 +55,7 @@ TEST_F(Termination, AchievedSeenByOneHolderEndsItForEveryMember) {
   settle();
   expect_ended_everywhere(rapteam::Termination::Achieved);
   // Every member was told why: the observer, which never saw the fire go out, now believes it.
-  const auto* belief = team().proxy("observer").state().beliefs.find("Fire", "b3");
+  const auto* belief = team().proxy("observer").belief("Fire", "b3");
   ASSERT_NE(belief, nullptr);
   EXPECT_EQ(*belief->belief.get("extinguished"), Value(true));
 }
@@ -148,12 +148,35 @@ TEST_F(Termination, SubPlansEndWithTheirParent) {
 }
 
 TEST_F(Termination, ALateAcceptanceOfAnEndedPlanIsTurnedAway) {
-  start_fire();
+  HarnessOptions options;
+  options.team.trace = true;
+  start_fire(std::move(options));
   sense("observer", fire("b3", true));
   settle();
-  // Nothing of the ended plan survives anywhere, whatever order the messages crossed in.
+  expect_ended_everywhere(rapteam::Termination::Achieved);
+  // brigade-3 claims the Primary role of the plan that has ended: a role-accepted that arrives
+  // after the plan's end (as when it crossed the plan-ended on the way).
+  const std::string id = plan("observer", "Fight Fire", at("b3"))->id;
+  auto& transport = team().team().transport();
+  const std::size_t before = transport.trace().size();
+  transport.send(
+      Message{"brigade-3", "observer",
+              msg::RoleAccepted{id, "Primary", "brigade-3", team().now(), {"brigade-3"}}});
+  settle();
+  // The observer turns it away: it tells the claimant that the plan is over, and keeps it ended.
+  std::size_t told_over = 0;
+  for (std::size_t i = before; i < transport.trace().size(); ++i) {
+    const auto& entry = transport.trace()[i];
+    told_over +=
+        entry.type == MessageType::PlanEnded && entry.from == "observer" && entry.to == "brigade-3";
+  }
+  EXPECT_EQ(told_over, 1u);
+  EXPECT_EQ(plan("observer", "Fight Fire", at("b3"))->ended, rapteam::Termination::Achieved);
+  EXPECT_NE(holder("observer", "Fight Fire", at("b3"), "Primary"), "brigade-3");
+  // Nothing of the ended plan survives anywhere.
   for (const char* proxy : kEveryone) {
-    EXPECT_TRUE(team().proxy(proxy).state().me.roles.empty()) << proxy;
+    EXPECT_TRUE(team().proxy(proxy).roles_held().empty()) << proxy;
+    EXPECT_EQ(team().proxy(proxy).active_plan_count(), 0u) << proxy;
   }
 }
 

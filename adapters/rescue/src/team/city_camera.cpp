@@ -27,8 +27,7 @@ Belief fire_belief(const rescue::City& city, rescue::BuildingId building, bool e
 
 std::optional<SeverityView> chief_severity(const proxy::SimulatedTeam& team,
                                            rescue::BuildingId building) {
-  const auto* record =
-      team.proxy(kChiefId).state().beliefs.find(kFireSeverityClass, building_key(building));
+  const auto* record = team.proxy(kChiefId).belief(kFireSeverityClass, building_key(building));
   if (record == nullptr) {
     return std::nullopt;
   }

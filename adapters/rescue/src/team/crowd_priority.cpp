@@ -20,7 +20,9 @@ bool burning(rescue::FireState s) {
 Belief priority_belief(rescue::BuildingId building, double priority, bool inside) {
   const std::string key = building_key(building);
   Belief b(std::string(kPriorityClass), key);
-  b.set(std::string(field::location), key).set("priority", priority).set("in_consensus", inside);
+  b.set(std::string(field::location), key)
+      .set(std::string(proxy::kPriorityField), priority)
+      .set("in_consensus", inside);
   return b;
 }
 

@@ -242,7 +242,7 @@ void TeamRun::record() {
   s.score = sim_->score();
   s.messages = team_->transport().counters().total_sent();
   if (has_chief_) {
-    const auto& counters = team_->proxy(kChiefId).state().counters;
+    const auto& counters = team_->proxy(kChiefId).counters();
     s.chief_roles = counters.allocation_roles_taken;
     s.chief_performed = counters.allocations_performed;
   }
@@ -278,18 +278,18 @@ RunSummary TeamRun::summary() const {
   // and its domain roles.
   std::set<std::string> plans;
   for (const auto& p : team_->proxies()) {
-    for (const auto& [id, instance] : p->state().plans.all()) {
+    for (const auto& [id, instance] : p->plans()) {
       if (plans.insert(id).second && instance.plan != nullptr) {
         r.roles_created += instance.plan->roles.size();
       }
     }
-    r.escalations += p->state().counters.escalations;
+    r.escalations += p->counters().escalations;
   }
   r.plans_created = plans.size();
   r.roles_allocated = journal_.roles_allocated();
   r.allocation_passes = journal_.passes();
   if (has_chief_) {
-    const auto& counters = team_->proxy(kChiefId).state().counters;
+    const auto& counters = team_->proxy(kChiefId).counters();
     r.chief_roles = counters.allocation_roles_taken;
     r.chief_performed = counters.allocations_performed;
     r.chief_performed_share =

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -140,8 +141,7 @@ struct RoleProgress {
 /// A time-limited plan's meta-reasoning question was answered (continue, or end it).
 struct PlanDecision {
   std::string plan;
-  bool end = false;
-  Termination how = Termination::Unachievable;
+  std::optional<Termination> end;  ///< empty: go on (the time limit starts again); set: end it
   RapId decider;
 };
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -82,8 +83,9 @@ class RapContext {
   /// busy or not), or drop it (the role stays unfilled). Doing nothing holds it.
   virtual void assign(const RoleRef& role, const RapId& rap) = 0;
   virtual void drop(const RoleRef& role) = 0;
-  /// For meta-reasoning roles: go on with the plan, or end it.
-  virtual void decide(const std::string& plan, bool end, Termination how) = 0;
+  /// For meta-reasoning roles (a time-limited plan's question): `end` empty goes on with the
+  /// plan (its time limit starts again); `end` set ends it that way, for every member.
+  virtual void decide(const std::string& plan, std::optional<Termination> end) = 0;
   /// What the proxy knows of the teammates that could take `role`, most capable first.
   virtual std::vector<TeammateView> teammates(const RoleRef& role) const = 0;
 };

@@ -19,6 +19,7 @@
 #include <rapteam/proxy/simulated_team.hpp>
 #include <rapteam/rescue/simulation.hpp>
 #include <rapteam/rescue_team/parameters.hpp>
+#include <rapteam/semantics/priority.hpp>
 #include <rapteam/top/roster_model.hpp>
 
 namespace rapteam::sdv_adapter {
@@ -29,9 +30,10 @@ struct Decision;
 
 namespace rapteam::rescue_team {
 
-/// The class of the beliefs that set a fire's priority: identity and `location` the building
-/// key, `priority` in [0, 1], `in_consensus` whether the latest consensus holds it.
-inline constexpr std::string_view kPriorityClass = "Priority";
+/// The class of the beliefs that set a fire's priority, the runtime's Priority beliefs
+/// (rapteam/semantics/priority.hpp): identity and `location` the building key, `priority`
+/// (proxy::kPriorityField) in [0, 1], `in_consensus` whether the latest consensus holds it.
+inline constexpr std::string_view kPriorityClass = proxy::kPriorityClass;
 /// The belief that starts a Determine Priority plan (`round` = 1, 2, ..., `decided` = false).
 inline constexpr std::string_view kPriorityRoundClass = "PriorityRound";
 

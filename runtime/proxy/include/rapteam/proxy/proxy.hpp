@@ -1,13 +1,22 @@
-// A proxy (seed 003, Figure 3): the five components around one RAP. State (the ProxyState),
-// Coordination, Adjustable Autonomy and role allocation (the Semantics), Communication (an
-// injected Transport) and the RAP Interface (an injected RapAdapter). Every event - a message, an
-// observation or answer from the RAP, a timer - is handled one at a time on the injected Executor
-// and followed by the settle loop, so the same proxy code runs in a simulation of thousands and
-// alone over TCP.
+// A proxy (seed 003, Figure 3): the five components around one RAP. State, Coordination,
+// Adjustable Autonomy and role allocation (the runtime's internal ProxyState and Semantics, which
+// this header does not expose), Communication (an injected Transport) and the RAP Interface (an
+// injected RapAdapter). Every event - a message, an observation or answer from the RAP, a timer -
+// is handled one at a time on the injected Executor and followed by the settle loop, so the same
+// proxy code runs in a simulation of thousands and alone over any Transport.
+//
+// What a proxy holds is read through its queries, never its internals.
 #pragma once
 
+#include <cstddef>
+#include <functional>
+#include <map>
 #include <memory>
+#include <optional>
+#include <set>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <rapteam/allocation/capability_model.hpp>
 #include <rapteam/coordination/params.hpp>
@@ -15,8 +24,9 @@
 #include <rapteam/interfaces/log_sink.hpp>
 #include <rapteam/interfaces/rap_adapter.hpp>
 #include <rapteam/interfaces/transport.hpp>
-#include <rapteam/semantics/proxy_state.hpp>
-#include <rapteam/semantics/semantics.hpp>
+#include <rapteam/semantics/views.hpp>
+#include <rapteam/state/blackboard.hpp>
+#include <rapteam/state/plan_instance.hpp>
 #include <rapteam/state/team_context.hpp>
 
 namespace rapteam::proxy {
@@ -38,7 +48,7 @@ struct ProxyServices {
 class Proxy {
  public:
   /// `adapter` may be null (a proxy with no RAP attached yet never gets answers when it asks).
-  /// Throws std::invalid_argument when `config.id` is not in the roster.
+  /// Throws std::invalid_argument when `config.team` is null or `config.id` is not in its roster.
   Proxy(ProxyConfig config, ProxyServices services, std::unique_ptr<RapAdapter> adapter);
   ~Proxy();
   Proxy(const Proxy&) = delete;
@@ -55,15 +65,42 @@ class Proxy {
   void inject(Belief belief, state::Origin origin = state::Origin::Rap);
 
   const RapId& id() const { return config_.id; }
-  const ProxyState& state() const { return state_; }
-  const Semantics& semantics() const { return semantics_; }
   RapAdapter* adapter() { return adapter_.get(); }
   /// The context the adapter talks through (tests may call it as the RAP would).
   RapContext& context();
 
+  // Queries: what tests, tools and adapters may read of what the proxy holds. Each answers as of
+  // the last event handled (events run whole, so never half-way through one). A pointer or
+  // reference returned stays valid until the next event runs on the executor or the proxy is
+  // destroyed; copy what must outlive that.
+
+  /// The counts this proxy has kept since it was built (each only grows).
+  const ProxyCounters& counters() const;
+  /// The belief of class `cls` with identity `id` on this proxy's blackboard (sensed, injected or
+  /// learnt from a teammate), or null if it has none.
+  const state::BeliefRecord* belief(std::string_view cls, std::string_view id) const;
+  /// Calls `visit` for every belief on the blackboard, in no particular order.
+  void for_each_belief(const std::function<void(const state::BeliefRecord&)>& visit) const;
+  /// The plan instance with this id (state::plan_instance_id) as this proxy knows it - active or
+  /// ended, with its roles, their holders and states - or null if it never knew it.
+  const state::PlanInstance* plan(std::string_view id) const;
+  /// Every plan instance this proxy knows, active and ended, by id.
+  const std::map<std::string, state::PlanInstance, std::less<>>& plans() const;
+  /// How many of the plan instances it knows are active.
+  std::size_t active_plan_count() const;
+  /// The RAP this proxy believes holds `role` (assigned to it, or done by it); empty when the
+  /// role is open or waiting, or the plan or label is unknown here.
+  std::optional<RapId> holder(const RoleRef& role) const;
+  /// The domain roles this proxy's own RAP holds now (roles it took and has not released).
+  const std::set<RoleRef>& roles_held() const;
+  /// The role-allocation roles (seed 003, Algorithm 3) this proxy holds now, one per role at
+  /// most, in role order; empty when it is allocating nothing.
+  std::vector<TaskView> tasks() const;
+
  private:
   class Context;
   class Hooks;
+  struct Impl;
 
   /// Runs `event` as its own task on the executor, then settles; does nothing once stopped.
   template <typename F>
@@ -73,11 +110,7 @@ class Proxy {
   ProxyConfig config_;
   ProxyServices services_;
   std::unique_ptr<RapAdapter> adapter_;
-  std::shared_ptr<const allocation::CapabilityModel> capabilities_;
-  ProxyState state_;
-  std::unique_ptr<Hooks> hooks_;
-  Semantics semantics_;
-  std::unique_ptr<Context> context_;
+  std::unique_ptr<Impl> impl_;   // the ProxyState, the Semantics and the seams they act through
   std::shared_ptr<bool> alive_;  // tasks on the executor check it: a stopped proxy does nothing
   bool started_ = false;
 };

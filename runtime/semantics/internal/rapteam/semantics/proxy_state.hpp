@@ -1,6 +1,7 @@
 // Everything a proxy holds at run time, in one place: its beliefs, the plans it knows, what it
-// knows of its team, its own RAP, and the coordination tasks under way. The Semantics change it;
-// tests and tools read it.
+// knows of its team, its own RAP, and the coordination tasks under way. The Semantics change it.
+// Internal to the runtime (not installed): tests, tools and adapters read it through the queries
+// of rapteam::proxy::Proxy.
 #pragma once
 
 #include <cstddef>
@@ -14,6 +15,7 @@
 #include <rapteam/interfaces/executor.hpp>
 #include <rapteam/interfaces/message.hpp>
 #include <rapteam/interfaces/rap_adapter.hpp>
+#include <rapteam/semantics/views.hpp>
 #include <rapteam/state/blackboard.hpp>
 #include <rapteam/state/plan_instance.hpp>
 #include <rapteam/state/team_knowledge.hpp>
@@ -24,12 +26,7 @@ namespace rapteam::proxy {
 /// A role-allocation role this proxy holds (seed 003, Algorithm 3): r' (level 1) allocates the
 /// domain role `role`; r'' (level 2) allocates r'; and so on.
 struct AllocationTask {
-  enum class Stage {
-    Deciding,    ///< about to offer to its own RAP (Algorithm 3, line 6)
-    AskingRap,   ///< waiting for its RAP's answer (Algorithm 2, line 5)
-    Performing,  ///< its RAP (an allocation expert) took the allocation role and performs it
-    Waiting,     ///< nobody to pass it to right now; retried after a delay
-  };
+  using Stage = TaskStage;
   RoleRef role;
   std::uint32_t level = 1;
   std::vector<RapId> asked;  ///< asked(r) at this level, in order
@@ -43,8 +40,6 @@ struct AllocationTask {
   bool proxy_performs = false;  ///< Performing: the proxy decides (autonomous, or took control)
   bool holding = false;         ///< Performing: held because nobody capable is free
 };
-
-std::string_view to_string(AllocationTask::Stage s);
 
 /// An offer waiting for the RAP's answer.
 struct PendingOffer {
@@ -60,19 +55,6 @@ struct OwnRap {
   bool available = true;
   std::set<RoleRef> roles;  ///< domain roles it holds (its reported capabilities and state are
                             ///< kept in the TeamKnowledge entry of its own index)
-};
-
-/// Counts that summaries and experiments report.
-struct ProxyCounters {
-  std::uint64_t plans_instantiated = 0;
-  std::uint64_t roles_accepted = 0;          ///< domain roles its RAP took
-  std::uint64_t allocation_roles_taken = 0;  ///< allocation roles an expert RAP here took
-  std::uint64_t allocations_performed = 0;   ///< assignments an expert here made
-  std::uint64_t escalations = 0;
-  std::uint64_t offers_to_rap = 0;
-  std::uint64_t rap_timeouts = 0;
-  std::uint64_t conflicts_resolved = 0;
-  std::uint64_t settle_failures = 0;
 };
 
 struct ProxyState {

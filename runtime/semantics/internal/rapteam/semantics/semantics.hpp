@@ -2,7 +2,8 @@
 // joint commitments, each a named function traced to the section it implements. A newcomer finds
 // "what happens when a postcondition holds" by its name (terminate_achieved) and "what happens when
 // a RAP says no" by its (conclude). The Proxy feeds events in; the rules change the ProxyState and
-// act through Effects (messages, the RAP, timers).
+// act through Effects (messages, the RAP, timers). This header is internal to the runtime (it is
+// not installed): the world outside sees a proxy through rapteam::proxy::Proxy's queries.
 //
 // Processing is the architecture's loop: an event posts beliefs or changes; every change triggers
 // Coordination and Adjustable Autonomy, whose results are changes in turn, until nothing changes.
@@ -10,35 +11,103 @@
 // Params::settle_bound changes from one event stop the loop with an error (logged and counted;
 // the proxy keeps running).
 //
-// The rules, in the order a plan meets them:
-//   Coordination (Algorithm 1, STEAM)
-//     instantiate            a precondition holds for a new binding (startTeamPlan?)
-//     establish              establishJointCommitment: tell the team, if communicate? says so
+// The index of the rules, in the order a plan meets them: each rule, the seed section it
+// implements (seed 003 unless said otherwise), and the tests that cover it (tests/runtime/proxy/,
+// Suite.Name).
+//
+//   Coordination (section 3.2, Algorithm 1; STEAM's joint commitments)
+//     instantiate            a precondition holds for a new binding (startTeamPlan?, line 1)
+//                            Instantiation.OnePlanPerBurningBuilding,
+//                            Instantiation.AChangedBeliefAboutTheSameBuildingMakesNoSecondPlan,
+//                            Instantiation.ABeliefThatDoesNotMatchThePreconditionStartsNothing,
+//                            Instantiation.OnlySensedBeliefsInstantiateUnderTheSensedOnlyPolicy,
+//                            Instantiation.OrOfAndPreconditions,
+//                            Instantiation.AFireThatBurnsAgainAfterItsPlanEndedGetsANewIncarnation
+//     establish              establishJointCommitment (line 2): tell the team, if communicate?
+//                            says so. Instantiation.TwoProxiesThatSeeTheSameFireAtOnceEndUpWith...
 //     join                   a teammate established a plan: take part in its commitment
+//                            Instantiation.TwoProxiesThatSeeTheSameFireAtOnceEndUpWith...
 //     start_roles            open the plan's roles (Sequence and XOR constraints), start sub-plans
-//     terminate_achieved     an achieved postcondition holds (endTeamPlan?)
-//     terminate_unachievable an unachievable postcondition holds
-//     terminate_irrelevant   an irrelevant postcondition holds
-//     end_commitment         endJointCommitment: tell every member, release roles, end sub-plans
+//                            Constraints.XorFillsExactlyOneOfItsRoles,
+//                            Termination.SubPlansEndWithTheirParent
+//     open_sequence_successor the next role of a Sequence opens when the one before is done
+//                            Constraints.ASequenceAllocatesTheNextRoleWhenThePreviousIsDone
+//     terminate_achieved     an achieved postcondition holds (endTeamPlan?, line 5)
+//                            Termination.AchievedSeenByOneHolderEndsItForEveryMember,
+//                            Termination.APostconditionAboutAnotherFireDoesNotEndThisPlan,
+//                            Termination.AnAndPostconditionEndsThePlanOnlyWhenEveryPartHolds
+//     terminate_unachievable an unachievable postcondition holds. Termination.Unachievable
+//     terminate_irrelevant   an irrelevant postcondition holds. Termination.Irrelevant
+//     end_commitment         endJointCommitment (line 6): tell every member, release roles, end
+//                            sub-plans. Termination.SubPlansEndWithTheirParent,
+//                            Termination.ALateAcceptanceOfAnEndedPlanIsTurnedAway
 //     time_limit_reached     a time-limited plan becomes a meta-reasoning question
-//     communicate_capability CapabilityInformation, sent when communicate? says so
-//     communicate_progress   RoleProgress, sent when communicate? says so (done always)
-//   Role allocation (Algorithm 3)
+//                            Constraints.ATimeLimitWithNoExpertAppliesItsDefault,
+//                            Constraints.ATimeLimitQuestionGoesToTheExpertWhoDecides
+//     communicate            communicate? (lines 3-4; STEAM's rule): p_unknown x
+//                            cost_of_miscoordination > recipients x cost_of_message
+//                            Communication.CapabilityIsToldOnlyWhenMiscoordinationCostsMore,
+//                            Communication.ProgressIsToldOnlyWhenMiscoordinationCostsMore,
+//                            Communication.DoneIsToldWhateverTheCost
+//     communicate_capability CapabilityInformation, sent when communicate? says so (same tests)
+//     communicate_progress   RoleProgress, sent when communicate? says so (done always; same tests)
+//   Role allocation (section 4, Algorithm 3)
 //     allocate               an unassigned role gets a role-allocation role held here (lines 1-4)
+//                            Allocation.MostCapableFirst
 //     pursue                 offer the role to this proxy's own RAP (lines 5-7)
+//                            Allocation.MostCapableFirst
 //     conclude               the RAP's answer: take the role, pass it on, or escalate (8-15)
+//                            Autonomy.APersonWhoRejectsHasTheRolePassedOn
 //     pass_on                give the role-allocation role to select(capable \ asked) (line 12)
-//     escalate               de-assign and allocate the role-allocation role itself (14-15)
+//                            Allocation.MaxAskedHundredPercentAsksEveryCapableRapOnceThenEscalates
+//     escalate               de-assign and allocate the role-allocation role itself (14-15), at
+//                            most MaxMetaLevel levels up
+//                            Allocation.MaxAskedZeroEscalatesToTheChiefWithoutOfferingPeers,
+//                            Allocation.EscalationStopsAtMaxMetaLevel
 //     wait_and_retry         nobody left to ask: keep the role and try again later
-//     perform_allocation     an expert's RAP (or proxy) assigns, holds or drops the role
+//                            Allocation.EscalationStopsAtMaxMetaLevel
+//     new_round              maxAsked = infinite: after a full round of the capable RAPs, a new
+//                            round from the domain level with everyone askable again
+//                            Allocation.MaxAskedInfiniteNeverEscalatesAndKeepsCirculating
+//     perform_allocation     an expert's RAP (or proxy) assigns, holds or drops the role (4.2)
+//                            Allocation.APersonChiefAssignsHoldsAndDrops,
+//                            Allocation.TheChiefHoldsARoleUntilABrigadeIsFree
+//     take_back_allocation   the expert's transfer of control: its RAP did not act in time, the
+//                            proxy performs the allocation as an autonomous expert would, once
+//                            Autonomy.AnAskThenDecideExpertWhoDoesNotActHasItsProxyAssign
 //     expert_assign          give a role to a chosen RAP directly ("new role")
+//                            Allocation.AnExpertMayAssignABusyBrigadeWhoseOldRoleIsReallocated
 //     reallocate_on_failure  a RAP rejected a role later, failed or left: allocate it again
-//     resolve_conflict       two RAPs claim one role: the earlier claim keeps it
-//   Adjustable autonomy (Algorithm 2)
-//     offer_to_rap           a role offer: ask the RAP or decide (lines 2-9)
-//     accept_autonomously    "accept autonomously?": capability, priority, load
+//                            Allocation.AFailedRapsRoleIsReallocated,
+//                            Allocation.ARapThatGivesItsRoleUpLaterHasItReallocated,
+//                            Allocation.AFailedRapIsNotChosenAgain
+//     resolve_claim          role-accepted from a teammate: STEAM's one holder per role - the
+//                            winning claim is recorded and relayed, a losing claimant is told
+//                            Instantiation.TwoProxiesThatSeeTheSameFireAtOnceEndUpWith...,
+//                            Instantiation.ManyProxiesSeeingOneFireAgreeOnOneHolderAndEach...
+//     resolve_conflict       two RAPs claim one role: the earlier claim keeps it (same tests)
+//   Adjustable autonomy (section 3.2, Algorithm 2)
+//     offer_to_rap           a role offer: ask the RAP or decide (shouldRAPbeAsked?, lines 2-9)
+//                            Autonomy.APersonIsAskedAndAccepts,
+//                            Autonomy.WithAlwaysAskThePersonIsWaitedFor
+//     accept_autonomously    "accept autonomously?": capability, priority (4.1.2), load
+//                            Autonomy.AnAgentAtCapacitySwapsForAClearlyMoreImportantRole,
+//                            Priority.APriorityBeliefAboutThePlansBindingOverridesTheRolePriority
 //     take_back_control      transfer of control: the RAP did not answer in time
+//                            Autonomy.TheProxyTakesControlBackWhenThePersonDoesNotAnswerInTime,
+//                            Autonomy.AnAnswerAfterTheTimeoutIsIgnored
 //     tell_rap               a new role: tell the RAP it has it (lines 10-11; AND waits)
+//                            Autonomy.APersonIsAskedAndAccepts
+//     start_together         the AND start: roles under an AND constraint start once every
+//                            partner is assigned. Constraints.AndRolesStartOnlyWhenBothAreAssigned
+//   Priorities (section 4.1.2)
+//     priority_of            a role's priority: the plan's, unless a Priority belief about the
+//                            plan's binding overrides it (rapteam/semantics/priority.hpp)
+//                            Priority.APriorityBeliefAboutThePlansBindingOverridesTheRolePriority
+//   The loop
+//     settle                 process changes until none is left (the settle bound)
+//                            SettleBound.APlanSetThatDoesNotSettleStopsWithAnErrorAndTheProxyGoesOn,
+//                            Determinism.TheSameSeedGivesTheSameMessageTraceTwice
 #pragma once
 
 #include <cstddef>
@@ -106,7 +175,7 @@ class Semantics {
   void on_rap_failed(const std::string& reason);
   void on_rap_assign(const RoleRef& role, const RapId& rap);
   void on_rap_drop(const RoleRef& role);
-  void on_rap_decide(const std::string& plan, bool end, Termination how);
+  void on_rap_decide(const std::string& plan, std::optional<Termination> end);
   /// Beliefs put on the blackboard by the proxy's owner (a test, a scenario), as if sensed.
   void on_injected(Belief belief, state::Origin origin);
 
@@ -180,6 +249,13 @@ class Semantics {
   void perform_allocation_autonomously(AllocationTask& task);
   void expert_assign(AllocationTask& task, const RapId& rap);
   void reallocate_on_failure(const RoleRef& role, const std::string& reason);
+  /// maxAsked = infinite: a Waiting task starts a new round (its retry timer ran out).
+  void new_round(AllocationTask& task);
+  /// The expert's transfer of control: its RAP did not act on `task` in time.
+  void take_back_allocation(AllocationTask& task);
+  /// A teammate's role-accepted: keeps one holder per role (STEAM), relaying the winning claim to
+  /// members the sender did not reach and telling a losing claimant who holds the role.
+  void resolve_claim(const RapId& from, const msg::RoleAccepted& claim);
   /// Returns true when `claimant`'s claim (taken `at`) wins over the current holder's.
   bool resolve_conflict(state::PlanInstance& plan, std::size_t role, const RapId& claimant,
                         TimePoint at);
@@ -205,9 +281,14 @@ class Semantics {
                            std::optional<RoleRef>* displace);
   void take_back_control(OfferId offer);
   void tell_rap(const RoleRef& role);
+  /// The AND start: the holder of `role` is now known, so roles of this RAP under an AND
+  /// constraint with it that waited for their partners may start.
+  void start_together(const RoleRef& role);
 
   // Shared bookkeeping --------------------------------------------------------------------------
-  void take_role(state::PlanInstance& plan, std::size_t role, bool announce, const RapId& extra);
+  /// This RAP takes the role (unless an earlier claim holds it) and announces it to the members;
+  /// `extra` also hears it (the proxy that passed the role here).
+  void take_role(state::PlanInstance& plan, std::size_t role, const RapId& extra);
   void set_holder(state::PlanInstance& plan, std::size_t role, const RapId& holder, TimePoint at);
   void clear_holder(state::PlanInstance& plan, std::size_t role);
   void release_own_role(state::PlanInstance& plan, std::size_t role, RevokeReason reason);
@@ -232,6 +313,7 @@ class Semantics {
                               std::uint32_t level) const;
   double capability_of(std::size_t rap, const state::PlanInstance& plan, std::size_t role,
                        std::uint32_t level) const;
+  /// The role's priority in [0, 1]: the plan's, or a Priority belief's about the plan's binding.
   double priority_of(const state::PlanInstance& plan, std::size_t role) const;
   double value_of(const RoleRef& role) const;  ///< capability x priority of an own role
   /// Whether every key of `condition` holds on beliefs about `binding` updated at or after
