@@ -7,4 +7,7 @@ rapteam_add_test(plan_semantics_tests
     autonomy_test.cpp
     constraints_test.cpp
     determinism_test.cpp
+    communication_test.cpp
+    priority_test.cpp
+    proxy_test.cpp
   LIBS rapteam::testing)
