@@ -8,9 +8,13 @@ install(TARGETS ${installed_targets}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Each target's public include/ folder, if it has one (rapteam_runtime, which only bundles the
+# layers, has none). Internal headers (runtime/semantics/internal/) are never installed.
 foreach(target IN LISTS installed_targets)
   get_target_property(dir ${target} SOURCE_DIR)
-  install(DIRECTORY ${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  if(EXISTS ${dir}/include)
+    install(DIRECTORY ${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  endif()
 endforeach()
 
 install(EXPORT rapteamTargets NAMESPACE rapteam:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rapteam)

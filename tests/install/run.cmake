@@ -6,6 +6,12 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WO
 if(result)
   message(FATAL_ERROR "cmake --install failed: ${result}")
 endif()
+# The proxy's insides are not public API: the Semantics and ProxyState headers stay internal.
+foreach(internal semantics.hpp proxy_state.hpp)
+  if(EXISTS "${WORK_DIR}/prefix/include/rapteam/semantics/${internal}")
+    message(FATAL_ERROR "the internal header rapteam/semantics/${internal} was installed")
+  endif()
+endforeach()
 execute_process(COMMAND ${CMAKE_COMMAND} -S "${CONSUMER_DIR}" -B "${WORK_DIR}/build" -G Ninja
                         "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" -DCMAKE_BUILD_TYPE=Release
                         "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}"
