@@ -8,6 +8,8 @@ install(TARGETS ${installed_targets}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Each target's public include/ folder, if it has one (rapteam_runtime, which only bundles the
+# layers, has none). Internal headers (runtime/semantics/internal/) are never installed.
 foreach(target IN LISTS installed_targets)
   get_target_property(dir ${target} SOURCE_DIR)
   if(IS_DIRECTORY ${dir}/include)  # rapteam::runtime, an aggregate of the layers, has none
