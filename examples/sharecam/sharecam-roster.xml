@@ -26,7 +26,8 @@
     <Parameter Name="servo" Value="1"/>
   </Rap>
 
-  <Rap Id="supervisor" Kind="person" Adapter="scripted">
+  <!-- No adapter: nothing is attached for the supervisor, so his proxy decides alone. -->
+  <Rap Id="supervisor" Kind="person">
     <Member Team="Site Team"/>
     <Capability Name="Inspect" Value="1"/>
   </Rap>
