@@ -24,6 +24,7 @@ rapteam_add_library(rapteam_rescue_sim ALIAS rapteam::rescue_sim INSTALL
     src/svg_writer.cpp
     src/svg_city_map.cpp
     src/svg_score_plot.cpp)
+target_link_libraries(rapteam_rescue_sim PRIVATE rapteam::core)
 
 # rapteam::rescue_team: the team of proxies that fights the disaster (docs/rescue.md).
 rapteam_add_library(rapteam_rescue_team ALIAS rapteam::rescue_team

@@ -13,7 +13,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -39,7 +38,8 @@ struct Session {
   std::vector<std::string> summary;
   std::optional<top::PlanLibrary> plans;
   std::vector<std::pair<fs::path, top::Roster>> rosters;
-  std::vector<command::DocumentType> component_types;  // the kinds the components of this build load
+  std::vector<command::DocumentType>
+      component_types;  // the kinds the components of this build load
 
   void add(std::vector<Diagnostic> more) {
     errors.insert(errors.end(), std::make_move_iterator(more.begin()),
@@ -125,8 +125,9 @@ void check_others(const std::vector<fs::path>& files, Session& session) {
   }
   for (const auto& file : files) {
     const auto root = xml::peek_root_element(file);
-    const bool owned = root && std::any_of(session.component_types.begin(), session.component_types.end(),
-                                           [&](const auto& t) { return t.root_element == root->name; });
+    const bool owned =
+        root && std::any_of(session.component_types.begin(), session.component_types.end(),
+                            [&](const auto& t) { return t.root_element == root->name; });
     if (!owned) {
       unknown.push_back(file);
     }
@@ -153,9 +154,9 @@ void check_unknown(const std::vector<fs::path>& files, Session& session) {
     }
     const auto best = rapteam::did_you_mean(root.name, known);
     session.errors.push_back(
-        {root.where, fmt::format("unknown document: root element <{}> is none of {} or PlanTests{}",
-                                 root.name, listed,
-                                 best ? fmt::format("; did you mean <{}>?", *best) : "")});
+        {root.where,
+         fmt::format("unknown document: root element <{}> is none of {} or PlanTests{}", root.name,
+                     listed, best ? fmt::format("; did you mean <{}>?", *best) : "")});
   }
 }
 
@@ -166,10 +167,8 @@ struct KindCheck {
 
 // In the order they run: rosters may be checked against the plans loaded before them.
 const KindCheck kChecks[] = {
-    {DocumentKind::Plans, check_plans},
-    {DocumentKind::Roster, check_rosters},
-    {DocumentKind::PlanTests, check_plan_tests},
-    {DocumentKind::Other, check_others},
+    {DocumentKind::Plans, check_plans},          {DocumentKind::Roster, check_rosters},
+    {DocumentKind::PlanTests, check_plan_tests}, {DocumentKind::Other, check_others},
     {DocumentKind::Unknown, check_unknown},
 };
 
@@ -190,21 +189,6 @@ void check_together(Session& session) {
   session.summary.push_back("checked together");
 }
 
-// Diagnostics in the order the files were named, then by position.
-void sort_by_file(std::vector<Diagnostic>& errors, const std::vector<std::string>& files) {
-  std::map<std::string, std::size_t> order;
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    order.emplace(files[i], i);
-  }
-  auto rank = [&](const Diagnostic& d) {
-    auto it = order.find(d.where.file);
-    return std::make_tuple(it == order.end() ? files.size() : it->second, d.where.line,
-                           d.where.column);
-  };
-  std::stable_sort(errors.begin(), errors.end(),
-                   [&](const Diagnostic& a, const Diagnostic& b) { return rank(a) < rank(b); });
-}
-
 void run_validate(const std::vector<std::string>& names,
                   const std::vector<command::DocumentType>& more) {
   std::map<DocumentKind, std::vector<fs::path>> by_kind;
@@ -220,7 +204,7 @@ void run_validate(const std::vector<std::string>& names,
   }
   check_together(session);
   if (!session.errors.empty()) {
-    sort_by_file(session.errors, names);
+    sort_diagnostics(session.errors, names);  // in the order the files were named
     for (const auto& e : session.errors) {
       std::fprintf(stderr, "%s\n", e.str().c_str());
     }

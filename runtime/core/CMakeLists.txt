@@ -3,5 +3,7 @@
 # otherwise be written again in each component.
 rapteam_add_library(rapteam_core ALIAS rapteam::core INSTALL SOURCES
   source_location.cpp
-  diagnostic.cpp)
+  diagnostic.cpp
+  did_you_mean.cpp
+  xml_escape.cpp)
 target_link_libraries(rapteam_core PUBLIC rapteam::interfaces PRIVATE fmt::fmt)

@@ -33,21 +33,6 @@ FileResult read_file(Loaded<xml::Document> document, std::string file) {
   return r;
 }
 
-// Diagnostics in file order (as given), then line and column.
-void sort_diagnostics(std::vector<Diagnostic>& errors, const std::vector<FileResult>& files) {
-  std::map<std::string, std::size_t> order;
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    order.emplace(files[i].file, i);
-  }
-  auto rank = [&](const Diagnostic& d) {
-    auto it = order.find(d.where.file);
-    return std::make_tuple(it == order.end() ? files.size() : it->second, d.where.line,
-                           d.where.column);
-  };
-  std::stable_sort(errors.begin(), errors.end(),
-                   [&](const Diagnostic& a, const Diagnostic& b) { return rank(a) < rank(b); });
-}
-
 Loaded<PlanLibrary> assemble(std::vector<FileResult> files) {
   std::vector<Diagnostic> errors;
   std::vector<PlanTemplate> templates;
@@ -64,7 +49,11 @@ Loaded<PlanLibrary> assemble(std::vector<FileResult> files) {
   detail::check_library(templates, complete, errors);
   Loaded<PlanLibrary> result;
   if (!errors.empty()) {
-    sort_diagnostics(errors, files);
+    std::vector<std::string> order;
+    for (const auto& f : files) {
+      order.push_back(f.file);
+    }
+    sort_diagnostics(errors, order);
     result.errors = std::move(errors);
     return result;
   }

@@ -254,10 +254,7 @@ Loaded<Roster> read_roster(Loaded<xml::Document> document) {
     return result;
   }
   auto roster = RosterReader(result.errors).read(*document.value);
-  std::stable_sort(
-      result.errors.begin(), result.errors.end(), [](const Diagnostic& a, const Diagnostic& b) {
-        return std::tie(a.where.line, a.where.column) < std::tie(b.where.line, b.where.column);
-      });
+  sort_diagnostics(result.errors);
   if (result.errors.empty()) {
     result.value = std::move(roster);
   }

@@ -105,9 +105,7 @@ class Explainer {
     for (const auto& d : built_.own_errors) {
       out_.push_back(d);
     }
-    std::stable_sort(out_.begin(), out_.end(), [](const Diagnostic& a, const Diagnostic& b) {
-      return std::tie(a.where.line, a.where.column) < std::tie(b.where.line, b.where.column);
-    });
+    rapteam::sort_diagnostics(out_);
     return std::move(out_);
   }
 
@@ -334,7 +332,7 @@ std::string list_of(const std::vector<std::string>& names) {
 }
 
 std::vector<rapteam::Diagnostic> explain(const TreeBuilder& built, const Schema::Impl* schema,
-                                     const Limits& limits) {
+                                         const Limits& limits) {
   std::vector<Diagnostic> out = Explainer(built, schema).run();
   if (built.errors.size() >= limits.max_errors && !out.empty()) {
     const auto where = out.back().where;

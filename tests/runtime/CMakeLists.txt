@@ -1,4 +1,5 @@
 # Tests of rapteam::runtime: one folder per component, each adding its own test program.
+add_subdirectory(core)
 add_subdirectory(top)
 add_subdirectory(xml)
 add_subdirectory(state)

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <rapteam/camera/frame_json.hpp>
+#include <rapteam/core/did_you_mean.hpp>
 
 namespace rapteam::camera {
 namespace {
@@ -54,23 +55,6 @@ double number(const json& v, const std::string& path) {
   return x;
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) {
-    row[j] = j;
-  }
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 void reject_unknown(const json& object, const std::string& path,
                     const std::vector<std::string>& known) {
   for (const auto& [key, value] : object.items()) {
@@ -78,16 +62,7 @@ void reject_unknown(const json& object, const std::string& path,
       continue;
     }
     std::string message = fmt::format("unknown field \"{}\"", key);
-    const std::string* nearest = nullptr;
-    std::size_t distance = 3;  // suggest only near misses
-    for (const std::string& k : known) {
-      const std::size_t d = edit_distance(key, k);
-      if (d < distance) {
-        distance = d;
-        nearest = &k;
-      }
-    }
-    if (nearest) {
+    if (const auto nearest = rapteam::did_you_mean(key, known)) {
       message += fmt::format("; did you mean \"{}\"?", *nearest);
     } else {
       message += "; expected one of:";

@@ -52,7 +52,7 @@ void write_city_map_svg(std::ostream& out, const Simulation& sim, const CityMapO
   if (title.empty()) {
     title = sim.scenario().name + ", step " + std::to_string(sim.steps_done());
   }
-  out << "<text x=\"8\" y=\"18\" font-size=\"15\" font-weight=\"bold\">" << svg::escape(title)
+  out << "<text x=\"8\" y=\"18\" font-size=\"15\" font-weight=\"bold\">" << svg::xml_escape(title)
       << "</text>\n";
   out << "<text x=\"8\" y=\"36\" font-size=\"12\">destroyed by fire "
       << svg::num(100.0 * s.destroyed_share, 1) << "%, RoboCup Rescue score "
@@ -124,7 +124,7 @@ void write_city_map_svg(std::ostream& out, const Simulation& sim, const CityMapO
       const std::string x = px(p.x);
       const std::string y = py(p.y);
       const std::string_view broken = u.broken ? " fill-opacity=\"0.35\"" : "";
-      out << "<g><title>" << svg::escape(u.name) << ": " << to_string(u.activity) << "</title>";
+      out << "<g><title>" << svg::xml_escape(u.name) << ": " << to_string(u.activity) << "</title>";
       switch (u.kind) {
         case UnitKind::FireBrigade:
           out << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"" << svg::num(mark * 0.6)
@@ -162,7 +162,7 @@ void write_city_map_svg(std::ostream& out, const Simulation& sim, const CityMapO
       out << "<rect x=\"" << svg::num(x) << "\" y=\"" << svg::num(y) << "\" width=\"10\" "
           << "height=\"10\" fill=\"" << colour << "\" stroke=\"#555555\" stroke-width=\"0.5\"/>"
           << "<text x=\"" << svg::num(x + 14) << "\" y=\"" << svg::num(y + 9)
-          << "\" font-size=\"11\">" << svg::escape(label) << "</text>\n";
+          << "\" font-size=\"11\">" << svg::xml_escape(label) << "</text>\n";
       x += 16 + 6.5 * static_cast<double>(label.size()) + 10;
     };
     for (int state = 0; state < kFireStateCount; ++state) {

@@ -54,7 +54,7 @@ void draw_panel(std::ostream& out, const Panel& p, std::string_view label, std::
         << svg::num(x, 0) << "</text>\n";
   }
   out << "<text x=\"" << svg::num(p.left) << "\" y=\"" << svg::num(p.top - 6)
-      << "\" font-size=\"12\" font-weight=\"bold\">" << svg::escape(label) << "</text>\n";
+      << "\" font-size=\"12\" font-weight=\"bold\">" << svg::xml_escape(label) << "</text>\n";
   if (history.empty()) {
     return;
   }
@@ -74,7 +74,7 @@ void write_score_plot_svg(std::ostream& out, std::span<const ScoreSample> histor
   svg::begin_document(out, w, h);
   out << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
   out << "<text x=\"" << svg::num(w / 2) << "\" y=\"22\" font-size=\"15\" font-weight=\"bold\" "
-      << "text-anchor=\"middle\">" << svg::escape(options.title) << "</text>\n";
+      << "text-anchor=\"middle\">" << svg::xml_escape(options.title) << "</text>\n";
 
   double x_max = 1.0;
   double destroyed_max = 0.0;

@@ -5,36 +5,6 @@
 
 namespace rapteam::rescue::svg {
 
-std::string escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        // Control characters are not allowed in XML 1.0; they carry nothing worth keeping.
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') {
-          out += c;
-        }
-    }
-  }
-  return out;
-}
-
 std::string num(double value, int decimals) {
   if (!std::isfinite(value)) {
     return "0";

@@ -4,12 +4,14 @@
 #include <string>
 #include <string_view>
 
+#include <rapteam/core/xml_escape.hpp>
+
 // Small helpers shared by the SVG writers (private to the library).
 
 namespace rapteam::rescue::svg {
 
-/// Text with &, <, >, " and ' escaped for use in SVG text and attribute values.
-std::string escape(std::string_view text);
+/// Text escaped for SVG text and attribute values (rapteam::xml_escape).
+using rapteam::xml_escape;
 
 /// A number with at most `decimals` decimals and no trailing zeros: SVG files stay small and
 /// identical for identical runs.

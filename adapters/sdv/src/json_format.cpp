@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <rapteam/core/did_you_mean.hpp>
 #include <rapteam/sdv/json_format.hpp>
 
 namespace rapteam::sdv {
@@ -27,23 +28,6 @@ std::string number_text(double v) {
   return out.str();
 }
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) {
-    row[j] = j;
-  }
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 template <std::size_t N>
 void reject_unknown_keys(const Json& object, const std::array<std::string_view, N>& known,
                          const std::string& where) {
@@ -53,17 +37,9 @@ void reject_unknown_keys(const Json& object, const std::array<std::string_view, 
       continue;
     }
     std::string message = where + "unknown field \"" + key + "\"";
-    std::string_view best;
-    std::size_t best_distance = 3;  // suggest only near misses
-    for (const std::string_view candidate : known) {
-      const std::size_t d = edit_distance(key, candidate);
-      if (d < best_distance) {
-        best_distance = d;
-        best = candidate;
-      }
-    }
-    if (!best.empty()) {
-      message += "; did you mean \"" + std::string(best) + "\"?";
+    if (const auto best =
+            rapteam::did_you_mean(key, std::vector<std::string_view>(known.begin(), known.end()))) {
+      message += "; did you mean \"" + *best + "\"?";
     } else {
       std::string list;
       for (const std::string_view candidate : known) {

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include <rapteam/core/xml_escape.hpp>
 #include <rapteam/sdv/svg.hpp>
 
 namespace rapteam::sdv {
@@ -39,32 +40,6 @@ std::string voter_colour(const std::string& voter) {
   std::ostringstream out;
   out << "hsl(" << h % 360 << ",85%," << 45 + (h >> 16) % 20 << "%)";
   return out.str();
-}
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        // Control characters are not allowed in XML 1.0 text.
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t') {
-          out += c;
-        }
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -126,8 +101,8 @@ std::string render_svg(const Ensemble& ensemble, const Consensus& consensus,
     const Votel& v = votels[i];
     svg << "<rect x=\"" << v.at.x - side / 2 << "\" y=\"" << v.at.y - side / 2 << "\" width=\""
         << side << "\" height=\"" << side << "\" fill=\"" << voter_colour(v.voter)
-        << "\" stroke=\"#000\" stroke-width=\"" << side / 8 << "\"><title>" << escape(v.voter)
-        << "</title></rect>\n";
+        << "\" stroke=\"#000\" stroke-width=\"" << side / 8 << "\"><title>"
+        << rapteam::xml_escape(v.voter) << "</title></rect>\n";
     ++drawn;
   }
 

@@ -2,34 +2,12 @@
 // (numbers in shortest round-trip form) and documents itself.
 #include <fmt/format.h>
 
+#include <rapteam/core/xml_escape.hpp>
 #include <rapteam/rescue_team/scenario_file.hpp>
 
 namespace rapteam::rescue_team {
 
 namespace {
-
-std::string escape(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string lot_attributes(const rescue::LotRef& l) {
   return fmt::format("Block=\"{} {}\" Lot=\"{} {}\"", l.block_x, l.block_y, l.lot_x, l.lot_y);
@@ -45,8 +23,8 @@ std::string to_scenario_xml(const ScenarioFile& file) {
   const rescue::Scenario& s = file.scenario;
   const TeamParameters& t = file.team;
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out += fmt::format("<Scenario Name=\"{}\" Seed=\"{}\" Steps=\"{}\">\n", escape(s.name), s.seed,
-                     s.steps);
+  out += fmt::format("<Scenario Name=\"{}\" Seed=\"{}\" Steps=\"{}\">\n",
+                     rapteam::xml_escape(s.name), s.seed, s.steps);
   const auto& c = s.city;
   out += fmt::format(
       "  <City BlocksX=\"{}\" BlocksY=\"{}\" LotsX=\"{}\" LotsY=\"{}\" BlockPitch=\"{}\" "
@@ -119,14 +97,16 @@ std::string to_scenario_xml(const ScenarioFile& file) {
   out += fmt::format("  <Team Brigades=\"{}\" Robots=\"{}\" Paramedics=\"{}\">\n", s.team.brigades,
                      s.team.robots, s.team.paramedics);
   for (const auto& p : s.team.starts) {
-    out += fmt::format("    <Start Unit=\"{}\" At=\"{} {}\"/>\n", escape(p.unit), p.at.x, p.at.y);
+    out += fmt::format("    <Start Unit=\"{}\" At=\"{} {}\"/>\n", rapteam::xml_escape(p.unit),
+                       p.at.x, p.at.y);
   }
   out += "  </Team>\n";
   for (const auto& ig : s.ignitions) {
     out += fmt::format("  <Ignition Step=\"{}\" {}/>\n", ig.step, lot_attributes(ig.lot));
   }
   for (const auto& b : s.breakdowns) {
-    out += fmt::format("  <Breakdown Step=\"{}\" Unit=\"{}\"/>\n", b.step, escape(b.unit));
+    out += fmt::format("  <Breakdown Step=\"{}\" Unit=\"{}\"/>\n", b.step,
+                       rapteam::xml_escape(b.unit));
   }
   const auto& p = t.chief.profile;
   out += fmt::format(

@@ -2,39 +2,12 @@
 #include <sstream>
 #include <unordered_map>
 
+#include <rapteam/core/xml_escape.hpp>
 #include <rapteam/sdv/ensemble.hpp>
 #include <rapteam/sdv/svg.hpp>
 #include <rapteam/sdv_adapter/decision_svg.hpp>
 
 namespace rapteam::sdv_adapter {
-
-namespace {
-
-// Candidate names go into SVG text: escape what XML would read as markup.
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 std::string render_decision_svg(const Decision& decision, const sdv::SessionOptions& options,
                                 const std::vector<Candidate>& candidates) {
@@ -71,7 +44,7 @@ std::string render_decision_svg(const Decision& decision, const sdv::SessionOpti
     // The label goes right of the mark; when it would run off the image (its width estimated at
     // 0.6 em a character, about what a sans-serif font takes) it goes under the mark (over it at
     // the bottom edge), ending at the image's right edge, clear of its neighbours' labels.
-    const std::string label = escaped(c.name) + (chosen ? " (chosen)" : "");
+    const std::string label = rapteam::xml_escape(c.name) + (chosen ? " (chosen)" : "");
     const double font = unit * 0.022;
     const double width = 0.6 * font * static_cast<double>(c.name.size() + (chosen ? 9 : 0));
     double x = c.at.x + unit * 0.022;

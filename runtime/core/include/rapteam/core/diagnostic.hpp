@@ -1,5 +1,5 @@
-// Load errors in plans, rosters and scenarios: each names FILE:LINE:COL, what was found and what was
-// expected. A file with any error is rejected whole.
+// Load errors in plans, rosters and scenarios: each names FILE:LINE:COL, what was found and what
+// was expected. A file with any error is rejected whole.
 #pragma once
 
 #include <optional>
@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include <rapteam/core/did_you_mean.hpp>  // every reporter of diagnostics suggests names
 #include <rapteam/core/source_location.hpp>
 
 namespace rapteam {
@@ -51,9 +52,10 @@ T& Loaded<T>::get() {
   return *value;
 }
 
-/// The closest of `candidates` to `word` by edit distance, if close enough to be a likely typo
-/// ("did you mean 'FightFire'?").
-std::optional<std::string> did_you_mean(const std::string& word,
-                                        const std::vector<std::string>& candidates);
+/// Orders diagnostics as every tool prints them: by file in the order of `file_order` (files not
+/// in it after those, in no order among themselves), then by line and column; diagnostics at the
+/// same place keep their order. With no `file_order`, by line and column alone.
+void sort_diagnostics(std::vector<Diagnostic>& diagnostics,
+                      const std::vector<std::string>& file_order = {});
 
 }  // namespace rapteam
