@@ -1,5 +1,5 @@
 # The contracts other code implements: the RAP adapter interface and the transport interface.
-# Header-only; the wire formats are documented beside them in *.md.
+# Header-only. Messages are structs passed in process; there is no wire encoding yet.
 add_library(rapteam_interfaces INTERFACE)
 add_library(rapteam::interfaces ALIAS rapteam_interfaces)
 target_include_directories(rapteam_interfaces INTERFACE

@@ -11,9 +11,9 @@ packages=(
   libboost-dev          # Asio, Beast, Geometry (header-only parts)
   libeigen3-dev         # vectors, covariances, grids
   libsqlite3-dev        # journals, results, votes
-  nlohmann-json3-dev    # JSON wire messages and command-line JSON
+  nlohmann-json3-dev    # command-line JSON, plan-test reports
   libcli11-dev          # command-line parsing
-  libspdlog-dev libfmt-dev  # logging
+  libfmt-dev                # text formatting
   libgtest-dev libgmock-dev # tests
   libbenchmark-dev      # bench/
 )

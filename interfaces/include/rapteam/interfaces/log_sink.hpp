@@ -1,5 +1,6 @@
-// Where a proxy's log lines go. Injected like every other seam; the runtime ships a spdlog-backed
-// sink and a sink that keeps lines in memory for tests.
+// Where a proxy's log lines go. Injected like every other seam; the runtime ships only
+// NullLogSink (below), the default. A program that wants the lines implements LogSink itself (as
+// examples/01_fight_fire.cpp does, printing them).
 #pragma once
 
 #include <string_view>

@@ -1,7 +1,7 @@
 // The messages proxies exchange (seed 003: joint commitments, role allocation, capability and
-// progress information). In process they travel as these structs; over a network they are
-// encoded as versioned JSON (interfaces/wire-format.md). Each message type is a plain struct, so a
-// handler is an overload and a new type is a compile error wherever it is not handled.
+// progress information). They travel as these structs, through a Transport; the one transport
+// there is runs in process, so no wire encoding exists yet. Each message type is a plain struct, so
+// a handler is an overload and a new type is a compile error wherever it is not handled.
 #pragma once
 
 #include <array>

@@ -1,6 +1,7 @@
 // Communication between proxies (seed 003, Figure 3: the Communication component). A transport
-// delivers messages between named proxies; the in-process transport simulates a network
-// deterministically, a TCP transport crosses real ones. Proxies never see which.
+// delivers messages between named proxies. The one implementation, comm::InProcessTransport,
+// simulates a network deterministically (latency, loss); a transport over a real network would
+// implement the same interface, and proxies would not see the difference.
 #pragma once
 
 #include <functional>

@@ -2,8 +2,8 @@
 // Coordination, Adjustable Autonomy and role allocation (the Semantics), Communication (an
 // injected Transport) and the RAP Interface (an injected RapAdapter). Every event - a message, an
 // observation or answer from the RAP, a timer - is handled one at a time on the injected Executor
-// and followed by the settle loop, so the same proxy code runs in a simulation of thousands and
-// alone over TCP.
+// and followed by the settle loop, so the same proxy code runs in a simulation of thousands or
+// alone, whatever Transport and Executor it is given.
 #pragma once
 
 #include <memory>

@@ -1,7 +1,7 @@
 // A whole team in one process: one proxy per RAP of the roster, all on one simulated executor
 // and one in-process transport, each with the adapter a factory makes for it. This is what plan
 // tests, `rapteam bench allocate` and scenario runs are built on; the proxies are the same ones a
-// deployment runs over TCP.
+// deployment would run with its own Transport and Executor.
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,6 @@
-// The Team-Oriented Program model: plan templates as loaded from XML (seed 003, section 3, Figure 2,
-// plus the additions documented in docs/top-language.md). Built once by the loader, validated, and
-// read-only afterwards; plan *instances* are run-time state and live in the State component.
+// The Team-Oriented Program model: plan templates as loaded from XML (seed 003, section 3, Figure
+// 2, plus the additions documented in docs/top-language.md). Built once by the loader, validated,
+// and read-only afterwards; plan *instances* are run-time state and live in the State component.
 #pragma once
 
 #include <cstddef>
@@ -10,9 +10,9 @@
 #include <string_view>
 #include <vector>
 
+#include <rapteam/core/source_location.hpp>
 #include <rapteam/core/termination.hpp>
 #include <rapteam/core/time.hpp>
-#include <rapteam/core/source_location.hpp>
 
 namespace rapteam::top {
 
@@ -36,7 +36,7 @@ struct Condition {
   SourceLocation where;
 };
 
-/// How a joint commitment ends; shared with the wire format, hence defined in interfaces/.
+/// How a joint commitment ends; carried in messages, hence defined in interfaces/.
 using rapteam::Termination;
 using rapteam::to_string;
 
@@ -89,10 +89,10 @@ struct TimeLimit {
 /// <TeamPlanTemplate Name="Fight Fire">, as in seed 003 Figure 2 and its additions.
 struct PlanTemplate {
   std::string name;
-  std::string team;                         ///< <Team><Id Name="Response Team"/></Team>
-  SourceLocation team_where;                ///< where the team is named (the Id's Name value)
-  std::vector<Condition> preconditions;     ///< an OR of AND groups (one per <Precondition>)
-  std::vector<std::string> input_keys;      ///< sorted; every precondition group binds the same
+  std::string team;                      ///< <Team><Id Name="Response Team"/></Team>
+  SourceLocation team_where;             ///< where the team is named (the Id's Name value)
+  std::vector<Condition> preconditions;  ///< an OR of AND groups (one per <Precondition>)
+  std::vector<std::string> input_keys;   ///< sorted; every precondition group binds the same
   std::vector<Postcondition> postconditions;
   std::vector<RoleSpec> roles;
   std::vector<RoleConstraint> constraints;
