@@ -72,6 +72,47 @@ std::optional<Value> field_value(const std::string& text, const std::string& typ
   return Value(text);
 }
 
+// Every number a plan test writes, read through the bounded AttributeReader plans are read with: a
+// malformed or oversized value ("Seed" past 2^63 - 1, Delay="1e13") is a FILE:LINE:COL error when
+// the file is loaded, never an exception from std::stoull or a Duration that overflows.
+std::optional<std::int64_t> count_attribute(const Element& e, std::string_view name,
+                                            std::vector<Diagnostic>& errors) {
+  return xml::AttributeReader(e, errors).integer(name, {.min = 0});
+}
+std::optional<Duration> seconds_attribute(const Element& e, std::string_view name,
+                                          std::vector<Diagnostic>& errors) {
+  return xml::AttributeReader(e, errors).seconds(name);
+}
+std::optional<double> probability_attribute(const Element& e, std::string_view name,
+                                            std::vector<Diagnostic>& errors) {
+  return xml::AttributeReader(e, errors).real(name, {.min = 0, .max = 1});
+}
+
+/// Checks every numeric attribute of `e` and its descendants (the names mean the same wherever
+/// they appear in a plan-test file).
+void check_numbers(const Element& e, std::vector<Diagnostic>& errors) {
+  for (const std::string_view name : {"Seed", "Active", "Count", "Min", "Max"}) {
+    (void)count_attribute(e, name, errors);
+  }
+  for (const std::string_view name : {"Latency", "Delay", "Seconds"}) {
+    (void)seconds_attribute(e, name, errors);
+  }
+  (void)probability_attribute(e, "Loss", errors);
+  for (const Element& child : e.children) {
+    check_numbers(child, errors);
+  }
+}
+
+// Readers for a test that runs: the file's numbers were checked when it was loaded.
+std::optional<std::int64_t> count_of(const Element& e, std::string_view name) {
+  std::vector<Diagnostic> checked_at_load;
+  return count_attribute(e, name, checked_at_load);
+}
+std::optional<Duration> seconds_of(const Element& e, std::string_view name) {
+  std::vector<Diagnostic> checked_at_load;
+  return seconds_attribute(e, name, checked_at_load);
+}
+
 /// "Fight Fire[location=b3]" -> the instance as a proxy knows it, if it does.
 const state::PlanInstance* find_plan(TeamHarness& team, const std::string& proxy,
                                      const std::string& id) {
@@ -145,14 +186,15 @@ class TestRun {
         options.team.params.max_asked = *parsed;
       }
     }
-    if (const auto* a = step.attribute("Seed")) {
-      options.team.seed = std::stoull(a->value);
+    std::vector<Diagnostic> checked_at_load;
+    if (const auto seed = count_of(step, "Seed")) {
+      options.team.seed = static_cast<std::uint64_t>(*seed);
     }
-    if (const auto* a = step.attribute("Latency")) {
-      options.team.link.latency = seconds(std::stod(a->value));
+    if (const auto latency = seconds_of(step, "Latency")) {
+      options.team.link.latency = *latency;
     }
-    if (const auto* a = step.attribute("Loss")) {
-      options.team.link.loss = std::stod(a->value);
+    if (const auto loss = probability_attribute(step, "Loss", checked_at_load)) {
+      options.team.link.loss = *loss;
     }
   }
 
@@ -169,9 +211,8 @@ class TestRun {
       const auto answer = answers == "accept"   ? ScriptedRap::Answer::Accept
                           : answers == "reject" ? ScriptedRap::Answer::Reject
                                                 : ScriptedRap::Answer::Silent;
-      const auto* delay = step.attribute("Delay");
       team.rap(attr(step, "Id"))
-          .answer_offers(answer, delay != nullptr ? seconds(std::stod(delay->value)) : Duration{});
+          .answer_offers(answer, seconds_of(step, "Delay").value_or(Duration{}));
     } else if (name == "Sense") {
       Belief belief(attr(step, "Class"), attr(step, "Id"));
       for (const Element& field : step.children) {
@@ -185,7 +226,7 @@ class TestRun {
       }
       team.sense(attr(step, "Rap"), std::move(belief));
     } else if (name == "Advance") {
-      team.advance(seconds(std::stod(attr(step, "Seconds"))));
+      team.advance(seconds_of(step, "Seconds").value_or(Duration{}));
     } else if (name == "Settle") {
       if (!team.settle()) {
         fail(outcome, step,
@@ -237,7 +278,7 @@ class TestRun {
       }
     } else if (name == "ExpectPlans") {
       const auto active = team.active_plans(attr(step, "Template"));
-      const auto expected = std::stoul(attr(step, "Active"));
+      const auto expected = static_cast<std::size_t>(count_of(step, "Active").value_or(0));
       if (active.size() != expected) {
         fail(outcome, step,
              fmt::format("expected {} active {} plans, found {}: {}", expected,
@@ -269,7 +310,7 @@ class TestRun {
           holders.push_back(proxy->id());
         }
       }
-      if (holders.size() != std::stoul(attr(step, "Count"))) {
+      if (holders.size() != static_cast<std::size_t>(count_of(step, "Count").value_or(0))) {
         fail(outcome, step,
              fmt::format("expected {} RAP(s) to hold {}/{}, found {}: {}", attr(step, "Count"),
                          attr(step, "Plan"), attr(step, "Role"), holders.size(),
@@ -290,8 +331,8 @@ class TestRun {
         }
       }
       auto bound = [&](std::string_view a) -> std::optional<std::uint64_t> {
-        const auto* at = step.attribute(a);
-        return at != nullptr ? std::optional<std::uint64_t>(std::stoull(at->value)) : std::nullopt;
+        const auto n = count_of(step, a);
+        return n ? std::optional<std::uint64_t>(static_cast<std::uint64_t>(*n)) : std::nullopt;
       };
       const auto exact = bound("Count");
       const auto low = bound("Min");
@@ -308,7 +349,7 @@ class TestRun {
       }
     } else if (name == "ExpectOffers") {
       const auto count = team.rap(attr(step, "Rap")).offers().size();
-      if (count != std::stoul(attr(step, "Count"))) {
+      if (count != static_cast<std::size_t>(count_of(step, "Count").value_or(0))) {
         fail(outcome, step,
              fmt::format("expected {} to have been asked {} time(s), found {}", attr(step, "Rap"),
                          attr(step, "Count"), count));
@@ -324,7 +365,7 @@ class TestRun {
       }
     } else if (name == "ExpectAllocationRoles") {
       const auto count = team.rap(attr(step, "Rap")).holding(RoleKind::Allocation).size();
-      if (count != std::stoul(attr(step, "Count"))) {
+      if (count != static_cast<std::size_t>(count_of(step, "Count").value_or(0))) {
         fail(outcome, step,
              fmt::format("expected {} to hold {} role-allocation role(s), found {}",
                          attr(step, "Rap"), attr(step, "Count"), count));
@@ -370,6 +411,10 @@ LoadedTests load_tests(const std::filesystem::path& file) {
   }
   out.document = std::move(*document.value);
   const Element& root = out.document->root;
+  check_numbers(root, out.errors);
+  if (!out.errors.empty()) {
+    return out;
+  }
   const auto base = file.parent_path();
   auto resolve = [&](const Element& e) { return base / e.attribute("File")->value; };
   std::vector<std::filesystem::path> plan_files;
