@@ -4,15 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <rapteam/camera_adapter/roster_options.hpp>
+#include <rapteam/testing/recording_context.hpp>
 
-#include "recording_context.hpp"
+#include "camera_roles.hpp"
 
 namespace {
 
 using namespace rapteam;
 using namespace rapteam::camera_adapter;
-using camera_test::RecordingContext;
 using camera_test::role_with;
+using rapteam::testing::RecordingContext;
 
 top::RapSpec entry(std::string id, std::string adapter,
                    std::map<std::string, std::string, std::less<>> parameters) {
@@ -102,7 +103,7 @@ TEST(CameraDirectorRoster, TheFactoryLinksTheDirectorToTheCameraItNames) {
 
 TEST(CameraDirectorStore, KeepsEveryRequestAndEveryPeriodsFrame) {
   auto store = std::make_shared<camera::FrameStore>(":memory:");
-  RecordingContext context;
+  RecordingContext context{"director"};
   DirectorOptions o;
   o.roles.capabilities = {"WatchFire"};
   o.store = store;

@@ -11,7 +11,7 @@
 #include <rapteam/testing.hpp>
 #include <rapteam/top/loader.hpp>
 
-#include "recording_context.hpp"
+#include "camera_roles.hpp"
 
 namespace rapteam::testing {
 namespace {

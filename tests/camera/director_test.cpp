@@ -8,16 +8,17 @@
 
 #include <rapteam/camera_adapter/camera_rap.hpp>
 #include <rapteam/camera_adapter/director.hpp>
+#include <rapteam/testing/recording_context.hpp>
 
-#include "recording_context.hpp"
+#include "camera_roles.hpp"
 
 namespace {
 
 using namespace rapteam;
 using namespace rapteam::camera_adapter;
 using camera_test::real;
-using camera_test::RecordingContext;
 using camera_test::role_with;
+using rapteam::testing::RecordingContext;
 
 // Seed 002's camera (500 x 500, z in [40, 80], 4:3); a 4:3 rectangle of frame size z around (x, y).
 camera::Request frame_sized(double x, double y, double z, double want) {
@@ -36,7 +37,7 @@ DirectorOptions watching_fires() {
 }
 
 TEST(CameraDirector, FramesTheOnlyRequestEveryPeriodAndPostsIt) {
-  RecordingContext context;
+  RecordingContext context{"director"};
   CameraDirector director(DirectorOptions{});
   director.attach(context);
   director.submit(from_person(frame_sized(100, 120, 40, 40)));
@@ -59,7 +60,7 @@ TEST(CameraDirector, FramesTheOnlyRequestEveryPeriodAndPostsIt) {
 }
 
 TEST(CameraDirector, ASensorsRequestLapsesAndACancelledOneGoes) {
-  RecordingContext context;
+  RecordingContext context{"director"};
   CameraDirector director(DirectorOptions{});
   director.attach(context);
   const RequestId sensor = director.submit(FrameRequest{
@@ -81,7 +82,7 @@ TEST(CameraDirector, ASensorsRequestLapsesAndACancelledOneGoes) {
 }
 
 TEST(CameraDirector, RefusesUnusableRequestsAndOptions) {
-  RecordingContext context;
+  RecordingContext context{"director"};
   CameraDirector director(DirectorOptions{});
   EXPECT_THROW(director.submit(from_person(frame_sized(100, 100, 40, 40))), std::logic_error)
       << "not attached";
@@ -110,7 +111,7 @@ TEST(CameraDirector, RefusesUnusableRequestsAndOptions) {
 }
 
 TEST(CameraDirector, AWatchedRoleBoundToAPlaceIsARequestUntilRevoked) {
-  RecordingContext context;
+  RecordingContext context{"director"};
   DirectorOptions o = watching_fires();
   o.coverage_class = "FireInView";
   CameraDirector director(o);
@@ -132,8 +133,8 @@ TEST(CameraDirector, AWatchedRoleBoundToAPlaceIsARequestUntilRevoked) {
   director.assigned(fire);  // told twice: one request
   director.assigned(other);
   ASSERT_EQ(context.gave_up.size(), 1u);
-  EXPECT_EQ(context.gave_up[0].first, other.role);
-  EXPECT_NE(context.gave_up[0].second.find("FightFire"), std::string::npos);
+  EXPECT_EQ(context.gave_up[0].role, other.role);
+  EXPECT_NE(context.gave_up[0].reason.find("FightFire"), std::string::npos);
   ASSERT_EQ(director.requests().size(), 1u);
   const ActiveRequest& r = director.requests().begin()->second;
   EXPECT_EQ(r.source, camera::RequestSource::team_belief);
@@ -161,7 +162,7 @@ TEST(CameraDirector, AWatchedRoleBoundToAPlaceIsARequestUntilRevoked) {
 }
 
 TEST(CameraDirector, CommandsTheCameraWhichTakesItsServoTime) {
-  RecordingContext context;
+  RecordingContext context{"director"};
   auto ptz = std::make_shared<SimulatedPtz>(DirectorOptions{}.camera, seconds(0.4));
   DirectorOptions o;
   o.camera_device = ptz;
@@ -179,7 +180,7 @@ TEST(CameraDirector, CommandsTheCameraWhichTakesItsServoTime) {
 }
 
 TEST(SimulatedPtz, ClampsItsTargetAndAReplacedMoveTakesAFullServoTime) {
-  RecordingContext context;
+  RecordingContext context{"director"};
   SimulatedPtz ptz(camera::Camera{500, 500, 40, 80, 4, 3}, seconds(1), camera::Frame{0, 0, 40});
   EXPECT_THROW(ptz.move_to({1, 1, 40}), std::logic_error) << "not attached";
   ptz.attach(context.executor());

@@ -13,7 +13,7 @@
 #include <rapteam/sdv_adapter/roster_options.hpp>
 #include <rapteam/testing.hpp>
 
-#include "fake_rap_context.hpp"
+#include "decision_role.hpp"
 #include "temp_store.hpp"
 
 namespace rapteam::testing {

@@ -12,16 +12,17 @@
 
 #include <rapteam/sdv/store.hpp>
 #include <rapteam/sdv_adapter/crowd_rap.hpp>
+#include <rapteam/testing/recording_context.hpp>
 
-#include "fake_rap_context.hpp"
+#include "decision_role.hpp"
 #include "temp_store.hpp"
 
 namespace rapteam::sdv_adapter {
 namespace {
 
+using rapteam::testing::RecordingContext;
 using sdv::Point;
 using sdv_test::decision_role;
-using sdv_test::FakeRapContext;
 
 // A 100 x 100 image on a 20 x 20 grid (5-unit cells), sigma 4, the peak cut (seed 001) so that
 // every cluster whose peak reaches a tenth of the highest is a region: easy to check by hand.
@@ -67,7 +68,7 @@ class SdvCrowdRap : public ::testing::Test {
   }
   const Value* field(const Belief& b, const char* name) { return b.get(name); }
 
-  FakeRapContext context;
+  RecordingContext context{"crowd"};
   Recorder recorder;
   std::unique_ptr<CrowdRap> rap;
   std::vector<VoteReceipt> receipts;

@@ -8,14 +8,15 @@
 #include <gtest/gtest.h>
 
 #include <rapteam/sdv_adapter/simulated_crowd.hpp>
+#include <rapteam/testing/recording_context.hpp>
 
-#include "fake_rap_context.hpp"
+#include "decision_role.hpp"
 
 namespace rapteam::sdv_adapter {
 namespace {
 
+using rapteam::testing::RecordingContext;
 using sdv_test::decision_role;
-using sdv_test::FakeRapContext;
 
 CrowdRapOptions crowd_options() {
   CrowdRapOptions o;
@@ -41,7 +42,7 @@ struct Keep final : CrowdListener {
 
 // `images` periods of 30 s, the target moving around the image.
 CrowdRun run_crowd(std::uint64_t seed, int images) {
-  FakeRapContext context;
+  RecordingContext context{"crowd"};
   CrowdRap rap(crowd_options());
   rap.attach(context);
   Keep keep;
@@ -124,7 +125,7 @@ TEST(SdvSimulatedCrowd, LeadersEarnTheHighestScores) {
 }
 
 TEST(SdvSimulatedCrowd, BadOptionsAreRefused) {
-  FakeRapContext context;
+  RecordingContext context{"crowd"};
   CrowdRap rap(crowd_options());
   SimulatedCrowdOptions o;
   o.participation = 1.5;
@@ -138,7 +139,7 @@ TEST(SdvSimulatedCrowd, BadOptionsAreRefused) {
 }
 
 TEST(SdvSimulatedCrowd, VotersOutliveTheirCrowdSafely) {
-  FakeRapContext context;
+  RecordingContext context{"crowd"};
   auto rap = std::make_unique<CrowdRap>(crowd_options());
   rap->attach(context);
   SimulatedCrowd voters(*rap, {}, nullptr);

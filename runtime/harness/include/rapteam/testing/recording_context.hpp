@@ -1,8 +1,8 @@
 // A RapContext that records what an adapter tells its proxy, on a simulated executor: for testing
-// the camera adapters call by call, without a proxy in between.
+// an adapter's own behaviour call by call, without a proxy in between. The one fake context the
+// adapters' tests share (sdv's crowd RAPs, the camera director, ...).
 #pragma once
 
-#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -10,15 +10,22 @@
 #include <rapteam/comm/simulated_executor.hpp>
 #include <rapteam/interfaces/rap_adapter.hpp>
 
-namespace rapteam::camera_test {
+namespace rapteam::testing {
 
 class RecordingContext final : public RapContext {
  public:
-  explicit RecordingContext(RapId id = "director") : id_(std::move(id)) {}
+  struct GaveUp {
+    RoleRef role;
+    std::string reason;
+  };
+
+  /// The context of the RAP `id`; its clock starts at TimePoint{}.
+  explicit RecordingContext(RapId id) : id_(std::move(id)) {}
 
   const RapId& rap() const override { return id_; }
   TimePoint now() const override { return executor_.now(); }
   Executor& executor() override { return executor_; }
+  /// The executor, to advance time by hand.
   comm::SimulatedExecutor& clock() { return executor_; }
 
   void observe(Belief belief) override { observed.push_back(std::move(belief)); }
@@ -26,7 +33,7 @@ class RecordingContext final : public RapContext {
   void progress(const RoleRef&, double) override {}
   void done(const RoleRef& role) override { finished.push_back(role); }
   void give_up(const RoleRef& role, std::string reason) override {
-    gave_up.emplace_back(role, std::move(reason));
+    gave_up.push_back({role, std::move(reason)});
   }
   void report_capability(std::string, double) override {}
   void report_state(std::vector<Field> state) override { states.push_back(std::move(state)); }
@@ -50,44 +57,12 @@ class RecordingContext final : public RapContext {
   std::vector<Belief> observed;
   std::vector<std::pair<OfferId, bool>> answers;
   std::vector<RoleRef> finished;
-  std::vector<std::pair<RoleRef, std::string>> gave_up;
-  std::vector<std::vector<Field>> states;
+  std::vector<GaveUp> gave_up;
+  std::vector<std::vector<Field>> states;  ///< every report_state, in order
 
  private:
   RapId id_;
   comm::SimulatedExecutor executor_;
 };
 
-/// A domain role needing `capability` of a plan bound to `binding`.
-inline RoleInfo role_with(std::string capability, Binding binding,
-                          std::string plan = "Watch Fire") {
-  RoleInfo role;
-  role.kind = RoleKind::Domain;
-  role.name = capability;
-  role.capability = capability;
-  role.plan_template = plan;
-  role.binding = std::move(binding);
-  std::string key;
-  for (const Field& f : role.binding) {
-    key += (key.empty() ? "" : ",") + f.name + "=" + to_text(f.value);
-  }
-  role.role = RoleRef{plan + "[" + key + "]", capability};
-  return role;
-}
-
-/// A real-valued field of a belief (integers converted), or NaN.
-inline double real(const Belief& b, const std::string& field) {
-  const Value* v = b.get(field);
-  if (v == nullptr) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  if (const auto* d = std::get_if<double>(v)) {
-    return *d;
-  }
-  if (const auto* i = std::get_if<std::int64_t>(v)) {
-    return static_cast<double>(*i);
-  }
-  return std::numeric_limits<double>::quiet_NaN();
-}
-
-}  // namespace rapteam::camera_test
+}  // namespace rapteam::testing
