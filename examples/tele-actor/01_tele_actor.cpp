@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include <rapteam/core/lifetime.hpp>
 #include <rapteam/proxy/simulated_team.hpp>
 #include <rapteam/sdv/store.hpp>
 #include <rapteam/sdv_adapter/crowd_rap.hpp>
@@ -118,10 +119,7 @@ class TeleActorRap final : public RapAdapter {
     path_.push_back(direction);
     const std::int64_t step = step_of(role);
     context_->executor().schedule_after(
-        seconds(10), [this, alive = std::weak_ptr<bool>(alive_), role, step, direction] {
-          if (alive.expired()) {
-            return;
-          }
+        seconds(10), lifetime_.guard([this, role, step, direction](TeleActorRap&) {
           context_->observe(Belief("Arrival", "step-" + std::to_string(step))
                                 .set("step", step)
                                 .set("direction", direction)
@@ -130,7 +128,7 @@ class TeleActorRap final : public RapAdapter {
           if (step < last_step_) {
             context_->observe(step_belief(step + 1));  // the next voting image
           }
-        });
+        }));
   }
   void revoked(const RoleInfo&, RevokeReason) override {}
 
@@ -138,7 +136,7 @@ class TeleActorRap final : public RapAdapter {
   RapContext* context_ = nullptr;
   std::int64_t last_step_;
   std::vector<std::string>& path_;
-  std::shared_ptr<bool> alive_ = std::make_shared<bool>(true);
+  Lifetime<TeleActorRap> lifetime_{*this};  // a pending arrival does nothing once it is gone
 };
 
 // Keeps every decision the audience makes.

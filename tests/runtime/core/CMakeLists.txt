@@ -1,4 +1,4 @@
 # The core layer (runtime/core/): the helpers every component shares.
 rapteam_add_test(core_tests
-  SOURCES xml_escape_test.cpp did_you_mean_test.cpp sort_diagnostics_test.cpp
+  SOURCES xml_escape_test.cpp did_you_mean_test.cpp sort_diagnostics_test.cpp lifetime_test.cpp
   LIBS rapteam::core)

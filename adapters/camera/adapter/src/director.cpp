@@ -53,16 +53,14 @@ const DirectorOptions& checked(const DirectorOptions& o) {
 }  // namespace
 
 CameraDirector::CameraDirector(DirectorOptions options)
-    : options_(std::move(options)),
-      selector_(checked(options_).search),
-      self_(std::make_shared<CameraDirector*>(this)) {
+    : options_(std::move(options)), selector_(checked(options_).search) {
   if (options_.store) {
     session_ = options_.store->begin_session(options_.name, options_.camera, options_.search);
   }
 }
 
 CameraDirector::~CameraDirector() {
-  self_.reset();  // the period timer holds it weakly; no executor call (it may be gone)
+  lifetime_.end();  // the period timer must not run; no executor call (it may be gone)
 }
 
 void CameraDirector::attach(RapContext& context) {
@@ -70,22 +68,14 @@ void CameraDirector::attach(RapContext& context) {
   if (options_.camera_device) {
     options_.camera_device->attach(context.executor());
   }
-  timer_ = context.executor().schedule_after(options_.period,
-                                             [self = std::weak_ptr<CameraDirector*>(self_)] {
-                                               if (auto alive = self.lock()) {
-                                                 (*alive)->tick();
-                                               }
-                                             });
+  timer_ = context.executor().schedule_after(
+      options_.period, lifetime_.guard([](CameraDirector& self) { self.tick(); }));
 }
 
 void CameraDirector::tick() {
   run_period();
-  timer_ = context_->executor().schedule_after(options_.period,
-                                               [self = std::weak_ptr<CameraDirector*>(self_)] {
-                                                 if (auto alive = self.lock()) {
-                                                   (*alive)->tick();
-                                                 }
-                                               });
+  timer_ = context_->executor().schedule_after(
+      options_.period, lifetime_.guard([](CameraDirector& self) { self.tick(); }));
 }
 
 std::optional<camera::Request> CameraDirector::request_for(const RoleInfo& role) const {

@@ -35,11 +35,10 @@ SimulatedPtz::SimulatedPtz(camera::Camera ranges, Duration servo_time,
       servo_time_(servo_time),
       frame_(clamp_to_ranges(
           ranges_, start.value_or(camera::Frame{ranges.w / 2, ranges.h / 2, ranges.zmax}))),
-      target_(frame_),
-      self_(std::make_shared<SimulatedPtz*>(this)) {}
+      target_(frame_) {}
 
 SimulatedPtz::~SimulatedPtz() {
-  self_.reset();  // no executor call: it may be gone; the pending arrival sees a dead reference
+  lifetime_.end();  // no executor call: it may be gone; the pending arrival does nothing
 }
 
 void SimulatedPtz::attach(Executor& executor) {
@@ -63,11 +62,8 @@ void SimulatedPtz::move_to(camera::Frame target) {
   moving_ = true;
   target_ = target;
   ++moves_;
-  timer_ = executor_->schedule_after(servo_time_, [self = std::weak_ptr<SimulatedPtz*>(self_)] {
-    if (auto alive = self.lock()) {
-      (*alive)->arrive();
-    }
-  });
+  timer_ = executor_->schedule_after(servo_time_,
+                                     lifetime_.guard([](SimulatedPtz& self) { self.arrive(); }));
   notify(PtzEvent{PtzEvent::Kind::moving, target_});
 }
 

@@ -78,12 +78,11 @@ const DecisionSpec* CrowdRapOptions::decision(std::string_view capability) const
 
 CrowdRap::CrowdRap(CrowdRapOptions options)
     : options_(std::move(options)),
-      crowd_(checked(options_).crowd, options_.analysis, options_.store.get()),
-      self_(std::make_shared<CrowdRap*>(this)) {}
+      crowd_(checked(options_).crowd, options_.analysis, options_.store.get()) {}
 
 CrowdRap::~CrowdRap() {
-  // No executor call here: it may be gone already. The timer's weak reference dies with self_.
-  self_.reset();
+  // No executor call here: it may be gone already. The closing timer dies with the lifetime.
+  lifetime_.end();
   for (CrowdListener* listener : listeners()) {
     listener->detached(*this);
   }
@@ -239,12 +238,8 @@ void CrowdRap::start_next() {
     Active active{std::move(job), {}, 0, {}};
     active.period = OpenPeriod{next_period_++, active.job.role, active.job.attempt,
                                opens,          closes,          options_.analysis.session.grid};
-    active.timer =
-        context_->executor().schedule_at(closes, [self = std::weak_ptr<CrowdRap*>(self_)] {
-          if (auto alive = self.lock()) {
-            (*alive)->close_period();
-          }
-        });
+    active.timer = context_->executor().schedule_at(
+        closes, lifetime_.guard([](CrowdRap& self) { self.close_period(); }));
     active_ = std::move(active);
     const OpenPeriod period = active_->period;  // listeners may vote, which touches active_
     for (CrowdListener* listener : listeners()) {

@@ -39,11 +39,7 @@ void check_window(const PeriodWindow& w, const char* name) {
 }  // namespace
 
 SimulatedCrowd::SimulatedCrowd(CrowdRap& rap, SimulatedCrowdOptions options, TargetFn target)
-    : rap_(&rap),
-      options_(std::move(options)),
-      target_(std::move(target)),
-      engine_(options_.seed),
-      self_(std::make_shared<SimulatedCrowd*>(this)) {
+    : rap_(&rap), options_(std::move(options)), target_(std::move(target)), engine_(options_.seed) {
   if (options_.leaders < 0 || options_.followers < 0 || options_.noise < 0) {
     throw std::invalid_argument("SimulatedCrowdOptions: voter counts must not be negative");
   }
@@ -68,7 +64,7 @@ SimulatedCrowd::SimulatedCrowd(CrowdRap& rap, SimulatedCrowdOptions options, Tar
 }
 
 SimulatedCrowd::~SimulatedCrowd() {
-  self_.reset();
+  lifetime_.end();
   if (rap_ != nullptr) {
     rap_->unlisten(*this);
   }
@@ -85,7 +81,7 @@ VoterKind SimulatedCrowd::kind_of(std::string_view voter) const {
 
 void SimulatedCrowd::detached(CrowdRap& /*rap*/) {
   rap_ = nullptr;
-  self_ = std::make_shared<SimulatedCrowd*>(this);  // votes already scheduled must not run
+  lifetime_.renew();  // votes already scheduled must not run
 }
 
 double SimulatedCrowd::uniform() {
@@ -145,13 +141,10 @@ void SimulatedCrowd::period_opened(CrowdRap& rap, const OpenPeriod& period) {
     const TimePoint at =
         period.opens_at +
         Duration(static_cast<Duration::rep>(plan.when * static_cast<double>(length.count())));
-    rap.executor().schedule_at(
-        std::min(at, period.closes_at - Duration(1)),
-        [self = std::weak_ptr<SimulatedCrowd*>(self_), id = period.id, plan, grid] {
-          if (auto alive = self.lock()) {
-            (*alive)->cast(id, plan, grid);
-          }
-        });
+    rap.executor().schedule_at(std::min(at, period.closes_at - Duration(1)),
+                               lifetime_.guard([id = period.id, plan, grid](SimulatedCrowd& self) {
+                                 self.cast(id, plan, grid);
+                               }));
   }
 }
 

@@ -17,6 +17,7 @@
 #include <rapteam/camera/frame_store.hpp>
 #include <rapteam/camera/workload.hpp>
 #include <rapteam/camera_adapter/ptz_camera.hpp>
+#include <rapteam/core/lifetime.hpp>
 #include <rapteam/interfaces/rap_adapter.hpp>
 
 namespace rapteam::camera_adapter {
@@ -168,7 +169,7 @@ class CameraDirector final : public RapAdapter {
   std::vector<DirectorListener*> listeners_;
   std::uint64_t store_failures_ = 0;
   std::string last_store_error_;
-  std::shared_ptr<CameraDirector*> self_;
+  Lifetime<CameraDirector> lifetime_{*this};  // the period timer runs only while it lasts
 };
 
 }  // namespace rapteam::camera_adapter

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include <rapteam/camera/problem.hpp>
+#include <rapteam/core/lifetime.hpp>
 #include <rapteam/interfaces/executor.hpp>
 
 namespace rapteam::camera_adapter {
@@ -93,7 +94,7 @@ class SimulatedPtz final : public PtzCamera {
   std::uint64_t moves_ = 0;
   ObserverId next_observer_ = 1;
   std::map<ObserverId, Observer> observers_;
-  std::shared_ptr<SimulatedPtz*> self_;  // timers hold it weakly: a destroyed camera does nothing
+  Lifetime<SimulatedPtz> lifetime_{*this};  // a destroyed camera's arrival does nothing
 };
 
 }  // namespace rapteam::camera_adapter

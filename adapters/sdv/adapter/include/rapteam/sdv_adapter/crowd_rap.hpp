@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include <rapteam/core/lifetime.hpp>
 #include <rapteam/interfaces/rap_adapter.hpp>
 #include <rapteam/sdv/crowd.hpp>
 #include <rapteam/sdv/store.hpp>
@@ -187,7 +188,7 @@ class CrowdRap final : public RapAdapter {
   // Per capability: the candidates the last decision found inside, to retract them.
   std::map<std::string, std::vector<Candidate>, std::less<>> last_inside_;
   // Timer tasks hold a weak reference: a destroyed adapter's timers do nothing.
-  std::shared_ptr<CrowdRap*> self_;
+  Lifetime<CrowdRap> lifetime_{*this};  // a period's closing timer runs only while it lasts
 };
 
 }  // namespace rapteam::sdv_adapter

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include <rapteam/core/lifetime.hpp>
 #include <rapteam/sdv_adapter/crowd_rap.hpp>
 
 namespace rapteam::sdv_adapter {
@@ -97,7 +98,7 @@ class SimulatedCrowd final : public CrowdListener {
   std::mt19937_64 engine_;
   std::uint64_t counted_ = 0;
   std::uint64_t refused_ = 0;
-  std::shared_ptr<SimulatedCrowd*> self_;  // scheduled votes hold a weak reference
+  Lifetime<SimulatedCrowd> lifetime_{*this};  // scheduled votes run only while it lasts
 };
 
 }  // namespace rapteam::sdv_adapter
