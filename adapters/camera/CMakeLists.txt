@@ -16,8 +16,8 @@ rapteam_add_library(rapteam_camera ALIAS rapteam::camera INSTALL SOURCES
   src/frame_json.cpp
   src/svg.cpp
   src/frame_store.cpp)
-target_link_libraries(rapteam_camera
-  PRIVATE rapteam::core Boost::headers fmt::fmt nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads)
+target_link_libraries(rapteam_camera PUBLIC rapteam::core
+  PRIVATE Boost::headers fmt::fmt nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads)
 
 add_library(rapteam_camera_cli STATIC cli/frame_command.cpp)
 target_include_directories(rapteam_camera_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)

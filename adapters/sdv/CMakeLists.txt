@@ -19,8 +19,8 @@ rapteam_add_library(rapteam_sdv ALIAS rapteam::sdv INSTALL SOURCES
   src/voting_session.cpp
   src/crowd.cpp
   src/store.cpp)
-target_link_libraries(rapteam_sdv
-  PRIVATE rapteam::core Eigen3::Eigen nlohmann_json::nlohmann_json SQLite::SQLite3)
+target_link_libraries(rapteam_sdv PUBLIC rapteam::core
+  PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json SQLite::SQLite3)
 
 add_library(rapteam_sdv_cli STATIC cli/sdv_command.cpp)
 target_include_directories(rapteam_sdv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)

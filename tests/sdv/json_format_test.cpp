@@ -14,7 +14,7 @@ using namespace rapteam::sdv;
 std::string error_of(const std::string& json) {
   const ParsedRequest parsed = parse_analysis_request(json);
   EXPECT_FALSE(parsed) << json;
-  return parsed.error;
+  return parsed.error();
 }
 
 TEST(SdvJsonFormat, ReadsTheIssueFormatWithDefaults) {
@@ -24,8 +24,8 @@ TEST(SdvJsonFormat, ReadsTheIssueFormatWithDefaults) {
               {"voter": "bob", "x": 110, "y": 95, "t": 2, "sigma": 20},
               {"voter": "cy", "x": 105, "y": 108, "t": 3, "covariance": [[100, 20], [20, 50]]}]
   })");
-  ASSERT_TRUE(parsed) << parsed.error;
-  const AnalysisRequest& r = *parsed.request;
+  ASSERT_TRUE(parsed) << parsed.error();
+  const AnalysisRequest& r = parsed.value();
   EXPECT_EQ(r.grid.cols, 160);
   EXPECT_EQ(r.grid.rows, 160);
   EXPECT_EQ(r.consensus.cut, Cut::volume);
@@ -47,8 +47,8 @@ TEST(SdvJsonFormat, AVotersLaterVoteReplacesTheEarlierOne) {
               {"voter": "ann", "x": 80, "y": 80, "t": 9},
               {"voter": "bob", "x": 60, "y": 60, "t": 1}]
   })");
-  ASSERT_TRUE(parsed) << parsed.error;
-  const AnalysisRequest& r = *parsed.request;
+  ASSERT_TRUE(parsed) << parsed.error();
+  const AnalysisRequest& r = parsed.value();
   EXPECT_EQ(r.votes_read, 5u);
   ASSERT_EQ(r.votes.size(), 2u);
   EXPECT_EQ(r.votes[0].voter, "ann");       // voters in order of first appearance
@@ -63,9 +63,9 @@ TEST(SdvJsonFormat, PrintsTheIssueFormat) {
     "votes": [{"voter": "a", "x": 150, "y": 150, "t": 1}, {"voter": "b", "x": 153, "y": 148, "t": 2},
               {"voter": "c", "x": 450, "y": 300, "t": 3}]
   })");
-  ASSERT_TRUE(parsed) << parsed.error;
-  const ImageAnalysis analysis = analyze_request(*parsed.request);
-  const auto out = nlohmann::ordered_json::parse(format_analysis(*parsed.request, analysis, 12.5));
+  ASSERT_TRUE(parsed) << parsed.error();
+  const ImageAnalysis analysis = analyze_request(parsed.value());
+  const auto out = nlohmann::ordered_json::parse(format_analysis(parsed.value(), analysis, 12.5));
   std::vector<std::string> keys;
   for (const auto& item : out.items()) {
     keys.push_back(item.key());

@@ -24,9 +24,9 @@ TEST(SdvSvg, DrawsRegionsVotelsAndTheMajority) {
     "votes": [{"voter": "a<&>", "x": 150, "y": 150, "t": 1}, {"voter": "b", "x": 153, "y": 148, "t": 2},
               {"voter": "c", "x": 450, "y": 300, "t": 3}]
   })");
-  ASSERT_TRUE(parsed) << parsed.error;
-  const ImageAnalysis a = analyze_request(*parsed.request);
-  const std::string svg = render_svg(a.ensemble, a.consensus, parsed.request->votes);
+  ASSERT_TRUE(parsed) << parsed.error();
+  const ImageAnalysis a = analyze_request(parsed.value());
+  const std::string svg = render_svg(a.ensemble, a.consensus, parsed.value().votes);
   EXPECT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 640 ", 0), 0u);
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
   EXPECT_EQ(count(svg, "<path "), 2u);  // one outline per region

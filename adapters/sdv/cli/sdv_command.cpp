@@ -9,7 +9,6 @@
 
 #include <rapteam/sdv/json_format.hpp>
 #include <rapteam/sdv/svg.hpp>
-
 #include <rapteam/sdv_cli/commands.hpp>
 
 namespace rapteam::cli {
@@ -47,10 +46,10 @@ void run(const SdvArguments& args) {
   const sdv::ParsedRequest parsed = sdv::parse_analysis_request(text);
   if (!parsed) {
     std::fprintf(stderr, "rapteam sdv: %s: %s\n",
-                 args.input == "-" ? "<stdin>" : args.input.c_str(), parsed.error.c_str());
+                 args.input == "-" ? "<stdin>" : args.input.c_str(), parsed.error().c_str());
     throw CLI::RuntimeError(1);
   }
-  const sdv::AnalysisRequest& request = *parsed.request;
+  const sdv::AnalysisRequest& request = parsed.value();
   // The command, not the library, reads the clock: elapsed_us covers the analysis only.
   const auto start = std::chrono::steady_clock::now();
   const sdv::ImageAnalysis analysis = sdv::analyze_request(request);

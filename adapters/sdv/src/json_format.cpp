@@ -299,16 +299,14 @@ AnalysisRequest parse(std::string_view text) {
 }  // namespace
 
 ParsedRequest parse_analysis_request(std::string_view json) {
-  ParsedRequest out;
   try {
-    out.request = parse(json);
+    return parse(json);
   } catch (const InputError& e) {
-    out.error = e.what();
+    return ParsedRequest::failure(e.what());
   } catch (const Json::exception& e) {
     // Every access above is type-checked first; this is the net under that.
-    out.error = std::string("invalid input: ") + e.what();
+    return ParsedRequest::failure(std::string("invalid input: ") + e.what());
   }
-  return out;
 }
 
 ImageAnalysis analyze_request(const AnalysisRequest& request) {

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include <rapteam/core/checked.hpp>
 #include <rapteam/sdv/consensus.hpp>
 #include <rapteam/sdv/ensemble.hpp>
 #include <rapteam/sdv/voting_image.hpp>
@@ -27,12 +28,9 @@ struct AnalysisRequest {
   std::size_t votes_read = 0;  ///< votes in the input, before later ones replaced earlier ones
 };
 
-/// Either a request or the reason there is none.
-struct ParsedRequest {
-  std::optional<AnalysisRequest> request;
-  std::string error;  ///< "votes[2].x: 700 is outside the image width [0, 640]", ...
-  explicit operator bool() const { return request.has_value(); }
-};
+/// Either a request or the reason there is none ("votes[2].x: 700 is outside the image width
+/// [0, 640]", ...).
+using ParsedRequest = Checked<AnalysisRequest>;
 
 /// Parses and validates the input format. Never throws (short of running out of memory).
 [[nodiscard]] ParsedRequest parse_analysis_request(std::string_view json);
