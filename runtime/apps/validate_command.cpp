@@ -13,7 +13,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -198,21 +197,6 @@ void check_together(Session& session) {
   session.summary.push_back("checked together");
 }
 
-// Diagnostics in the order the files were named, then by position.
-void sort_by_file(std::vector<Diagnostic>& errors, const std::vector<std::string>& files) {
-  std::map<std::string, std::size_t> order;
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    order.emplace(files[i], i);
-  }
-  auto rank = [&](const Diagnostic& d) {
-    auto it = order.find(d.where.file);
-    return std::make_tuple(it == order.end() ? files.size() : it->second, d.where.line,
-                           d.where.column);
-  };
-  std::stable_sort(errors.begin(), errors.end(),
-                   [&](const Diagnostic& a, const Diagnostic& b) { return rank(a) < rank(b); });
-}
-
 void run_validate(const std::vector<std::string>& names,
                   const std::vector<command::DocumentType>& more,
                   const std::shared_ptr<const proxy::AdapterRegistry>& adapters) {
@@ -230,7 +214,7 @@ void run_validate(const std::vector<std::string>& names,
   }
   check_together(session);
   if (!session.errors.empty()) {
-    sort_by_file(session.errors, names);
+    sort_diagnostics(session.errors, names);  // in the order the files were named
     for (const auto& e : session.errors) {
       std::fprintf(stderr, "%s\n", e.str().c_str());
     }

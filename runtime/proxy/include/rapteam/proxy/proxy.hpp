@@ -3,7 +3,8 @@
 // this header does not expose), Communication (an injected Transport) and the RAP Interface (an
 // injected RapAdapter). Every event - a message, an observation or answer from the RAP, a timer -
 // is handled one at a time on the injected Executor and followed by the settle loop, so the same
-// proxy code runs in a simulation of thousands and alone over any Transport.
+// proxy code runs in a simulation of thousands or alone, whatever Transport and Executor it is
+// given.
 //
 // What a proxy holds is read through its queries, never its internals.
 #pragma once
