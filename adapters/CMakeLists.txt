@@ -2,12 +2,4 @@
 # without a proxy, plus the command and the adapter that fill its coordination role.
 # Each is optional (RAPTEAM_WITH_*) and finds its own dependencies; rescue is a domain that
 # composes the other two.
-if(RAPTEAM_WITH_SDV)
-  add_subdirectory(sdv)
-endif()
-if(RAPTEAM_WITH_CAMERA)
-  add_subdirectory(camera)
-endif()
-if(RAPTEAM_WITH_RESCUE)
-  add_subdirectory(rescue)
-endif()
+rapteam_add_component_subdirectories()

@@ -108,3 +108,15 @@ function(rapteam_embed_text target)
   add_dependencies(${target} ${target}_embed_${ARG_FUNCTION})
   target_sources(${target} PRIVATE "${output}")
 endfunction()
+
+# rapteam_add_component_subdirectories(): adds the folders sdv/, camera/ and rescue/ of the current
+# directory for each component this build has (RAPTEAM_WITH_SDV, _CAMERA, _RESCUE), in that order:
+# the same choice for adapters/, tests/ and bench/.
+function(rapteam_add_component_subdirectories)
+  foreach(component IN ITEMS sdv camera rescue)
+    string(TOUPPER ${component} upper)
+    if(RAPTEAM_WITH_${upper})
+      add_subdirectory(${component})
+    endif()
+  endforeach()
+endfunction()
