@@ -20,6 +20,13 @@ if(RAPTEAM_WITH_RESCUE AND NOT (RAPTEAM_WITH_SDV AND RAPTEAM_WITH_CAMERA))
   message(FATAL_ERROR "RAPTEAM_WITH_RESCUE composes the sdv and camera components: turn on "
                       "RAPTEAM_WITH_SDV and RAPTEAM_WITH_CAMERA, or turn RAPTEAM_WITH_RESCUE off")
 endif()
+# The SQLite wrapper of the core layer (rapteam::core_sqlite) is built for the components that keep
+# a store, and only then is SQLite needed.
+if(RAPTEAM_WITH_SDV OR RAPTEAM_WITH_CAMERA OR RAPTEAM_WITH_RESCUE)
+  set(RAPTEAM_WITH_SQLITE ON)
+else()
+  set(RAPTEAM_WITH_SQLITE OFF)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)

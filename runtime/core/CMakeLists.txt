@@ -8,3 +8,8 @@ rapteam_add_library(rapteam_core ALIAS rapteam::core INSTALL SOURCES
   did_you_mean.cpp
   xml_escape.cpp)
 target_link_libraries(rapteam_core PUBLIC rapteam::interfaces PRIVATE fmt::fmt)
+
+# rapteam::core_sqlite: the stores' SQLite wrapper, only where a component keeps a store.
+if(RAPTEAM_WITH_SQLITE)
+  add_subdirectory(sqlite)
+endif()

@@ -2,3 +2,8 @@
 rapteam_add_test(core_tests
   SOURCES xml_escape_test.cpp did_you_mean_test.cpp sort_diagnostics_test.cpp lifetime_test.cpp
   LIBS rapteam::core)
+
+# The stores' SQLite wrapper (runtime/core/sqlite/), built with any component that keeps a store.
+if(RAPTEAM_WITH_SQLITE)
+  rapteam_add_test(core_sqlite_tests SOURCES sqlite_test.cpp LIBS rapteam::core_sqlite)
+endif()
