@@ -1,7 +1,7 @@
-#include <rapteam/core/sqlite.hpp>
-
 #include <fmt/format.h>
 #include <sqlite3.h>
+
+#include <rapteam/core/sqlite.hpp>
 
 namespace rapteam::sqlite {
 
@@ -25,8 +25,8 @@ std::string excerpt(std::string_view sql) {
 }  // namespace
 
 Database::Database(std::string file) : file_(std::move(file)) {
-  const int rc = sqlite3_open_v2(file_.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
-                                 nullptr);
+  const int rc =
+      sqlite3_open_v2(file_.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
   if (rc != SQLITE_OK) {
     const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     sqlite3_close_v2(db_);
@@ -42,7 +42,9 @@ Database::Database(std::string file) : file_(std::move(file)) {
 }
 
 // close_v2: should a statement still be alive, the connection closes when it is finalized.
-Database::~Database() { sqlite3_close_v2(db_); }
+Database::~Database() {
+  sqlite3_close_v2(db_);
+}
 
 void Database::exec(std::string_view sql) const {
   const std::string text(sql);
@@ -54,9 +56,13 @@ void Database::exec(std::string_view sql) const {
   }
 }
 
-std::int64_t Database::last_insert_rowid() const { return sqlite3_last_insert_rowid(db_); }
+std::int64_t Database::last_insert_rowid() const {
+  return sqlite3_last_insert_rowid(db_);
+}
 
-std::int64_t Database::changes() const { return sqlite3_changes64(db_); }
+std::int64_t Database::changes() const {
+  return sqlite3_changes64(db_);
+}
 
 void Database::fail(std::string_view what) const {
   throw StoreError(fmt::format("{}: {}: {}", file_, what, sqlite3_errmsg(db_)));
@@ -75,7 +81,9 @@ Statement::Statement(const Database& db, std::string_view sql) : db_(&db) {
 }
 
 // Finalize's return code repeats the last step's failure, which step() has already reported.
-Statement::~Statement() { sqlite3_finalize(stmt_); }
+Statement::~Statement() {
+  sqlite3_finalize(stmt_);
+}
 
 Statement& Statement::check(int rc, int i) {
   if (rc != SQLITE_OK) {
@@ -86,20 +94,27 @@ Statement& Statement::check(int rc, int i) {
   return *this;
 }
 
-Statement& Statement::bind(int i, double v) { return check(sqlite3_bind_double(stmt_, i, v), i); }
+Statement& Statement::bind(int i, double v) {
+  return check(sqlite3_bind_double(stmt_, i, v), i);
+}
 Statement& Statement::bind(int i, std::int64_t v) {
   return check(sqlite3_bind_int64(stmt_, i, v), i);
 }
-Statement& Statement::bind(int i, int v) { return check(sqlite3_bind_int(stmt_, i, v), i); }
-Statement& Statement::bind(int i, std::uint64_t v) { return bind(i, static_cast<std::int64_t>(v)); }
+Statement& Statement::bind(int i, int v) {
+  return check(sqlite3_bind_int(stmt_, i, v), i);
+}
+Statement& Statement::bind(int i, std::uint64_t v) {
+  return bind(i, static_cast<std::int64_t>(v));
+}
 Statement& Statement::bind(int i, std::string_view v) {
-  return check(sqlite3_bind_text64(stmt_, i, v.data(), v.size(), SQLITE_TRANSIENT, SQLITE_UTF8),
-               i);
+  return check(sqlite3_bind_text64(stmt_, i, v.data(), v.size(), SQLITE_TRANSIENT, SQLITE_UTF8), i);
 }
 Statement& Statement::bind(int i, std::optional<double> v) {
   return v ? bind(i, *v) : bind_null(i);
 }
-Statement& Statement::bind_null(int i) { return check(sqlite3_bind_null(stmt_, i), i); }
+Statement& Statement::bind_null(int i) {
+  return check(sqlite3_bind_null(stmt_, i), i);
+}
 
 bool Statement::step() {
   const int rc = sqlite3_step(stmt_);
@@ -111,8 +126,8 @@ bool Statement::step() {
   }
   const std::string message = sqlite3_errmsg(db_->handle());
   reset();
-  throw StoreError(fmt::format("{}: \"{}\" failed: {}", db_->file(), excerpt(sqlite3_sql(stmt_)),
-                               message));
+  throw StoreError(
+      fmt::format("{}: \"{}\" failed: {}", db_->file(), excerpt(sqlite3_sql(stmt_)), message));
 }
 
 void Statement::run() {
@@ -128,9 +143,15 @@ void Statement::reset() {
   sqlite3_clear_bindings(stmt_);
 }
 
-double Statement::column_double(int i) const { return sqlite3_column_double(stmt_, i); }
-std::int64_t Statement::column_int(int i) const { return sqlite3_column_int64(stmt_, i); }
-bool Statement::column_null(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
+double Statement::column_double(int i) const {
+  return sqlite3_column_double(stmt_, i);
+}
+std::int64_t Statement::column_int(int i) const {
+  return sqlite3_column_int64(stmt_, i);
+}
+bool Statement::column_null(int i) const {
+  return sqlite3_column_type(stmt_, i) == SQLITE_NULL;
+}
 std::string Statement::column_text(int i) const {
   const auto* text = reinterpret_cast<const char*>(sqlite3_column_text(stmt_, i));
   return text != nullptr
@@ -138,7 +159,9 @@ std::string Statement::column_text(int i) const {
              : std::string();
 }
 
-Transaction::Transaction(const Database& db) : db_(db) { db_.exec("BEGIN IMMEDIATE"); }
+Transaction::Transaction(const Database& db) : db_(db) {
+  db_.exec("BEGIN IMMEDIATE");
+}
 
 Transaction::~Transaction() {
   if (!done_) {

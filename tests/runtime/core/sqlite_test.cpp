@@ -57,8 +57,8 @@ TEST_F(Sqlite, AStatementThatFailsToPrepareNamesTheFile) {
     Statement s(db, "SELECT x FROM no_such_table");
     FAIL() << "prepared a statement on a missing table";
   } catch (const StoreError& e) {
-    EXPECT_THAT(e.what(), AllOf(HasSubstr(file()), HasSubstr("cannot prepare"),
-                                HasSubstr("no_such_table")));
+    EXPECT_THAT(e.what(),
+                AllOf(HasSubstr(file()), HasSubstr("cannot prepare"), HasSubstr("no_such_table")));
   }
 }
 
@@ -81,8 +81,8 @@ TEST_F(Sqlite, ABindOutOfRangeIsAStoreErrorNamingTheFile) {
     insert.bind(2, std::int64_t{7});
     FAIL() << "bound a parameter the statement does not have";
   } catch (const StoreError& e) {
-    EXPECT_THAT(e.what(), AllOf(HasSubstr(file()), HasSubstr("bind parameter 2"),
-                                HasSubstr("out of range")));
+    EXPECT_THAT(e.what(),
+                AllOf(HasSubstr(file()), HasSubstr("bind parameter 2"), HasSubstr("out of range")));
   }
   EXPECT_THROW(insert.bind(0, 1.5), StoreError);
   EXPECT_THROW(insert.bind_null(3), StoreError);
