@@ -3,7 +3,6 @@
 # majority region, leadership and collaboration, voting sessions and their SQLite store, the JSON
 # format of `rapteam sdv` and its SVG drawing. rapteam_sdv_cli adds the command to `rapteam`.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE GLOBAL)
-find_package(SQLite3 REQUIRED GLOBAL)
 
 rapteam_add_library(rapteam_sdv ALIAS rapteam::sdv INSTALL SOURCES
   src/image_grid.cpp
@@ -20,7 +19,7 @@ rapteam_add_library(rapteam_sdv ALIAS rapteam::sdv INSTALL SOURCES
   src/crowd.cpp
   src/store.cpp)
 target_link_libraries(rapteam_sdv PUBLIC rapteam::core
-  PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json SQLite::SQLite3)
+  PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json rapteam::core_sqlite)
 
 add_library(rapteam_sdv_cli STATIC cli/sdv_command.cpp)
 target_include_directories(rapteam_sdv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)

@@ -1,17 +1,17 @@
 #include <nlohmann/json.hpp>
 
+#include <rapteam/core/sqlite.hpp>
 #include <rapteam/sdv/json_format.hpp>
 #include <rapteam/sdv/store.hpp>
-
-#include "sqlite.hpp"
 
 namespace rapteam::sdv {
 
 namespace {
 
-using detail::Database;
-using detail::Statement;
-using detail::Transaction;
+using sqlite::Database;
+using sqlite::ResetOnExit;
+using sqlite::Statement;
+using sqlite::Transaction;
 using Json = nlohmann::ordered_json;
 
 // Version 1 of the schema. Times are seconds on the caller's clock; image-relative times (t,
@@ -157,7 +157,7 @@ struct SdvStore::Impl {
   Statement select_result{db, "SELECT analysis FROM results WHERE image = ?1"};
 
   std::size_t images_of(std::string_view crowd) {
-    const detail::ResetOnExit guard(crowd_images);
+    const ResetOnExit guard(crowd_images);
     crowd_images.bind(1, crowd);
     return crowd_images.step() ? static_cast<std::size_t>(crowd_images.column_int(0)) : 0;
   }
@@ -177,7 +177,7 @@ ImageId SdvStore::open_image(std::string_view crowd, const SessionOptions& optio
       .bind(3, duration)
       .bind(4, options_json(options));
   impl_->insert_image.run();
-  const ImageId id = sqlite3_last_insert_rowid(impl_->db.handle());
+  const ImageId id = impl_->db.last_insert_rowid();
   tx.commit();
   return id;
 }
@@ -209,7 +209,7 @@ void SdvStore::close_image(ImageId image, std::string_view crowd, const ImageOut
   }
   Statement& close = impl_->close_image;
   close.bind(1, image).bind(2, static_cast<std::int64_t>(stored)).bind(3, outcome.duration).run();
-  if (sqlite3_changes(impl_->db.handle()) != 1) {
+  if (impl_->db.changes() != 1) {
     throw StoreError("image " + std::to_string(image) + " is not an open voting image");
   }
   const Consensus& c = outcome.consensus;
@@ -255,7 +255,7 @@ void SdvStore::close_image(ImageId image, std::string_view crowd, const ImageOut
 
 std::size_t SdvStore::abandon_open_images(std::string_view crowd) {
   impl_->abandon.bind(1, crowd).run();
-  return static_cast<std::size_t>(sqlite3_changes(impl_->db.handle()));
+  return static_cast<std::size_t>(impl_->db.changes());
 }
 
 LeadershipBoard SdvStore::load_leadership(std::string_view crowd,
@@ -263,7 +263,7 @@ LeadershipBoard SdvStore::load_leadership(std::string_view crowd,
   const std::size_t images = impl_->images_of(crowd);
   std::vector<LeadershipBoard::VoterState> voters;
   Statement& s = impl_->select_leadership;
-  const detail::ResetOnExit guard(s);
+  const ResetOnExit guard(s);
   s.bind(1, crowd);
   while (s.step()) {
     LeadershipBoard::VoterState v;
@@ -292,7 +292,7 @@ std::size_t SdvStore::closed_images(std::string_view crowd) const {
 std::vector<Votel> SdvStore::votels(ImageId image) const {
   std::vector<Votel> out;
   Statement& s = impl_->select_votels;
-  const detail::ResetOnExit guard(s);
+  const ResetOnExit guard(s);
   s.bind(1, image);
   while (s.step()) {
     Votel v;
@@ -309,7 +309,7 @@ std::vector<Votel> SdvStore::votels(ImageId image) const {
 
 std::optional<std::string> SdvStore::result(ImageId image) const {
   Statement& s = impl_->select_result;
-  const detail::ResetOnExit guard(s);
+  const ResetOnExit guard(s);
   s.bind(1, image);
   std::optional<std::string> out;
   if (s.step()) {
@@ -320,7 +320,7 @@ std::optional<std::string> SdvStore::result(ImageId image) const {
 
 std::string SdvStore::image_state(ImageId image) const {
   Statement& s = impl_->image_state;
-  const detail::ResetOnExit guard(s);
+  const ResetOnExit guard(s);
   s.bind(1, image);
   return s.step() ? s.column_text(0) : std::string();
 }

@@ -7,22 +7,20 @@
 #include <memory>
 #include <optional>
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <rapteam/core/store_error.hpp>
 #include <rapteam/sdv/leadership.hpp>
 #include <rapteam/sdv/voting_image.hpp>
 #include <rapteam/sdv/voting_session.hpp>
 
 namespace rapteam::sdv {
 
-/// A store could not be opened or written (SQLite's message included).
-class StoreError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// A store could not be opened or written: the one store error of rapteam (SQLite's message and
+/// the file included), named here because this library's interface throws it.
+using StoreError = rapteam::StoreError;
 
 /// Identifies one voting image in a store.
 using ImageId = std::int64_t;
