@@ -1,11 +1,11 @@
-// The camera store on the sqlite3 C API: prepared statements kept for the store's life, explicit
+// The camera store on rapteam::sqlite: prepared statements kept for the store's life, explicit
 // transactions for batches, WAL journal, schema versioned through PRAGMA user_version.
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-#include <sqlite3.h>
 
 #include <rapteam/camera/frame_json.hpp>
 #include <rapteam/camera/frame_store.hpp>
+#include <rapteam/core/sqlite.hpp>
 
 namespace rapteam::camera {
 namespace {
@@ -45,128 +45,16 @@ CREATE TABLE frame (
 );
 )sql";
 
-[[noreturn]] void fail(sqlite3* db, const std::string& what) {
-  throw StoreError(fmt::format("{}: {}", what, db ? sqlite3_errmsg(db) : "out of memory"));
+using sqlite::Database;
+using sqlite::ResetOnExit;
+using sqlite::Statement;
+using sqlite::Transaction;
+
+int pragma_int(const Database& db, const char* sql) {
+  Statement s(db, sql);
+  const ResetOnExit reset(s);
+  return s.step() ? static_cast<int>(s.column_int(0)) : 0;
 }
-
-void exec(sqlite3* db, const char* sql, const char* what) {
-  char* message = nullptr;
-  if (sqlite3_exec(db, sql, nullptr, nullptr, &message) != SQLITE_OK) {
-    const std::string text = message ? message : "unknown error";
-    sqlite3_free(message);
-    throw StoreError(fmt::format("{}: {}", what, text));
-  }
-}
-
-int pragma_int(sqlite3* db, const char* sql) {
-  sqlite3_stmt* stmt = nullptr;
-  if (sqlite3_prepare_v2(db, sql, -1, &stmt, nullptr) != SQLITE_OK) {
-    fail(db, std::string("reading ") + sql);
-  }
-  int value = 0;
-  if (sqlite3_step(stmt) == SQLITE_ROW) {
-    value = sqlite3_column_int(stmt, 0);
-  }
-  sqlite3_finalize(stmt);
-  return value;
-}
-
-// A prepared statement, reset after each use.
-class Statement {
- public:
-  Statement(sqlite3* db, const char* sql) : db_(db) {
-    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
-      fail(db, fmt::format("preparing \"{}\"", sql));
-    }
-  }
-  ~Statement() { sqlite3_finalize(stmt_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-
-  Statement& bind(int i, std::int64_t v) {
-    check(sqlite3_bind_int64(stmt_, i, v));
-    return *this;
-  }
-  Statement& bind(int i, std::uint64_t v) { return bind(i, static_cast<std::int64_t>(v)); }
-  Statement& bind(int i, double v) {
-    check(sqlite3_bind_double(stmt_, i, v));
-    return *this;
-  }
-  Statement& bind(int i, std::string_view v) {
-    check(sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
-    return *this;
-  }
-  Statement& bind_null(int i) {
-    check(sqlite3_bind_null(stmt_, i));
-    return *this;
-  }
-  /// Steps once; true while there is a row. Resets when done.
-  bool step(const char* what) {
-    const int rc = sqlite3_step(stmt_);
-    if (rc == SQLITE_ROW) {
-      return true;
-    }
-    sqlite3_reset(stmt_);
-    sqlite3_clear_bindings(stmt_);
-    if (rc != SQLITE_DONE) {
-      fail(db_, what);
-    }
-    return false;
-  }
-  void reset() {
-    sqlite3_reset(stmt_);
-    sqlite3_clear_bindings(stmt_);
-  }
-  void run(const char* what) {
-    while (step(what)) {
-    }
-  }
-  std::int64_t integer(int column) const { return sqlite3_column_int64(stmt_, column); }
-  double real(int column) const { return sqlite3_column_double(stmt_, column); }
-  bool is_null(int column) const { return sqlite3_column_type(stmt_, column) == SQLITE_NULL; }
-  std::string text(int column) const {
-    const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(stmt_, column));
-    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, column)))
-             : std::string();
-  }
-
- private:
-  void check(int rc) {
-    if (rc != SQLITE_OK) {
-      fail(db_, "binding a value");
-    }
-  }
-  sqlite3* db_;
-  sqlite3_stmt* stmt_ = nullptr;
-};
-
-// BEGIN ... COMMIT, rolled back if left by an exception.
-class Transaction {
- public:
-  explicit Transaction(sqlite3* db) : db_(db) {
-    exec(db, "BEGIN IMMEDIATE", "starting a transaction");
-  }
-  ~Transaction() {
-    if (db_) {
-      sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    }
-  }
-  Transaction(const Transaction&) = delete;
-  Transaction& operator=(const Transaction&) = delete;
-  void commit() {
-    exec(db_, "COMMIT", "committing");
-    db_ = nullptr;
-  }
-
- private:
-  sqlite3* db_;
-};
-
-// Leaves a statement reusable however the reading loop ends.
-struct ResetOnExit {
-  Statement& statement;
-  ~ResetOnExit() { statement.reset(); }
-};
 
 RequestSource source_from(const std::string& text) {
   for (RequestSource s : {RequestSource::motion_sensor, RequestSource::team_belief}) {
@@ -177,96 +65,69 @@ RequestSource source_from(const std::string& text) {
   return RequestSource::person;
 }
 
+// Checks the schema of an opened file, or creates it in a new one; returns the version.
+int check_schema(const Database& db) {
+  db.exec("PRAGMA foreign_keys = ON");
+  const int version = pragma_int(db, "PRAGMA user_version");
+  if (version == 0) {
+    if (pragma_int(db, "SELECT count(*) FROM sqlite_master") != 0) {
+      throw StoreError(
+          fmt::format("{} is a SQLite file but not a rapteam camera store", db.file()));
+    }
+    Transaction create(db);
+    db.exec(kSchema);
+    db.exec(fmt::format("PRAGMA application_id = {}", kApplicationId));
+    db.exec(fmt::format("PRAGMA user_version = {}", FrameStore::kSchemaVersion));
+    create.commit();
+  } else if (pragma_int(db, "PRAGMA application_id") != kApplicationId) {
+    throw StoreError(fmt::format("{} is a SQLite file but not a rapteam camera store", db.file()));
+  } else if (version > FrameStore::kSchemaVersion) {
+    throw StoreError(fmt::format(
+        "{} has camera store schema {}, newer than this rapteam reads ({}); upgrade rapteam",
+        db.file(), version, FrameStore::kSchemaVersion));
+  }
+  // WAL: readers (a report, a viewer) do not block the camera director writing each period.
+  // An in-memory database has no WAL and keeps its "memory" journal.
+  db.exec("PRAGMA journal_mode = WAL");
+  db.exec("PRAGMA synchronous = NORMAL");
+  return version;
+}
+
 }  // namespace
 
-struct FrameStore::Statements {
-  explicit Statements(sqlite3* db)
-      : insert_session(db, "INSERT INTO session (label, camera, options) VALUES (?, ?, ?)"),
-        select_session(db, "SELECT id, label, camera, options FROM session WHERE id = ?"),
-        insert_request(db,
-                       "INSERT INTO request (session, id, source, arrival, departure, z, polygon) "
-                       "VALUES (?, ?, ?, ?, ?, ?, ?)"),
-        update_departure(db, "UPDATE request SET departure = ? WHERE session = ? AND id = ?"),
-        select_requests(db,
-                        "SELECT id, source, arrival, departure, z, polygon FROM request "
-                        "WHERE session = ? ORDER BY id"),
-        insert_frame(db,
-                     "INSERT INTO frame (session, period, x, y, z, satisfaction, evaluated, "
-                     "lattice_points, elapsed_us, active_requests) "
-                     "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        select_frames(db,
-                      "SELECT period, x, y, z, satisfaction, evaluated, lattice_points, "
-                      "elapsed_us, active_requests FROM frame WHERE session = ? ORDER BY period") {}
+struct FrameStore::Impl {
+  explicit Impl(const std::string& path) : db(path), schema(check_schema(db)) {}
 
-  Statement insert_session, select_session, insert_request, update_departure, select_requests,
-      insert_frame, select_frames;
+  // Declaration order matters: the schema must exist before the statements are prepared, and the
+  // statements are finalized before the connection closes.
+  Database db;
+  int schema;
+  Statement insert_session{db, "INSERT INTO session (label, camera, options) VALUES (?, ?, ?)"};
+  Statement select_session{db, "SELECT id, label, camera, options FROM session WHERE id = ?"};
+  Statement insert_request{db,
+                           "INSERT INTO request (session, id, source, arrival, departure, z, "
+                           "polygon) VALUES (?, ?, ?, ?, ?, ?, ?)"};
+  Statement update_departure{db, "UPDATE request SET departure = ? WHERE session = ? AND id = ?"};
+  Statement select_requests{db,
+                            "SELECT id, source, arrival, departure, z, polygon FROM request "
+                            "WHERE session = ? ORDER BY id"};
+  Statement insert_frame{db,
+                         "INSERT INTO frame (session, period, x, y, z, satisfaction, evaluated, "
+                         "lattice_points, elapsed_us, active_requests) "
+                         "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"};
+  Statement select_frames{db,
+                          "SELECT period, x, y, z, satisfaction, evaluated, lattice_points, "
+                          "elapsed_us, active_requests FROM frame WHERE session = ? ORDER BY "
+                          "period"};
 };
 
-FrameStore::FrameStore(const std::string& path) {
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
-      SQLITE_OK) {
-    const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw StoreError(fmt::format("cannot open camera store {}: {}", path, message));
-  }
-  try {
-    sqlite3_busy_timeout(db_, 5000);
-    exec(db_, "PRAGMA foreign_keys = ON", "enabling foreign keys");
-    const int version = pragma_int(db_, "PRAGMA user_version");
-    if (version == 0) {
-      if (pragma_int(db_, "SELECT count(*) FROM sqlite_master") != 0) {
-        throw StoreError(fmt::format("{} is a SQLite file but not a rapteam camera store", path));
-      }
-      Transaction create(db_);
-      exec(db_, kSchema, "creating the camera store schema");
-      exec(db_, fmt::format("PRAGMA application_id = {}", kApplicationId).c_str(), "marking");
-      exec(db_, fmt::format("PRAGMA user_version = {}", kSchemaVersion).c_str(), "versioning");
-      create.commit();
-    } else if (pragma_int(db_, "PRAGMA application_id") != kApplicationId) {
-      throw StoreError(fmt::format("{} is a SQLite file but not a rapteam camera store", path));
-    } else if (version > kSchemaVersion) {
-      throw StoreError(fmt::format(
-          "{} has camera store schema {}, newer than this rapteam reads ({}); upgrade rapteam",
-          path, version, kSchemaVersion));
-    }
-    // WAL: readers (a report, a viewer) do not block the camera director writing each period.
-    // An in-memory database has no WAL and keeps its "memory" journal.
-    exec(db_, "PRAGMA journal_mode = WAL", "enabling WAL");
-    exec(db_, "PRAGMA synchronous = NORMAL", "setting synchronous");
-    statements_ = std::make_unique<Statements>(db_);
-  } catch (...) {
-    statements_.reset();
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw;
-  }
-}
-
-FrameStore::~FrameStore() {
-  statements_.reset();  // statements before the connection
-  if (db_) {
-    sqlite3_close(db_);
-  }
-}
-
-FrameStore::FrameStore(FrameStore&& other) noexcept
-    : db_(std::exchange(other.db_, nullptr)), statements_(std::move(other.statements_)) {}
-
-FrameStore& FrameStore::operator=(FrameStore&& other) noexcept {
-  if (this != &other) {
-    statements_.reset();
-    if (db_) {
-      sqlite3_close(db_);
-    }
-    db_ = std::exchange(other.db_, nullptr);
-    statements_ = std::move(other.statements_);
-  }
-  return *this;
-}
+FrameStore::FrameStore(const std::string& path) : impl_(std::make_unique<Impl>(path)) {}
+FrameStore::~FrameStore() = default;
+FrameStore::FrameStore(FrameStore&&) noexcept = default;
+FrameStore& FrameStore::operator=(FrameStore&&) noexcept = default;
 
 int FrameStore::schema_version() const {
-  return pragma_int(db_, "PRAGMA user_version");
+  return pragma_int(impl_->db, "PRAGMA user_version");
 }
 
 std::int64_t FrameStore::begin_session(std::string_view label, const Camera& camera,
@@ -277,26 +138,26 @@ std::int64_t FrameStore::begin_session(std::string_view label, const Camera& cam
   const nlohmann::ordered_json options_json = {
       {"eps", options.epsilon},
       {"algorithm", options.algorithm == Algorithm::exhaustive_lattice ? "lattice" : "bnb"}};
-  Statement& s = statements_->insert_session;
-  const ResetOnExit reset{s};
+  Statement& s = impl_->insert_session;
+  const ResetOnExit reset(s);
   s.bind(1, label)
       .bind(2, std::string_view(camera_json.dump()))
       .bind(3, std::string_view(options_json.dump()))
-      .run("recording a session");
-  return sqlite3_last_insert_rowid(db_);
+      .run();
+  return impl_->db.last_insert_rowid();
 }
 
 std::optional<StoredSession> FrameStore::session(std::int64_t id) const {
-  Statement& s = statements_->select_session;
-  const ResetOnExit reset{s};
+  Statement& s = impl_->select_session;
+  const ResetOnExit reset(s);
   s.bind(1, id);
-  if (!s.step("reading a session")) {
+  if (!s.step()) {
     return std::nullopt;
   }
   StoredSession out;
-  out.id = s.integer(0);
-  out.label = s.text(1);
-  const std::string camera_text = s.text(2), options_text = s.text(3);
+  out.id = s.column_int(0);
+  out.label = s.column_text(1);
+  const std::string camera_text = s.column_text(2), options_text = s.column_text(3);
   try {
     const auto camera = nlohmann::json::parse(camera_text);
     out.camera = Camera{camera.at("w").get<double>(),    camera.at("h").get<double>(),
@@ -316,9 +177,9 @@ std::optional<StoredSession> FrameStore::session(std::int64_t id) const {
 
 void FrameStore::add_requests(std::int64_t session, std::span<const TimedRequest> requests,
                               bool open_ended) {
-  Transaction batch(db_);
-  Statement& s = statements_->insert_request;
-  const ResetOnExit reset{s};
+  Transaction batch(impl_->db);
+  Statement& s = impl_->insert_request;
+  const ResetOnExit reset(s);
   for (const TimedRequest& r : requests) {
     s.bind(1, session)
         .bind(2, r.id)
@@ -329,18 +190,16 @@ void FrameStore::add_requests(std::int64_t session, std::span<const TimedRequest
     } else {
       s.bind(5, static_cast<std::uint64_t>(r.departure));
     }
-    s.bind(6, r.request.z)
-        .bind(7, std::string_view(polygon_to_json(r.request.region)))
-        .run("recording a request");
+    s.bind(6, r.request.z).bind(7, std::string_view(polygon_to_json(r.request.region))).run();
   }
   batch.commit();
 }
 
 void FrameStore::set_departure(std::int64_t session, std::uint64_t id, std::uint64_t period) {
-  Statement& s = statements_->update_departure;
-  const ResetOnExit reset{s};
-  s.bind(1, period).bind(2, session).bind(3, id).run("recording a departure");
-  if (sqlite3_changes(db_) == 0) {
+  Statement& s = impl_->update_departure;
+  const ResetOnExit reset(s);
+  s.bind(1, period).bind(2, session).bind(3, id).run();
+  if (impl_->db.changes() == 0) {
     throw StoreError(fmt::format("session {} has no request {}", session, id));
   }
 }
@@ -350,9 +209,9 @@ void FrameStore::add_frame(std::int64_t session, const PeriodFrame& f) {
 }
 
 void FrameStore::add_frames(std::int64_t session, std::span<const PeriodFrame> frames) {
-  Transaction batch(db_);
-  Statement& s = statements_->insert_frame;
-  const ResetOnExit reset{s};
+  Transaction batch(impl_->db);
+  Statement& s = impl_->insert_frame;
+  const ResetOnExit reset(s);
   for (const PeriodFrame& f : frames) {
     s.bind(1, session)
         .bind(2, f.period)
@@ -364,27 +223,27 @@ void FrameStore::add_frames(std::int64_t session, std::span<const PeriodFrame> f
         .bind(8, f.lattice_points)
         .bind(9, f.elapsed_us)
         .bind(10, f.active_requests)
-        .run("recording a frame");
+        .run();
   }
   batch.commit();
 }
 
 std::vector<StoredRequest> FrameStore::requests(std::int64_t session) const {
   std::vector<StoredRequest> out;
-  Statement& s = statements_->select_requests;
-  const ResetOnExit reset{s};
+  Statement& s = impl_->select_requests;
+  const ResetOnExit reset(s);
   s.bind(1, session);
-  while (s.step("reading requests")) {
-    auto polygon = polygon_from_json(s.text(5));
+  while (s.step()) {
+    auto polygon = polygon_from_json(s.column_text(5));
     if (!polygon) {
       throw StoreError(fmt::format("session {} request {} has a bad polygon: {}", session,
-                                   s.integer(0), polygon.error()));
+                                   s.column_int(0), polygon.error()));
     }
-    StoredRequest r{static_cast<std::uint64_t>(s.integer(0)), source_from(s.text(1)),
-                    static_cast<std::uint64_t>(s.integer(2)), std::nullopt,
-                    Request{std::move(polygon).value(), s.real(4)}};
-    if (!s.is_null(3)) {
-      r.departure = static_cast<std::uint64_t>(s.integer(3));
+    StoredRequest r{static_cast<std::uint64_t>(s.column_int(0)), source_from(s.column_text(1)),
+                    static_cast<std::uint64_t>(s.column_int(2)), std::nullopt,
+                    Request{std::move(polygon).value(), s.column_double(4)}};
+    if (!s.column_null(3)) {
+      r.departure = static_cast<std::uint64_t>(s.column_int(3));
     }
     out.push_back(std::move(r));
   }
@@ -393,14 +252,15 @@ std::vector<StoredRequest> FrameStore::requests(std::int64_t session) const {
 
 std::vector<PeriodFrame> FrameStore::frames(std::int64_t session) const {
   std::vector<PeriodFrame> out;
-  Statement& s = statements_->select_frames;
-  const ResetOnExit reset{s};
+  Statement& s = impl_->select_frames;
+  const ResetOnExit reset(s);
   s.bind(1, session);
-  while (s.step("reading frames")) {
+  while (s.step()) {
     out.push_back(PeriodFrame{
-        static_cast<std::uint64_t>(s.integer(0)), Frame{s.real(1), s.real(2), s.real(3)}, s.real(4),
-        static_cast<std::uint64_t>(s.integer(5)), static_cast<std::uint64_t>(s.integer(6)),
-        static_cast<std::uint64_t>(s.integer(7)), static_cast<std::uint64_t>(s.integer(8))});
+        static_cast<std::uint64_t>(s.column_int(0)),
+        Frame{s.column_double(1), s.column_double(2), s.column_double(3)}, s.column_double(4),
+        static_cast<std::uint64_t>(s.column_int(5)), static_cast<std::uint64_t>(s.column_int(6)),
+        static_cast<std::uint64_t>(s.column_int(7)), static_cast<std::uint64_t>(s.column_int(8))});
   }
   return out;
 }

@@ -7,24 +7,20 @@
 #include <memory>
 #include <optional>
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <rapteam/camera/frame_selection.hpp>
 #include <rapteam/camera/workload.hpp>
-
-struct sqlite3;
+#include <rapteam/core/store_error.hpp>
 
 namespace rapteam::camera {
 
 /// A store that cannot be opened, is not a camera store, was written by a newer schema, or failed
-/// a statement (the message includes SQLite's).
-class StoreError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// a statement (the message includes SQLite's): the one store error of rapteam, named here because
+/// this library's interface throws it.
+using StoreError = rapteam::StoreError;
 
 struct StoredSession {
   std::int64_t id = 0;
@@ -87,9 +83,8 @@ class FrameStore {
   std::vector<PeriodFrame> frames(std::int64_t session) const;
 
  private:
-  struct Statements;
-  sqlite3* db_ = nullptr;
-  std::unique_ptr<Statements> statements_;
+  struct Impl;  // the connection and its prepared statements
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace rapteam::camera
