@@ -3,8 +3,6 @@
 # RAP adapters, the fire chief, the capability model, scenario files, team runs, experiments and
 # their SQLite store) and the `rapteam run`, `experiment` and `report` commands.
 
-find_package(SQLite3 REQUIRED GLOBAL)
-
 # rapteam::rescue_sim: a plain, deterministic, step-based simulator with no proxy dependency.
 rapteam_add_library(rapteam_rescue_sim ALIAS rapteam::rescue_sim INSTALL
   SOURCES
@@ -50,7 +48,7 @@ rapteam_add_library(rapteam_rescue_team ALIAS rapteam::rescue_team
     src/team/experiment_svg.cpp)
 target_link_libraries(rapteam_rescue_team
   PUBLIC rapteam::rescue_sim rapteam::runtime rapteam::camera_adapter
-  PRIVATE rapteam::sdv_adapter fmt::fmt SQLite::SQLite3 nlohmann_json::nlohmann_json)
+  PRIVATE rapteam::sdv_adapter fmt::fmt rapteam::core_sqlite nlohmann_json::nlohmann_json)
 # The plans, and the scenario schema, ship inside the library: nothing is looked up on disk.
 rapteam_embed_text(rapteam_rescue_team FILE ${PROJECT_SOURCE_DIR}/plans/rescue/fight-fire.xml
                    FUNCTION fight_fire_xml NAMESPACE rapteam::rescue_team::embedded)

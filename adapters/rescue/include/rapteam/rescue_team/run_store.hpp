@@ -9,19 +9,18 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <rapteam/core/store_error.hpp>
 #include <rapteam/rescue_team/team_run.hpp>
 
 namespace rapteam::rescue_team {
 
-/// The database could not be opened, is not a rescue store, or has a newer schema.
-class StoreError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// The database could not be opened, is not a rescue store, has a newer schema, or failed a
+/// statement: the one store error of rapteam, named here because this library's interface throws
+/// it.
+using StoreError = rapteam::StoreError;
 
 struct StoredRun {
   std::int64_t id = 0;
