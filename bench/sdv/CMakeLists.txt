@@ -3,3 +3,8 @@
 rapteam_add_benchmark(rapteam_sdv_bench
   SOURCES sdv_bench.cpp
   LIBS rapteam::sdv)
+
+# The benchmark's crowd as `rapteam sdv` input, to time the command on the same votes.
+add_executable(rapteam_sdv_workload sdv_workload.cpp)
+target_link_libraries(rapteam_sdv_workload PRIVATE rapteam::sdv)
+rapteam_set_compile_options(rapteam_sdv_workload)

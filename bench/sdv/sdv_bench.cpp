@@ -4,7 +4,14 @@
 //   BM_IncrementalVote: one voter moves in an ensemble of n votels (remove + add).
 //   BM_SessionCast:     the same through VotingSession, with voter ids (hash lookup, history).
 //   BM_Consensus:       the O(m) analysis of an existing ensemble (cut, labels, regions).
+//   BM_AnalyzeRequest:  analyze_request on the parsed input `rapteam sdv` reads for the same
+//                       crowd (rapteam_sdv_workload N): exactly what the command's elapsed_us
+//                       times.
+//   BM_AnalyzeRequestBaseline: the same request analysed the way analyze_request did before
+//                       issue 16 (a Placement per vote, Ensemble::assign, find_consensus with
+//                       fresh buffers, membership from the Votel array), for comparison in one run.
 // Run: rapteam_sdv_bench --benchmark_counters_tabular=true
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -13,39 +20,18 @@
 
 #include <rapteam/sdv/consensus.hpp>
 #include <rapteam/sdv/ensemble.hpp>
+#include <rapteam/sdv/json_format.hpp>
 #include <rapteam/sdv/voting_session.hpp>
+
+#include "crowd_workload.hpp"
 
 namespace {
 
 using namespace rapteam::sdv;
 
-const ImageGrid kGrid{.width = 640, .height = 480, .cols = 160, .rows = 160};
-const Covariance kSigma = Covariance::isotropic(10.0);
-
-// A crowd's votes: 70% in five clusters of different sizes, 30% anywhere.
-std::vector<Placement> crowd(std::size_t n, unsigned seed = 42) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> x(0.0, 640.0), y(0.0, 480.0), u(0.0, 1.0);
-  std::normal_distribution<double> spread(0.0, 18.0);
-  const Point centres[] = {{120, 100}, {480, 140}, {320, 260}, {200, 400}, {560, 420}};
-  const double weights[] = {0.30, 0.20, 0.25, 0.15, 0.10};
-  std::vector<Placement> out;
-  out.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (u(rng) < 0.3) {
-      out.push_back({{x(rng), y(rng)}});
-      continue;
-    }
-    double pick = u(rng);
-    std::size_t c = 0;
-    while (c < 4 && pick > weights[c]) {
-      pick -= weights[c++];
-    }
-    out.push_back({{std::clamp(centres[c].x + spread(rng), 0.0, 640.0),
-                    std::clamp(centres[c].y + spread(rng), 0.0, 480.0)}});
-  }
-  return out;
-}
+using bench::crowd;
+using bench::kGrid;
+const Covariance kSigma = Covariance::isotropic(bench::kSigma);
 
 void BM_FullAnalysis(benchmark::State& state) {
   const std::vector<Placement> votes = crowd(static_cast<std::size_t>(state.range(0)));
@@ -126,5 +112,60 @@ void BM_Consensus(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Consensus)->Arg(100)->Arg(100'000)->Unit(benchmark::kMicrosecond);
+
+const AnalysisRequest& parsed_crowd(std::size_t n) {
+  static std::map<std::size_t, AnalysisRequest> cache;
+  auto found = cache.find(n);
+  if (found == cache.end()) {
+    ParsedRequest parsed = parse_analysis_request(bench::crowd_json(n));
+    found = cache.emplace(n, std::move(*parsed.request)).first;
+  }
+  return found->second;
+}
+
+void BM_AnalyzeRequest(benchmark::State& state) {
+  const AnalysisRequest& request = parsed_crowd(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    ImageAnalysis analysis = analyze_request(request);
+    benchmark::DoNotOptimize(analysis.in_majority.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_AnalyzeRequest)
+    ->RangeMultiplier(10)
+    ->Range(100, 1'000'000)
+    ->Unit(benchmark::kMicrosecond);
+
+// analyze_request as it was before issue 16.
+ImageAnalysis analyze_request_baseline(const AnalysisRequest& request) {
+  ImageAnalysis out{Ensemble(request.grid, request.covariance, request.kernel), {}, {}};
+  std::vector<Placement> placements;
+  placements.reserve(request.votes.size());
+  for (const Votel& v : request.votes) {
+    placements.push_back(
+        {v.at, v.covariance ? out.ensemble.kernel(*v.covariance) : Ensemble::default_kernel});
+  }
+  out.ensemble.assign(placements);
+  out.consensus = find_consensus(out.ensemble, request.consensus);
+  out.in_majority.resize(request.votes.size());
+  const CellLocator locate(request.grid);
+  for (std::size_t i = 0; i < request.votes.size(); ++i) {
+    out.in_majority[i] = out.consensus.in_majority(locate.cell(request.votes[i].at));
+  }
+  return out;
+}
+
+void BM_AnalyzeRequestBaseline(benchmark::State& state) {
+  const AnalysisRequest& request = parsed_crowd(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    ImageAnalysis analysis = analyze_request_baseline(request);
+    benchmark::DoNotOptimize(analysis.in_majority.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_AnalyzeRequestBaseline)
+    ->RangeMultiplier(10)
+    ->Range(100, 1'000'000)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

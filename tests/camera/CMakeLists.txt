@@ -10,6 +10,7 @@ rapteam_add_test(camera_tests
     workload_test.cpp
     frame_store_test.cpp
     svg_test.cpp
+    golden_frame_test.cpp
   LIBS rapteam::camera nlohmann_json::nlohmann_json SQLite::SQLite3)
 
 rapteam_add_test(camera_cli_tests

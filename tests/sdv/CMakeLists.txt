@@ -12,6 +12,7 @@ rapteam_add_test(rapteam_sdv_tests
     json_format_test.cpp
     svg_test.cpp
     crowd_abandon_test.cpp
+    golden_analysis_test.cpp
   LIBS rapteam::sdv SQLite::SQLite3)
 
 rapteam_add_test(rapteam_sdv_command_tests
