@@ -5,6 +5,8 @@
 #include <rapteam/sdv/collaboration.hpp>
 #include <rapteam/sdv/consensus.hpp>
 
+#include "cut_buffer.hpp"
+
 namespace rapteam::sdv {
 
 void validate(const ConsensusOptions& options) {
@@ -51,9 +53,9 @@ void ConsensusFinder::find(const Ensemble& ensemble, const ConsensusOptions& opt
     out.labels.assign(mass.size(), 0);
     return;
   }
-  out.cut = options.cut == Cut::volume
-                ? volume_cut(mass, options.ratio, options.measure, options.tolerance, cut_scratch_)
-                : peak_cut(mass, options.ratio);
+  out.cut = options.cut == Cut::volume ? detail::volume_cut(mass, options.ratio, options.measure,
+                                                            options.tolerance, cut_scratch_)
+                                       : peak_cut(mass, options.ratio);
   const double n = static_cast<double>(ensemble.votes());
   const double per_density = 1.0 / (n * grid.cell_area());  // cell mass -> density of f_k
   out.threshold = out.cut.level * per_density;

@@ -12,9 +12,6 @@ namespace rapteam::sdv {
 
 namespace {
 
-using Row = Eigen::Map<Eigen::ArrayXd>;
-using ConstRow = Eigen::Map<const Eigen::ArrayXd>;
-
 std::string off_image(Point p, const ImageGrid& grid) {
   return "votel (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
          ") is outside the voting image [0, " + std::to_string(grid.width) + "] x [0, " +
@@ -94,6 +91,7 @@ void Ensemble::place(Placement votel, double sign) {
     throw std::invalid_argument("remove: no votel was added at this cell with this kernel");
   }
   k.splat(mass_.data(), fx, fy, sign * k.inv_norm(fx, fy));
+  assigned_ = 0;
   counts_[cell] += sign > 0 ? 1 : -1;
   if (sign > 0) {
     ++k.users;
@@ -129,9 +127,7 @@ void Ensemble::move(Placement from, Placement to) {
 }
 
 void Ensemble::clear() {
-  std::fill(mass_.begin(), mass_.end(), 0.0);
-  std::fill(counts_.begin(), counts_.end(), 0);
-  votes_ = 0;
+  reset_votes();
   for (std::size_t id = 0; id < kernels_.size(); ++id) {
     if (kernels_[id]) {
       kernels_[id]->users = 0;
@@ -140,41 +136,93 @@ void Ensemble::clear() {
   }
 }
 
-void Ensemble::assign(std::span<const Placement> votels) {
-  // Empty the grid but keep every kernel: the caller has just interned the ones these votels use.
-  std::fill(mass_.begin(), mass_.end(), 0.0);
-  std::fill(counts_.begin(), counts_.end(), 0);
+void Ensemble::reset_votes() {
+  // With no votel the grid is exactly zero already (remove() restores exact zeros when the last
+  // votel goes, and nothing else leaves the grid non-zero without a votel).
+  if (votes_ != 0) {
+    std::fill(mass_.begin(), mass_.end(), 0.0);
+    std::fill(counts_.begin(), counts_.end(), 0);
+  }
   votes_ = 0;
+  assigned_ = 0;
+}
+
+void Ensemble::assign(std::span<const Placement> votels) {
+  assign_votels<false>(
+      votels.size(), [votels](std::size_t i) { return votels[i].at; },
+      [votels](std::size_t i) { return votels[i].kernel; });
+}
+
+void Ensemble::assign(std::span<const Point> votels) {
+  assign_votels<true>(
+      votels.size(), [votels](std::size_t i) { return votels[i]; },
+      [](std::size_t) { return default_kernel; });
+}
+
+// One pass: check every votel, remember its fine bin and count it there (the histogram that the
+// common single-kernel case convolves directly, and from which the cell counts follow). This is
+// the only per-votel work of a recomputation, so it reads each position once, writes one bin
+// index and touches nothing else per votel.
+template <bool kOneKernel, typename Bin, typename At, typename KernelOf>
+void Ensemble::bin_votels(std::size_t count, At at, KernelOf kernel_of, Bin* bins,
+                          std::vector<std::size_t>& per_kernel) {
+  const CellLocator locate(grid_);
+  const int fine_cols = grid_.cols * grid_.subcell;
+  std::uint32_t* const histogram = fine_counts_.data();
+  for (std::size_t i = 0; i < count; ++i) {
+    const Point p = at(i);
+    if (!grid_.contains(p)) {
+      std::fill(counts_.begin(), counts_.end(), 0);
+      throw std::invalid_argument(off_image(p, grid_));
+    }
+    if constexpr (!kOneKernel) {
+      const KernelId kernel = kernel_of(i);
+      if (kernel >= kernels_.size() || !kernels_[kernel]) {
+        std::fill(counts_.begin(), counts_.end(), 0);
+        kernel_ref(kernel);  // throws, naming the id
+      }
+      ++per_kernel[kernel];
+    }
+    const auto fine = static_cast<Bin>(locate.fine_row(p.y) * fine_cols + locate.fine_col(p.x));
+    bins[i] = fine;
+    ++histogram[fine];
+  }
+  if constexpr (kOneKernel) {
+    per_kernel[kernel_of(0)] = count;
+  }
+}
+
+template <bool kOneKernel, typename At, typename KernelOf>
+void Ensemble::assign_votels(std::size_t count, At at, KernelOf kernel_of) {
+  // Empty the grid but keep every kernel: the caller has just interned the ones these votels use.
+  reset_votes();
   for (auto& k : kernels_) {
     if (k) {
       k->users = 0;
     }
   }
-  // One pass: check every votel, remember its fine bin and count it there (the histogram that the
-  // common single-kernel case convolves directly, and from which the cell counts follow).
-  const CellLocator locate(grid_);
   const int s = grid_.subcell;
   const int fine_cols = grid_.cols * s;
   fine_counts_.assign(static_cast<std::size_t>(grid_.cells()) * s * s, 0);
-  fine_of_.resize(votels.size());
+  narrow_bins_ = fine_counts_.size() <= (std::size_t{1} << 16);
+  // Every entry of the bin buffers is written below, so they are not zero-filled.
   std::vector<std::size_t> per_kernel(kernels_.size(), 0);
-  for (std::size_t i = 0; i < votels.size(); ++i) {
-    const Placement& v = votels[i];
-    if (!grid_.contains(v.at)) {
-      std::fill(counts_.begin(), counts_.end(), 0);
-      throw std::invalid_argument(off_image(v.at, grid_));
+  if (narrow_bins_) {
+    if (narrow_capacity_ < count) {
+      narrow_fine_of_.reset(new std::uint16_t[count]);
+      narrow_capacity_ = count;
     }
-    if (v.kernel >= kernels_.size() || !kernels_[v.kernel]) {
-      std::fill(counts_.begin(), counts_.end(), 0);
-      kernel_ref(v.kernel);  // throws, naming the id
+    bin_votels<kOneKernel>(count, at, kernel_of, narrow_fine_of_.get(), per_kernel);
+  } else {
+    if (fine_of_capacity_ < count) {
+      fine_of_.reset(new std::uint32_t[count]);
+      fine_of_capacity_ = count;
     }
-    ++per_kernel[v.kernel];
-    const int fx = locate.fine_col(v.at.x);
-    const int fy = locate.fine_row(v.at.y);
-    const auto fine = static_cast<std::uint32_t>(fy * fine_cols + fx);
-    fine_of_[i] = fine;
-    ++fine_counts_[fine];
+    bin_votels<kOneKernel>(count, at, kernel_of, fine_of_.get(), per_kernel);
   }
+  const auto fine_of = [this](std::size_t i) -> std::uint32_t {
+    return narrow_bins_ ? narrow_fine_of_[i] : fine_of_[i];
+  };
   // Votels per cell, from the fine histogram (which every kernel's pass below may overwrite).
   if (s == 1) {
     std::copy(fine_counts_.begin(), fine_counts_.end(), counts_.begin());
@@ -193,23 +241,31 @@ void Ensemble::assign(std::span<const Placement> votels) {
   for (std::size_t id = 0; id < per_kernel.size(); ++id) {
     start[id + 1] = start[id] + per_kernel[id];
   }
-  std::span<const std::uint32_t> bins = fine_of_;
   if (used > 1) {
-    grouped_.resize(votels.size());
+    grouped_.resize(count);
     std::vector<std::size_t> next(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < votels.size(); ++i) {
-      grouped_[next[votels[i].kernel]++] = fine_of_[i];
+    for (std::size_t i = 0; i < count; ++i) {
+      grouped_[next[kernel_of(i)]++] = fine_of(i);
     }
-    bins = grouped_;
   }
-
+  // Calls fn with the fine bin of every votel of kernel `id`.
+  const auto for_each_bin = [&](std::size_t id, auto fn) {
+    if (used > 1) {
+      for (std::size_t j = start[id]; j < start[id + 1]; ++j) {
+        fn(grouped_[j]);
+      }
+    } else {
+      for (std::size_t i = 0; i < count; ++i) {
+        fn(fine_of(i));
+      }
+    }
+  };
   const double fine_cells = static_cast<double>(fine_counts_.size());
   for (std::size_t id = 0; id < per_kernel.size(); ++id) {
     const std::size_t n = per_kernel[id];
     if (n == 0) {
       continue;
     }
-    const std::span<const std::uint32_t> group = bins.subspan(start[id], n);
     detail::Kernel& k = *kernels_[id];
     k.users = n;
     // Choose the cheaper of adding one patch per votel and binning then convolving; both compute
@@ -223,18 +279,16 @@ void Ensemble::assign(std::span<const Placement> votels) {
       binned = static_cast<double>(n) * 4 >= fine_cells;
     }
     if (!binned) {
-      for (const std::uint32_t fine : group) {
+      for_each_bin(id, [&](std::uint32_t fine) {
         const int fx = static_cast<int>(fine % fine_cols);
         const int fy = static_cast<int>(fine / fine_cols);
         k.splat(mass_.data(), fx, fy, k.inv_norm(fx, fy));
-      }
+      });
       continue;
     }
     if (used > 1) {  // the shared histogram holds every kernel's votels: count this one's alone
       fine_counts_.assign(fine_counts_.size(), 0);
-      for (const std::uint32_t fine : group) {
-        ++fine_counts_[fine];
-      }
+      for_each_bin(id, [&](std::uint32_t fine) { ++fine_counts_[fine]; });
     }
     if (k.separable()) {
       convolve_separable(k);
@@ -242,7 +296,8 @@ void Ensemble::assign(std::span<const Placement> votels) {
       accumulate_binned(k);
     }
   }
-  votes_ = votels.size();
+  votes_ = count;
+  assigned_ = count;
   for (std::size_t id = 0; id < kernels_.size(); ++id) {
     if (kernels_[id]) {
       release_if_unused(static_cast<KernelId>(id));
@@ -265,12 +320,24 @@ void Ensemble::accumulate_binned(const detail::Kernel& k) {
 // The seed's "add n 2D arrays" done once per fine bin instead of once per votel: bin the votels,
 // weight each bin by its truncation factor, then convolve with the x profile along rows and the
 // y profile along columns. Cost O(n + m*K), independent of how many votels share a bin.
+//
+// Both passes keep a block of kBlock outputs in registers and run over the kernel's taps inside,
+// instead of adding one scaled row per tap to memory. Every output still receives the same
+// products in the same order (taps ascending along x; source rows ascending along y), and the
+// zeros padding the rows only add +0 to non-negative sums, so the result is bit for bit that of
+// the row-by-row formulation (tests/sdv/golden_analysis_test.cpp pins it).
 void Ensemble::convolve_separable(const detail::Kernel& k) {
+  constexpr int kBlock = 8;
+  using Block = Eigen::Array<double, kBlock, 1>;
+  using ConstBlock = Eigen::Map<const Block>;
   const int s = grid_.subcell;
   const int cols = grid_.cols;
   const int rows = grid_.rows;
   const int fine_cols = cols * s;
   const int fine_rows = rows * s;
+  const int rx = k.radius_x();
+  const int ry = k.radius_y();
+  const int padded_cols = (cols + kBlock - 1) / kBlock * kBlock;  // a row of pass_x_
   row_used_.assign(static_cast<std::size_t>(fine_rows), 0);
   for (int fy = 0; fy < fine_rows; ++fy) {
     const std::uint32_t* counts = &fine_counts_[static_cast<std::size_t>(fy) * fine_cols];
@@ -282,51 +349,111 @@ void Ensemble::convolve_separable(const detail::Kernel& k) {
   }
 
   // Pass along x: for every used fine row, each phase's weights (count / Z_x) convolved with
-  // that phase's x profile, summed into one row of cells.
-  const int rx = k.radius_x();
-  pass_x_.assign(static_cast<std::size_t>(fine_rows) * cols, 0.0);
-  fine_weights_.resize(static_cast<std::size_t>(cols));
+  // that phase's x profile, summed into one row of cells: out[i] = sum_d g[d] w[i - d] over the
+  // offsets d = -rx .. rx ascending. The weights sit in a row padded with rx zeros before and
+  // enough after for whole blocks, at w_pad[rx + p].
+  const std::size_t padded_weights = static_cast<std::size_t>(padded_cols + 2 * rx);
+  fine_weights_.assign(padded_weights, 0.0);
+  double* const w_pad = fine_weights_.data();
+  pass_x_.resize(static_cast<std::size_t>(fine_rows) * padded_cols);
   for (int fy = 0; fy < fine_rows; ++fy) {
     if (!row_used_[fy]) {
       continue;
     }
     const std::uint32_t* counts = &fine_counts_[static_cast<std::size_t>(fy) * fine_cols];
-    double* out = &pass_x_[static_cast<std::size_t>(fy) * cols];
+    double* out = &pass_x_[static_cast<std::size_t>(fy) * padded_cols];
+    std::fill(out, out + padded_cols, 0.0);
     for (int phase = 0; phase < s; ++phase) {
       bool any = false;
       for (int p = 0; p < cols; ++p) {
         const std::uint32_t c = counts[p * s + phase];
-        fine_weights_[p] = c != 0 ? c * inv_norm_x_[p * s + phase] : 0.0;
+        w_pad[rx + p] = c != 0 ? c * inv_norm_x_[p * s + phase] : 0.0;
         any = any || c != 0;
       }
       if (!any) {
         continue;
       }
       const double* g = k.profile_x(phase) + rx;
-      // out[i] += g[d] * w[i - d] for every offset d with both ends on the grid.
-      for (int d = -rx; d <= rx; ++d) {
-        const int i0 = std::max(0, d);
-        const int i1 = std::min(cols, cols + d);
-        if (i1 > i0) {
-          Row(out + i0, i1 - i0) += g[d] * ConstRow(fine_weights_.data() + i0 - d, i1 - i0);
+      for (int i0 = 0; i0 < padded_cols; i0 += kBlock) {
+        Block acc = ConstBlock(out + i0);
+        // w[i - d] for i = i0 .. i0 + kBlock - 1 starts at w_pad[rx + i0 - d].
+        for (int d = -rx; d <= rx; ++d) {
+          acc += g[d] * ConstBlock(w_pad + rx + i0 - d);
         }
+        Eigen::Map<Block>(out + i0) = acc;
       }
     }
   }
 
-  // Pass along y: every fine row spreads over the cell rows its y profile reaches.
-  const int ry = k.radius_y();
-  for (int fy = 0; fy < fine_rows; ++fy) {
-    if (!row_used_[fy]) {
+  // Pass along y: cell row r receives, from every used fine row fy within the y profile's reach,
+  // (Z_y(fy)^-1 g_y[r - fy / s]) times that row, in increasing fy. The coefficients of a row are
+  // gathered first, then each block of columns is summed in registers.
+  coefficients_.clear();
+  for (int r = 0; r < rows; ++r) {
+    coefficients_.clear();
+    const int fy0 = std::max(0, (r - ry) * s);
+    const int fy1 = std::min(fine_rows - 1, (r + ry) * s + s - 1);
+    for (int fy = fy0; fy <= fy1; ++fy) {
+      if (row_used_[fy]) {
+        const double* g = k.profile_y(fy % s) + ry;
+        coefficients_.push_back({k.inv_norm_y(fy) * g[r - fy / s],
+                                 &pass_x_[static_cast<std::size_t>(fy) * padded_cols]});
+      }
+    }
+    if (coefficients_.empty()) {
       continue;
     }
-    const int q = fy / s;
-    const double* g = k.profile_y(fy % s) + ry;
-    const double scale = k.inv_norm_y(fy);
-    const ConstRow src(&pass_x_[static_cast<std::size_t>(fy) * cols], cols);
-    for (int d = std::max(-ry, -q); d <= std::min(ry, rows - 1 - q); ++d) {
-      Row(&mass_[static_cast<std::size_t>(q + d) * cols], cols) += (scale * g[d]) * src;
+    double* target = &mass_[static_cast<std::size_t>(r) * cols];
+    int i0 = 0;
+    for (; i0 + kBlock <= cols; i0 += kBlock) {
+      Block acc = ConstBlock(target + i0);
+      for (const auto& [coefficient, source] : coefficients_) {
+        acc += coefficient * ConstBlock(source + i0);
+      }
+      Eigen::Map<Block>(target + i0) = acc;
     }
+    for (; i0 < cols; ++i0) {
+      double acc = target[i0];
+      for (const auto& [coefficient, source] : coefficients_) {
+        acc += coefficient * source[i0];
+      }
+      target[i0] = acc;
+    }
+  }
+}
+
+void Ensemble::lookup_assigned(std::span<const std::uint8_t> per_cell,
+                               std::span<std::uint8_t> out) const {
+  if (assigned_ != votes_) {
+    throw std::logic_error("lookup_assigned: the ensemble changed since the last assign()");
+  }
+  if (per_cell.size() != static_cast<std::size_t>(grid_.cells()) || out.size() != assigned_) {
+    throw std::invalid_argument("lookup_assigned: one entry per cell and one per votel expected");
+  }
+  const std::uint8_t* table = per_cell.data();
+  std::uint8_t* to = out.data();
+  const auto s = static_cast<std::uint32_t>(grid_.subcell);
+  const auto fine_cols = static_cast<std::uint32_t>(grid_.cols) * s;
+  const auto cell_of = [&](std::uint32_t fine) {
+    return s == 1 ? fine
+                  : fine / fine_cols / s * static_cast<std::uint32_t>(grid_.cols) +
+                        fine % fine_cols / s;
+  };
+  if (narrow_bins_) {
+    const std::uint16_t* bins = narrow_fine_of_.get();
+    if (s == 1) {
+      for (std::size_t i = 0; i < assigned_; ++i) {
+        to[i] = table[bins[i]];
+      }
+    } else {
+      for (std::size_t i = 0; i < assigned_; ++i) {
+        to[i] = table[cell_of(bins[i])];
+      }
+    }
+    return;
+  }
+  for (std::size_t i = 0; i < assigned_; ++i) {
+    to[i] = table[cell_of(fine_of_[i])];
   }
 }
 

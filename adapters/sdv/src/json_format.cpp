@@ -310,10 +310,13 @@ AnalysisRequest parse(std::string_view text) {
                        "per vote)");
     }
     // A voter's later votel replaces the earlier one; "later" is by t, then by input order.
+    request.shaped = request.shaped || votel.covariance.has_value();
     const auto [it, fresh] = slot.try_emplace(votel.voter, request.votes.size());
     if (fresh) {
+      request.points.push_back(votel.at);
       request.votes.push_back(std::move(votel));
     } else if (votel.t >= request.votes[it->second].t) {
+      request.points[it->second] = votel.at;
       request.votes[it->second] = std::move(votel);
     }
   }
@@ -337,19 +340,33 @@ ParsedRequest parse_analysis_request(std::string_view json) {
 
 ImageAnalysis analyze_request(const AnalysisRequest& request) {
   ImageAnalysis out{Ensemble(request.grid, request.covariance, request.kernel), {}, {}};
-  std::vector<Placement> placements;
-  placements.reserve(request.votes.size());
-  for (const Votel& v : request.votes) {
-    placements.push_back(
-        {v.at, v.covariance ? out.ensemble.kernel(*v.covariance) : Ensemble::default_kernel});
+  const std::size_t n = request.votes.size();
+  if (request.points.size() == n && !request.shaped) {
+    // Every voter has the default shape: the ensemble needs the positions only.
+    out.ensemble.assign(std::span<const Point>(request.points));
+  } else {
+    std::vector<Placement> placements;
+    placements.reserve(n);
+    for (const Votel& v : request.votes) {
+      placements.push_back(
+          {v.at, v.covariance ? out.ensemble.kernel(*v.covariance) : Ensemble::default_kernel});
+    }
+    out.ensemble.assign(placements);
   }
-  out.ensemble.assign(placements);
-  out.consensus = find_consensus(out.ensemble, request.consensus);
-  out.in_majority.resize(request.votes.size());
-  const CellLocator locate(request.grid);
-  for (std::size_t i = 0; i < request.votes.size(); ++i) {
-    out.in_majority[i] = out.consensus.in_majority(locate.cell(request.votes[i].at));
+  ConsensusFinder finder;
+  finder.find(out.ensemble, request.consensus, out.consensus);
+
+  // Membership: whether each cell lies in the majority region, then one look-up per vote through
+  // the bin the ensemble already found for it (no second pass over the positions).
+  const Consensus& c = out.consensus;
+  std::vector<std::uint8_t> majority_cell(c.labels.size(), 0);
+  if (c.majority) {
+    for (std::size_t cell = 0; cell < c.labels.size(); ++cell) {
+      majority_cell[cell] = c.labels[cell] == *c.majority ? 1 : 0;
+    }
   }
+  out.in_majority.resize(n);
+  out.ensemble.lookup_assigned(majority_cell, out.in_majority);
   return out;
 }
 

@@ -5,6 +5,8 @@
 
 #include <rapteam/sdv/threshold.hpp>
 
+#include "cut_buffer.hpp"
+
 namespace rapteam::sdv {
 
 namespace {
@@ -14,24 +16,27 @@ struct Totals {
   double max = 0.0;
 };
 
-// Copies the positive values into `scratch` and totals them.
-Totals gather(std::span<const double> values, std::vector<double>& scratch) {
-  // Count first so that only the occupied part of the grid is copied (and touched).
+// Totals the positive values (one read-only pass, so that the copy below knows its size).
+Totals totals(std::span<const double> values, std::size_t& positive) {
+  Totals t;
   std::size_t n = 0;
   for (const double v : values) {
-    n += v > 0.0;
+    const bool p = v > 0.0;
+    n += p;
+    t.sum += p ? v : 0.0;
+    t.max = std::max(t.max, v);
   }
-  scratch.resize(n);
-  Totals t;
+  positive = n;
+  return t;
+}
+
+// Copies the positive values into `out`, in order.
+void copy_positive(std::span<const double> values, double* out) {
   std::size_t i = 0;
   for (const double v : values) {
-    if (v > 0.0) {
-      scratch[i++] = v;
-      t.sum += v;
-      t.max = std::max(t.max, v);
-    }
+    out[i] = v;
+    i += v > 0.0;
   }
-  return t;
 }
 
 // Reorders [begin, end) so that the values passing `above` come first; returns the split and
@@ -71,16 +76,14 @@ std::pair<std::size_t, double> split_into(const double* in, std::size_t n, doubl
 // still change their contribution, so each step scans just those (the others are summarised by a
 // running sum and count). The bracket shrinks geometrically, so the whole search costs O(m)
 // rather than O(m log(1/eps)).
-Threshold cap_cut(std::vector<double>& cells, double ratio, double tolerance, Totals t) {
+Threshold cap_cut(double* cells, std::size_t m, double ratio, double tolerance, Totals t) {
   const double target = ratio * t.sum;
   double lo = 0.0;
   double hi = t.max;
   double above_hi_sum = 0.0;  // sum and count of the cells known to be above hi
   double above_hi_count = 0.0;
   // Ping-pong between the two halves of the buffer: candidates in one, split into the other.
-  const std::size_t m = cells.size();
-  cells.resize(2 * m);
-  double* const base = cells.data();
+  double* const base = cells;
   double* from = base;
   double* to = base + m;
   std::size_t n = m;
@@ -111,10 +114,10 @@ Threshold cap_cut(std::vector<double>& cells, double ratio, double tolerance, To
 }
 
 // The largest cell value z whose region {v >= z} holds at least the ratio of the total.
-Threshold mass_cut(std::vector<double>& cells, double ratio, Totals t) {
+Threshold mass_cut(double* cells, std::size_t m, double ratio, Totals t) {
   const double target = ratio * t.sum;
-  double* begin = cells.data();
-  double* end = begin + cells.size();
+  double* begin = cells;
+  double* end = begin + m;
   // Cells at the maximum first: if they alone hold enough, the plane is the maximum.
   const auto [at_max_end, at_max] = split(begin, end, [&t](double v) { return v >= t.max; });
   if (at_max >= target) {
@@ -145,7 +148,7 @@ Threshold mass_cut(std::vector<double>& cells, double ratio, Totals t) {
   // The region is every cell at or above lo; the plane is the lowest of their values.
   double level = t.max;
   double mass = 0.0;
-  for (const double v : cells) {
+  for (const double v : std::span<const double>(cells, m)) {
     if (v >= lo) {
       level = std::min(level, v);
       mass += v;
@@ -156,14 +159,40 @@ Threshold mass_cut(std::vector<double>& cells, double ratio, Totals t) {
 
 }  // namespace
 
+namespace detail {
+
 Threshold volume_cut(std::span<const double> values, double ratio, VolumeMeasure measure,
-                     double tolerance, std::vector<double>& scratch) {
-  const Totals t = gather(values, scratch);
+                     double tolerance, CutBuffer& buffer) {
+  std::size_t n = 0;
+  const Totals t = totals(values, n);
   if (t.sum <= 0.0) {
     return {};
   }
-  return measure == VolumeMeasure::cap ? cap_cut(scratch, ratio, tolerance, t)
-                                       : mass_cut(scratch, ratio, t);
+  // The cap cut ping-pongs between two halves; neither needs initialising (every value read was
+  // written first), so the buffer is raw memory kept between calls.
+  const std::size_t needed = 2 * n;
+  if (buffer.capacity < needed) {
+    buffer.values.reset(new double[needed]);
+    buffer.capacity = needed;
+  }
+  copy_positive(values, buffer.values.get());
+  return measure == VolumeMeasure::cap ? cap_cut(buffer.values.get(), n, ratio, tolerance, t)
+                                       : mass_cut(buffer.values.get(), n, ratio, t);
+}
+
+}  // namespace detail
+
+Threshold volume_cut(std::span<const double> values, double ratio, VolumeMeasure measure,
+                     double tolerance, std::vector<double>& scratch) {
+  std::size_t n = 0;
+  const Totals t = totals(values, n);
+  if (t.sum <= 0.0) {
+    return {};
+  }
+  scratch.resize(2 * n);
+  copy_positive(values, scratch.data());
+  return measure == VolumeMeasure::cap ? cap_cut(scratch.data(), n, ratio, tolerance, t)
+                                       : mass_cut(scratch.data(), n, ratio, t);
 }
 
 Threshold volume_cut(std::span<const double> values, double ratio, VolumeMeasure measure,

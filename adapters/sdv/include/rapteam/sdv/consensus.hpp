@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -72,6 +73,14 @@ struct Consensus {
   [[nodiscard]] bool in_majority(int cell) const { return majority && labels[cell] == *majority; }
 };
 
+namespace detail {
+/// Raw (never zero-filled) storage for the volume cut, kept between analyses.
+struct CutBuffer {
+  std::unique_ptr<double[]> values;
+  std::size_t capacity = 0;
+};
+}  // namespace detail
+
 /// Finds consensus regions again and again without allocating: keeps its working memory between
 /// calls (one per thread; a VotingSession has one for its live analysis).
 class ConsensusFinder {
@@ -80,7 +89,7 @@ class ConsensusFinder {
   void find(const Ensemble& ensemble, const ConsensusOptions& options, Consensus& out);
 
  private:
-  std::vector<double> cut_scratch_;
+  detail::CutBuffer cut_scratch_;
   std::vector<std::uint8_t> inside_;
   Labelling labelling_;
   std::vector<std::int32_t> table_;

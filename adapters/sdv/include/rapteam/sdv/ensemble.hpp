@@ -6,6 +6,7 @@
 #include <memory>
 #include <span>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <rapteam/sdv/covariance.hpp>
@@ -67,6 +68,14 @@ class Ensemble {
   /// Replaces everything by these votels: the full O(n + m*K) recomputation. Throws
   /// std::invalid_argument (leaving the ensemble empty) if a votel is off the image.
   void assign(std::span<const Placement> votels);
+  /// The same for votels that all carry the default kernel (the command's common case): reads
+  /// only their positions.
+  void assign(std::span<const Point> votels);
+  /// For each votel of the last assign(), in its order, the entry of `per_cell` (one per grid
+  /// cell, row-major) at the votel's cell: out[i] = per_cell[cell of votel i], from the bins the
+  /// recomputation found (no second pass over the positions). Throws std::logic_error if the
+  /// ensemble changed since, or std::invalid_argument if a span has the wrong size.
+  void lookup_assigned(std::span<const std::uint8_t> per_cell, std::span<std::uint8_t> out) const;
   /// Removes every votel.
   void clear();
 
@@ -88,6 +97,13 @@ class Ensemble {
   // per occupied fine bin for a correlated kernel.
   void convolve_separable(const detail::Kernel& k);
   void accumulate_binned(const detail::Kernel& k);
+  // assign() for n votels whose position and kernel id come from at(i) and kernel_of(i).
+  template <bool kOneKernel, typename Bin, typename At, typename KernelOf>
+  void bin_votels(std::size_t n, At at, KernelOf kernel_of, Bin* bins,
+                  std::vector<std::size_t>& per_kernel);
+  template <bool kOneKernel, typename At, typename KernelOf>
+  void assign_votels(std::size_t n, At at, KernelOf kernel_of);
+  void reset_votes();
 
   ImageGrid grid_;
   KernelOptions options_;
@@ -98,8 +114,16 @@ class Ensemble {
   std::size_t votes_ = 0;
   // Scratch space of assign(), kept to avoid reallocating on every recomputation.
   std::vector<double> fine_weights_, pass_x_, inv_norm_x_;
-  std::vector<std::uint32_t> fine_counts_, fine_of_, grouped_;
+  std::vector<std::uint32_t> fine_counts_, grouped_;
+  // Fine bin per votel of the last assign(), 16 bits wide when the fine grid has at most 2^16
+  // bins (the seed's 160 x 160 has 25,600), else 32; not value-initialised, since every entry is
+  // written. assigned_ votels are valid.
+  std::unique_ptr<std::uint16_t[]> narrow_fine_of_;
+  std::unique_ptr<std::uint32_t[]> fine_of_;
+  std::size_t narrow_capacity_ = 0, fine_of_capacity_ = 0, assigned_ = 0;
+  bool narrow_bins_ = false;
   std::vector<char> row_used_;
+  std::vector<std::pair<double, const double*>> coefficients_;  // y pass: one output row's terms
 };
 
 }  // namespace rapteam::sdv

@@ -24,6 +24,13 @@ struct AnalysisRequest {
   /// The voting image V_k: each voter's latest votel (largest "t"; on equal t the later one in
   /// the input), in the order in which voters first appear in the input.
   std::vector<Votel> votes;
+  /// The positions of `votes`, parallel to it, kept apart so that the analysis of a large image
+  /// reads 16 bytes per vote rather than each whole Votel. The parser fills it; when its size
+  /// differs from that of `votes` (a request built by hand), the analysis takes the positions
+  /// from `votes`.
+  std::vector<Point> points;
+  /// Whether some vote carries its own covariance (the analysis then reads `votes` for shapes).
+  bool shaped = false;
   std::size_t votes_read = 0;  ///< votes in the input, before later ones replaced earlier ones
 };
 
