@@ -42,6 +42,7 @@ void merge_lines(const std::vector<double>& centres, const std::vector<std::uint
 void LayerRaster::reset(const std::vector<double>& xs, const std::vector<std::uint32_t>& ps,
                         const std::vector<double>& ys, const std::vector<std::uint32_t>& qs,
                         double half_w, double half_h) {
+  clear();  // all zero before the buffers take their new shape; zeros in any shape are zeros
   merge_lines(xs, ps, half_w, x_lines_, lo_x_, hi_x_, slot_x_);
   merge_lines(ys, qs, half_h, y_lines_, lo_y_, hi_y_, slot_y_);
   const std::size_t nx = x_lines_.size();
@@ -60,11 +61,17 @@ double LayerRaster::typical_cell_size() const {
 }
 
 void LayerRaster::clear() {
-  std::fill(partial_.begin(), partial_.end(), 0.0);
-  std::fill(cover_.begin(), cover_.end(), 0.0);
+  // integrate() leaves both buffers zero as it reads them, so a whole pass over them is needed
+  // only after requests were added and never integrated.
+  if (dirty_) {
+    std::fill(partial_.begin(), partial_.end(), 0.0);
+    std::fill(cover_.begin(), cover_.end(), 0.0);
+    dirty_ = false;
+  }
 }
 
 void LayerRaster::add_request(const PreparedRequests& r, std::size_t i, double weight) {
+  dirty_ = true;
   const std::uint32_t begin = r.first[i], end = r.first[i + 1];
   for (std::uint32_t v = begin; v < end; ++v) {
     const std::uint32_t w = v + 1 < end ? v + 1 : begin;
@@ -162,18 +169,24 @@ void LayerRaster::integrate() {
   const std::size_t ny = y_lines_.size();
   const double* X = x_lines_.data();
   for (std::size_t k = 0; k + 1 < ny; ++k) {
-    const double* partial_row = &partial_[k * (nx - 1)];
-    const double* cover_row = &cover_[k * nx];
+    double* partial_row = &partial_[k * (nx - 1)];
+    double* cover_row = &cover_[k * nx];
     const double* below = &g_[k * nx];
     double* g_row = &g_[(k + 1) * nx];
     double cover = 0, running = 0;
     g_row[0] = 0;
+    // Each value is zeroed once read, which leaves the buffers ready for the next layer without
+    // a separate pass over them (they are the raster's largest memory).
     for (std::size_t j = 0; j + 1 < nx; ++j) {
       cover += cover_row[j];
       running += partial_row[j] + cover * (X[j + 1] - X[j]);
       g_row[j + 1] = below[j + 1] + running;
+      cover_row[j] = 0;
+      partial_row[j] = 0;
     }
+    cover_row[nx - 1] = 0;  // written by edges at the grid's right end, never read
   }
+  dirty_ = false;
 }
 
 }  // namespace rapteam::camera::detail

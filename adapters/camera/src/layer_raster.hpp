@@ -41,11 +41,12 @@ class LayerRaster {
   /// A typical cell side, to estimate how many cells an edge crosses.
   double typical_cell_size() const;
 
-  /// Zeroes the grid; call before adding requests.
+  /// Zeroes the grid; call before adding requests. Cheap: integrate() leaves it zero.
   void clear();
   /// Adds `weight` times request i's mass to the cells.
   void add_request(const PreparedRequests& requests, std::size_t i, double weight);
-  /// Turns cell masses into the prefix sums G; call after the last add_request.
+  /// Turns cell masses into the prefix sums G, leaving the cells zero for the next layer; call
+  /// after the last add_request.
   void integrate();
 
   /// s at lattice centre (xs[p], ys[q]) of the layer; p in ps and q in qs of reset().
@@ -65,6 +66,7 @@ class LayerRaster {
   std::vector<double> partial_;  // (ny - 1) x (nx - 1): area between edge pieces and cell's right
   std::vector<double> cover_;    // (ny - 1) x nx: signed height received by cells from column j on
   std::vector<double> g_;        // ny x nx prefix sums: G row k, column j
+  bool dirty_ = false;           // partial_ or cover_ hold requests not yet integrated
 };
 
 }  // namespace rapteam::camera::detail
