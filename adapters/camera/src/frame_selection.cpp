@@ -288,12 +288,23 @@ class MaskCounts {
   void build(const detail::NodeMask& mask) {
     nx_ = mask.rows();
     ny_ = mask.columns();
-    counts_.assign((nx_ + 1) * (ny_ + 1), 0);
+    const std::size_t w = ny_ + 1;
+    // Every entry is written below (row 0 and column 0 are the zero border), so no zero-fill.
+    counts_.resize((nx_ + 1) * w);
+    std::fill(counts_.begin(), counts_.begin() + static_cast<std::ptrdiff_t>(w), 0);
     for (std::size_t p = 0; p < nx_; ++p) {
+      const std::uint32_t* above = &counts_[p * w];
+      std::uint32_t* here = &counts_[(p + 1) * w];
+      if (mask.row_empty(p)) {
+        std::copy(above, above + w, here);  // most rows of a pruned layer
+        continue;
+      }
+      here[0] = 0;
+      const std::uint64_t* bits = mask.row(p);
       std::uint32_t row = 0;
       for (std::size_t q = 0; q < ny_; ++q) {
-        row += mask.test(p, q) ? 1 : 0;
-        counts_[(p + 1) * (ny_ + 1) + q + 1] = counts_[p * (ny_ + 1) + q + 1] + row;
+        row += static_cast<std::uint32_t>((bits[q / 64] >> (q % 64)) & 1U);
+        here[q + 1] = above[q + 1] + row;
       }
     }
   }

@@ -87,6 +87,9 @@ class NodeMask {
     const std::size_t hi = std::min(rows_ - 1, p1 + r);
     tmp.assign((hi - lo + 1) * words_, 0);
     for (std::size_t p = p0; p <= p1; ++p) {
+      if (row_empty(p)) {
+        continue;  // spreads nothing; Algorithm 2's masks are mostly empty rows
+      }
       const std::uint64_t* src = row(p);
       const std::size_t from = p >= r ? p - r : 0;
       const std::size_t to = std::min(rows_ - 1, p + r);
