@@ -1,7 +1,8 @@
 // Frame selection speed on seed 002's section V workload (w = h = 500, zmin = 40, zmax = 80,
 // 4:3; four seeds, triangles, random resolutions), n = 5 .. 1000 requests, epsilon 0.02 .. 0.2.
 //
-//   BM_Search/<algorithm>/<n>/<eps x 1000>/<threads>   one search, fast whole-layer evaluation
+//   BM_Search/<algorithm>/<n>/<eps x 1000>/<threads>   one search, fast whole-layer evaluation;
+//                                        evaluated_mean frames per search, ns_per_eval (wall)
 //   BM_Gamma/<n>/<eps x 1000>           gamma of eq. (22): time(Algorithm 2) / time(Algorithm 1)
 //   BM_GammaClip/<n>/<eps x 1000>       the same with per-frame clipping, the paper's setting
 //   BM_NaiveBaseline/<n>/<eps x 1000>   Algorithm 2 the straightforward way: per frame, per
@@ -62,11 +63,20 @@ void BM_Search(benchmark::State& state) {
   const auto& problems = instances(n);
   std::size_t i = 0;
   SearchResult last;
+  double evaluated = 0;
+  const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) {
     last = selector.select(problems[i++ % problems.size()]);
+    evaluated += static_cast<double>(last.evaluated);
     benchmark::DoNotOptimize(last.satisfaction);
   }
+  const std::chrono::duration<double, std::nano> wall = std::chrono::steady_clock::now() - start;
   report(state, last);
+  // Over all instances of the run: frames evaluated per search and the search time per frame
+  // evaluated, so that fewer evaluations (pruning) and cheaper ones (evaluation) can be told apart.
+  const auto searches = static_cast<double>(std::max<std::size_t>(i, 1));
+  state.counters["evaluated_mean"] = evaluated / searches;
+  state.counters["ns_per_eval"] = evaluated > 0 ? wall.count() / evaluated : 0.0;
   state.SetLabel(algorithm == Algorithm::exhaustive_lattice ? "lattice" : "bnb");
 }
 
@@ -142,6 +152,10 @@ void search_args(benchmark::internal::Benchmark* b) {
     for (std::int64_t threads : {1, 2}) {
       b->Args({1, n, 50, threads});
     }
+  }
+  // The issue-16 targets at epsilon 0.02, on one core and on both.
+  for (std::int64_t threads : {1, 2}) {
+    b->Args({1, 1000, 20, threads});
   }
 }
 
