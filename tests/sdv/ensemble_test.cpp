@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -267,6 +268,49 @@ TEST(SdvEnsemble, RefusesWorkThatWouldExhaustMemory) {
   Ensemble e(ImageGrid{.width = 2048, .height = 2048, .cols = 2048, .rows = 2048},
              Covariance::isotropic(1.0));
   EXPECT_THROW((void)e.kernel(Covariance{1e6, 5e5, 1e6}), std::invalid_argument);
+}
+
+// Issue 16: assign() from positions alone is the Placement path with the default kernel, bit for
+// bit, and lookup_assigned() finds each votel's cell as CellLocator does; on a grid whose fine
+// bins fit 16 bits, on one whose bins need 32, and with sub-cells.
+TEST(SdvEnsemble, AssigningPositionsEqualsAssigningPlacementsAndLooksUpEachVotelsCell) {
+  for (const ImageGrid grid : {ImageGrid{.width = 640, .height = 480},
+                               ImageGrid{.width = 640, .height = 480, .cols = 300, .rows = 300},
+                               ImageGrid{.width = 640, .height = 480, .subcell = 3}}) {
+    std::mt19937 rng(16);
+    std::uniform_real_distribution<double> x(0.0, 640.0), y(0.0, 480.0);
+    std::vector<Point> points(5000);
+    std::vector<Placement> placements;
+    for (Point& p : points) {
+      p = {x(rng), y(rng)};
+      placements.push_back({p});
+    }
+    points.back() = {640.0, 480.0};  // the far corner belongs to the last cell
+    placements.back() = {points.back()};
+    Ensemble from_points(grid, Covariance::isotropic(10.0));
+    Ensemble from_placements(grid, Covariance::isotropic(10.0));
+    from_points.assign(points);
+    from_placements.assign(placements);
+    ASSERT_TRUE(std::equal(from_points.mass().begin(), from_points.mass().end(),
+                           from_placements.mass().begin()))
+        << grid.cols << " x " << grid.rows << " / " << grid.subcell;
+    ASSERT_TRUE(std::equal(from_points.counts().begin(), from_points.counts().end(),
+                           from_placements.counts().begin()));
+
+    // A table whose entry is a hash of the cell index, so a wrong cell shows.
+    std::vector<std::uint8_t> table(static_cast<std::size_t>(grid.cells()));
+    for (std::size_t c = 0; c < table.size(); ++c) {
+      table[c] = static_cast<std::uint8_t>((c * 2654435761U) >> 24);
+    }
+    std::vector<std::uint8_t> looked_up(points.size());
+    from_points.lookup_assigned(table, looked_up);
+    const rapteam::sdv::CellLocator locate(grid);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      ASSERT_EQ(looked_up[i], table[static_cast<std::size_t>(locate.cell(points[i]))]) << i;
+    }
+    from_points.add({{1.0, 1.0}});
+    EXPECT_THROW(from_points.lookup_assigned(table, looked_up), std::logic_error);
+  }
 }
 
 }  // namespace
