@@ -39,12 +39,37 @@ void merge_lines(const std::vector<double>& centres, const std::vector<std::uint
 
 }  // namespace
 
+void LineIndex::build(const std::vector<double>& lines) {
+  lines_ = lines.data();
+  n_ = lines.size();
+  origin_ = lines.front();
+  const double span = lines.back() - lines.front();
+  const std::size_t buckets = std::max<std::size_t>(1, n_);
+  scale_ = span > 0 ? static_cast<double>(buckets) / span : 0.0;
+  first_.assign(buckets + 1, 0U);
+  if (scale_ == 0.0) {
+    return;  // one line, or all at one place: every look-up walks from the start
+  }
+  // first_[b]: the first line strictly above bucket b's left end (upper_bound of it). Only a
+  // start for the walk in upper_bound(), so rounding here cannot make a look-up wrong.
+  std::size_t j = 0;
+  for (std::size_t b = 0; b <= buckets; ++b) {
+    const double left = origin_ + static_cast<double>(b) / scale_;
+    while (j < n_ && lines_[j] <= left) {
+      ++j;
+    }
+    first_[b] = static_cast<std::uint32_t>(j);
+  }
+}
+
 void LayerRaster::reset(const std::vector<double>& xs, const std::vector<std::uint32_t>& ps,
                         const std::vector<double>& ys, const std::vector<std::uint32_t>& qs,
                         double half_w, double half_h) {
   clear();  // all zero before the buffers take their new shape; zeros in any shape are zeros
   merge_lines(xs, ps, half_w, x_lines_, lo_x_, hi_x_, slot_x_);
   merge_lines(ys, qs, half_h, y_lines_, lo_y_, hi_y_, slot_y_);
+  x_index_.build(x_lines_);
+  y_index_.build(y_lines_);
   const std::size_t nx = x_lines_.size();
   const std::size_t ny = y_lines_.size();
   partial_.resize((ny - 1) * (nx - 1));
@@ -110,10 +135,10 @@ void LayerRaster::add_edge(double ax, double ay, double bx, double by, double we
 
   // Row: Y[k] <= y < Y[k+1]. Column: X[j] <= x < X[j+1], with j = -1 left of the grid and nx - 1
   // right of it (j is kept shifted by one so that it stays unsigned).
-  std::size_t k = static_cast<std::size_t>(std::upper_bound(Y, Y + ny - 1, y_lo) - Y) - 1;
+  std::size_t k = std::min(y_index_.upper_bound(y_lo), ny - 1) - 1;
   double y = y_lo;
   double x = x_at(y);
-  std::size_t js = static_cast<std::size_t>(std::upper_bound(X, X + nx, x) - X);  // j + 1
+  std::size_t js = x_index_.upper_bound(x);  // j + 1
 
   double* partial_row = &partial_[k * (nx - 1)];
   double* cover_row = &cover_[k * nx];

@@ -22,6 +22,35 @@
 
 namespace rapteam::camera::detail {
 
+/// std::upper_bound over an ascending list of grid lines in O(1) expected: a bucket table over the
+/// lines' span gives a start next to the answer, which a short walk makes exact, so the result is
+/// always that of std::upper_bound. Every edge of every request looks up two lines per layer.
+class LineIndex {
+ public:
+  /// `lines` (non-empty, ascending) must outlive the index and stay unchanged.
+  void build(const std::vector<double>& lines);
+  /// The index of the first line > v, or the number of lines.
+  std::size_t upper_bound(double v) const {
+    double u = (v - origin_) * scale_;
+    u = u > 0 ? u : 0;  // NaN and negatives go to bucket 0; the walk below fixes the rest
+    const auto last = static_cast<double>(first_.size() - 1);
+    std::size_t j = first_[static_cast<std::size_t>(u < last ? u : last)];
+    while (j < n_ && lines_[j] <= v) {
+      ++j;
+    }
+    while (j > 0 && lines_[j - 1] > v) {
+      --j;
+    }
+    return j;
+  }
+
+ private:
+  const double* lines_ = nullptr;
+  std::size_t n_ = 0;
+  double origin_ = 0, scale_ = 0;
+  std::vector<std::uint32_t> first_;
+};
+
 class LayerRaster {
  public:
   /// Lays out the corner grid for frames of half-size (half_w, half_h) centred on xs[p] x ys[q]
@@ -66,6 +95,7 @@ class LayerRaster {
   std::vector<double> partial_;  // (ny - 1) x (nx - 1): area between edge pieces and cell's right
   std::vector<double> cover_;    // (ny - 1) x nx: signed height received by cells from column j on
   std::vector<double> g_;        // ny x nx prefix sums: G row k, column j
+  LineIndex x_index_, y_index_;  // std::upper_bound over x_lines_ / y_lines_
   bool dirty_ = false;           // partial_ or cover_ hold requests not yet integrated
 };
 
