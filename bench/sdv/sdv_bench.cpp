@@ -113,7 +113,7 @@ void BM_Consensus(benchmark::State& state) {
 }
 BENCHMARK(BM_Consensus)->Arg(100)->Arg(100'000)->Unit(benchmark::kMicrosecond);
 
-const AnalysisRequest& parsed_crowd(std::size_t n) {
+AnalysisRequest& parsed_crowd(std::size_t n) {
   static std::map<std::size_t, AnalysisRequest> cache;
   auto found = cache.find(n);
   if (found == cache.end()) {
@@ -123,9 +123,13 @@ const AnalysisRequest& parsed_crowd(std::size_t n) {
   return found->second;
 }
 
+// What the command's elapsed_us covers: voter replacement, then the analysis. The crowd's voters
+// are all distinct, so replace_voters() does its whole pass (a hash and a probe per vote) and
+// leaves the request as it was, and every iteration does the same work.
 void BM_AnalyzeRequest(benchmark::State& state) {
-  const AnalysisRequest& request = parsed_crowd(static_cast<std::size_t>(state.range(0)));
+  AnalysisRequest& request = parsed_crowd(static_cast<std::size_t>(state.range(0)));
   for (auto _ : state) {
+    replace_voters(request);
     ImageAnalysis analysis = analyze_request(request);
     benchmark::DoNotOptimize(analysis.in_majority.data());
   }

@@ -1,6 +1,9 @@
 // The JSON format of `rapteam sdv`: what it accepts, what it prints, and the message for every
 // kind of bad input.
+#include <map>
+#include <random>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -54,6 +57,57 @@ TEST(SdvJsonFormat, AVotersLaterVoteReplacesTheEarlierOne) {
   EXPECT_EQ(r.votes[0].voter, "ann");       // voters in order of first appearance
   EXPECT_DOUBLE_EQ(r.votes[0].at.x, 80.0);  // largest t, whatever the order in the file
   EXPECT_DOUBLE_EQ(r.votes[1].at.x, 60.0);  // equal t: the later one in the file
+}
+
+// replace_voters() (the flat table the command times) against the rule written out with a map,
+// on 3,000 votes by 700 voters with names of 1 to 20 characters, many equal times.
+TEST(SdvJsonFormat, ReplaceVotersKeepsEachVotersLatestVotelInOrderOfFirstAppearance) {
+  std::mt19937 rng(7);
+  std::string json = R"({"width": 100, "height": 100, "sigma": 5, "votes": [)";
+  struct Read {
+    std::string voter;
+    double x, t;
+  };
+  std::vector<Read> read;
+  for (int i = 0; i < 3000; ++i) {
+    const unsigned id = rng() % 700;
+    std::string voter =
+        std::string(1 + id % 20, 'a' + static_cast<char>(id % 26)) + std::to_string(id);
+    const double x = static_cast<double>(rng() % 100);
+    const double t = static_cast<double>(rng() % 50);
+    json += (i ? "," : "") + std::string(R"({"voter":")") + voter + R"(","x":)" +
+            std::to_string(x) + R"(,"y":1,"t":)" + std::to_string(t) + "}";
+    read.push_back({voter, x, t});
+  }
+  json += "]}";
+  std::map<std::string, std::size_t> slot;
+  std::vector<Read> expected;
+  for (const Read& r : read) {
+    const auto [it, fresh] = slot.try_emplace(r.voter, expected.size());
+    if (fresh) {
+      expected.push_back(r);
+    } else if (r.t >= expected[it->second].t) {
+      expected[it->second] = r;
+    }
+  }
+  ParsedRequest as_read = parse_analysis_request_as_read(json);
+  ASSERT_TRUE(as_read) << as_read.error;
+  ASSERT_EQ(as_read.request->votes.size(), 3000u);
+  replace_voters(*as_read.request);
+  const ParsedRequest parsed = parse_analysis_request(json);
+  ASSERT_TRUE(parsed) << parsed.error;
+  for (const AnalysisRequest* r :
+       std::initializer_list<const AnalysisRequest*>{&*as_read.request, &*parsed.request}) {
+    ASSERT_EQ(r->votes.size(), expected.size());
+    ASSERT_EQ(r->points.size(), expected.size());
+    EXPECT_EQ(r->votes_read, 3000u);
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      EXPECT_EQ(r->votes[i].voter, expected[i].voter);
+      EXPECT_EQ(r->votes[i].at.x, expected[i].x);
+      EXPECT_EQ(r->points[i].x, expected[i].x);
+      EXPECT_EQ(r->votes[i].t, expected[i].t);
+    }
+  }
 }
 
 TEST(SdvJsonFormat, PrintsTheIssueFormat) {

@@ -44,15 +44,17 @@ void run(const SdvArguments& args) {
                  args.input == "-" ? "standard input" : args.input.c_str());
     throw CLI::RuntimeError(2);
   }
-  const sdv::ParsedRequest parsed = sdv::parse_analysis_request(text);
+  sdv::ParsedRequest parsed = sdv::parse_analysis_request_as_read(text);
   if (!parsed) {
     std::fprintf(stderr, "rapteam sdv: %s: %s\n",
                  args.input == "-" ? "<stdin>" : args.input.c_str(), parsed.error.c_str());
     throw CLI::RuntimeError(1);
   }
-  const sdv::AnalysisRequest& request = *parsed.request;
-  // The command, not the library, reads the clock: elapsed_us covers the analysis only.
+  sdv::AnalysisRequest& request = *parsed.request;
+  // The command, not the library, reads the clock: elapsed_us covers voter replacement (each
+  // voter's latest votel) and the analysis, not reading and parsing the JSON nor the output.
   const auto start = std::chrono::steady_clock::now();
+  sdv::replace_voters(request);
   const sdv::ImageAnalysis analysis = sdv::analyze_request(request);
   const auto stop = std::chrono::steady_clock::now();
   const double elapsed_us = std::chrono::duration<double, std::micro>(stop - start).count();

@@ -1,9 +1,12 @@
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
-#include <unordered_map>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +18,25 @@ namespace {
 
 using Json = nlohmann::json;
 using OrderedJson = nlohmann::ordered_json;
+
+// A 64-bit hash of a voter name, eight bytes at a time (names are short: one or two words).
+std::uint64_t name_hash(std::string_view name) {
+  std::uint64_t h = name.size() * 0x9E3779B97F4A7C15ULL;
+  const char* p = name.data();
+  std::size_t left = name.size();
+  while (left > 0) {
+    std::uint64_t w = 0;
+    const std::size_t take = left < 8 ? left : 8;
+    std::memcpy(&w, p, take);
+    h = (h ^ w) * 0xBF58476D1CE4E5B9ULL;
+    h ^= h >> 31;
+    p += take;
+    left -= take;
+  }
+  h ^= h >> 29;
+  h *= 0x94D049BB133111EBULL;
+  return h ^ (h >> 32);
+}
 
 // Thrown inside the parser only; parse_analysis_request turns it into an error message.
 struct InputError : std::runtime_error {
@@ -271,7 +293,9 @@ AnalysisRequest parse(std::string_view text) {
     throw InputError("votes: the vote list is empty; a voting image needs at least one vote");
   }
   request.votes_read = votes.size();
-  std::unordered_map<std::string, std::size_t> slot;  // voter -> index in request.votes
+  request.votes.reserve(votes.size());
+  request.points.reserve(votes.size());
+  request.voter_hashes.reserve(votes.size());
   for (std::size_t i = 0; i < votes.size(); ++i) {
     const std::string where = "votes[" + std::to_string(i) + "]";
     const Json& v = votes[i];
@@ -309,23 +333,93 @@ AnalysisRequest parse(std::string_view text) {
                        ": missing field \"sigma\" (give a top-level \"sigma\", or one "
                        "per vote)");
     }
-    // A voter's later votel replaces the earlier one; "later" is by t, then by input order.
+    // Every votel is kept here; replace_voters() keeps each voter's latest.
     request.shaped = request.shaped || votel.covariance.has_value();
-    const auto [it, fresh] = slot.try_emplace(votel.voter, request.votes.size());
-    if (fresh) {
-      request.points.push_back(votel.at);
-      request.votes.push_back(std::move(votel));
-    } else if (votel.t >= request.votes[it->second].t) {
-      request.points[it->second] = votel.at;
-      request.votes[it->second] = std::move(votel);
-    }
+    request.points.push_back(votel.at);
+    request.voter_hashes.push_back(name_hash(votel.voter));
+    request.votes.push_back(std::move(votel));
   }
   return request;
 }
 
 }  // namespace
 
+void replace_voters(AnalysisRequest& request) {
+  // One pass in input order over an open-addressed table of (hash tag, kept index + 1), at most
+  // two thirds full (with the tag, a probe rarely reads a vote). A voter seen before sends its
+  // votel to that voter's slot when it is as late or later (the rule the parser applied with a
+  // std::unordered_map before issue 16); a new voter takes the next slot, so the kept votels stay
+  // in order of first appearance.
+  std::vector<Votel>& votes = request.votes;
+  std::vector<Point>& points = request.points;
+  std::vector<std::uint64_t>& hashes = request.voter_hashes;
+  const bool parallel = points.size() == votes.size();
+  const std::size_t n = votes.size();
+  if (hashes.size() != n) {
+    hashes.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      hashes[i] = name_hash(votes[i].voter);
+    }
+  }
+  const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(n + n / 2, 16));
+  const std::unique_ptr<std::uint64_t[]> table(new std::uint64_t[capacity]());
+  const std::size_t mask = capacity - 1;
+  // The probes land anywhere in a table larger than the cache: the first probe of the vote
+  // kAhead votes on is prefetched, so that the misses overlap.
+  constexpr std::size_t kAhead = 16;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) {
+      __builtin_prefetch(&table[hashes[i + kAhead] & mask], 1);
+    }
+    const std::uint64_t h = hashes[i];
+    const std::uint64_t tag = h >> 32;
+    std::size_t at = h & mask;
+    std::size_t slot = n;  // n: a voter not seen before
+    for (;; at = (at + 1) & mask) {
+      const std::uint64_t entry = table[at];
+      if (entry == 0) {
+        table[at] = tag << 32 | (kept + 1);
+        break;
+      }
+      const std::size_t index = (entry & 0xFFFFFFFFULL) - 1;
+      if (entry >> 32 == tag && hashes[index] == h && votes[index].voter == votes[i].voter) {
+        slot = index;
+        break;
+      }
+    }
+    if (slot == n) {
+      if (kept != i) {
+        hashes[kept] = h;
+        votes[kept] = std::move(votes[i]);
+        if (parallel) {
+          points[kept] = points[i];
+        }
+      }
+      ++kept;
+    } else if (votes[i].t >= votes[slot].t) {
+      votes[slot] = std::move(votes[i]);
+      if (parallel) {
+        points[slot] = points[i];
+      }
+    }
+  }
+  votes.resize(kept);
+  hashes.resize(kept);
+  if (parallel) {
+    points.resize(kept);
+  }
+}
+
 ParsedRequest parse_analysis_request(std::string_view json) {
+  ParsedRequest out = parse_analysis_request_as_read(json);
+  if (out.request) {
+    replace_voters(*out.request);
+  }
+  return out;
+}
+
+ParsedRequest parse_analysis_request_as_read(std::string_view json) {
   ParsedRequest out;
   try {
     out.request = parse(json);

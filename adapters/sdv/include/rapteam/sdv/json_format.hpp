@@ -29,6 +29,10 @@ struct AnalysisRequest {
   /// differs from that of `votes` (a request built by hand), the analysis takes the positions
   /// from `votes`.
   std::vector<Point> points;
+  /// Hashes of the voters' names, parallel to `votes` when the parser filled it (it hashes each
+  /// name as it copies it, while the name is in cache), so that replace_voters() reads 8 bytes
+  /// per vote instead of each whole Votel; otherwise empty and replace_voters() hashes itself.
+  std::vector<std::uint64_t> voter_hashes;
   /// Whether some vote carries its own covariance (the analysis then reads `votes` for shapes).
   bool shaped = false;
   std::size_t votes_read = 0;  ///< votes in the input, before later ones replaced earlier ones
@@ -43,6 +47,16 @@ struct ParsedRequest {
 
 /// Parses and validates the input format. Never throws (short of running out of memory).
 [[nodiscard]] ParsedRequest parse_analysis_request(std::string_view json);
+
+/// parse_analysis_request without voter replacement: `votes` (and `points`) hold every votel in
+/// input order, votes_read of them, and replace_voters() finishes the job. `rapteam sdv` parses
+/// this way so that its elapsed_us covers voter replacement as well as the analysis.
+[[nodiscard]] ParsedRequest parse_analysis_request_as_read(std::string_view json);
+
+/// Voter replacement: keeps each voter's latest votel (largest t; on equal t the later one),
+/// in the order in which voters first appear, in `votes` and, when it is parallel, `points`.
+/// parse_analysis_request_as_read() followed by this equals parse_analysis_request().
+void replace_voters(AnalysisRequest& request);
 
 /// The analysis of a request: the ensemble, its consensus, and for every vote of the request
 /// whether its votel lies in the majority region.
