@@ -140,6 +140,17 @@ BENCHMARK(BM_AnalyzeRequest)
     ->Range(100, 1'000'000)
     ->Unit(benchmark::kMicrosecond);
 
+// Voter replacement alone (the part of BM_AnalyzeRequest that the parser did, untimed, before).
+void BM_ReplaceVoters(benchmark::State& state) {
+  AnalysisRequest& request = parsed_crowd(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    replace_voters(request);
+    benchmark::DoNotOptimize(request.votes.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_ReplaceVoters)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond);
+
 // analyze_request as it was before issue 16.
 ImageAnalysis analyze_request_baseline(const AnalysisRequest& request) {
   ImageAnalysis out{Ensemble(request.grid, request.covariance, request.kernel), {}, {}};

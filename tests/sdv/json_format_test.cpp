@@ -60,7 +60,8 @@ TEST(SdvJsonFormat, AVotersLaterVoteReplacesTheEarlierOne) {
 }
 
 // replace_voters() (the flat table the command times) against the rule written out with a map,
-// on 3,000 votes by 700 voters with names of 1 to 20 characters, many equal times.
+// on 20,000 votes by 5,000 voters with names of 1 to 20 characters, many
+// equal times.
 TEST(SdvJsonFormat, ReplaceVotersKeepsEachVotersLatestVotelInOrderOfFirstAppearance) {
   std::mt19937 rng(7);
   std::string json = R"({"width": 100, "height": 100, "sigma": 5, "votes": [)";
@@ -69,8 +70,8 @@ TEST(SdvJsonFormat, ReplaceVotersKeepsEachVotersLatestVotelInOrderOfFirstAppeara
     double x, t;
   };
   std::vector<Read> read;
-  for (int i = 0; i < 3000; ++i) {
-    const unsigned id = rng() % 700;
+  for (int i = 0; i < 20000; ++i) {
+    const unsigned id = rng() % 5000;
     std::string voter =
         std::string(1 + id % 20, 'a' + static_cast<char>(id % 26)) + std::to_string(id);
     const double x = static_cast<double>(rng() % 100);
@@ -92,7 +93,7 @@ TEST(SdvJsonFormat, ReplaceVotersKeepsEachVotersLatestVotelInOrderOfFirstAppeara
   }
   ParsedRequest as_read = parse_analysis_request_as_read(json);
   ASSERT_TRUE(as_read) << as_read.error;
-  ASSERT_EQ(as_read.request->votes.size(), 3000u);
+  ASSERT_EQ(as_read.request->votes.size(), 20000u);
   replace_voters(*as_read.request);
   const ParsedRequest parsed = parse_analysis_request(json);
   ASSERT_TRUE(parsed) << parsed.error;
@@ -100,7 +101,7 @@ TEST(SdvJsonFormat, ReplaceVotersKeepsEachVotersLatestVotelInOrderOfFirstAppeara
        std::initializer_list<const AnalysisRequest*>{&*as_read.request, &*parsed.request}) {
     ASSERT_EQ(r->votes.size(), expected.size());
     ASSERT_EQ(r->points.size(), expected.size());
-    EXPECT_EQ(r->votes_read, 3000u);
+    EXPECT_EQ(r->votes_read, 20000u);
     for (std::size_t i = 0; i < expected.size(); ++i) {
       EXPECT_EQ(r->votes[i].voter, expected[i].voter);
       EXPECT_EQ(r->votes[i].at.x, expected[i].x);
