@@ -344,25 +344,27 @@ AnalysisRequest parse(std::string_view text) {
 
 }  // namespace
 
-void replace_voters(AnalysisRequest& request) {
-  // One pass in input order over an open-addressed table of (hash tag, kept index + 1), at most
-  // two thirds full (with the tag, a probe rarely reads a vote). A voter seen before sends its
-  // votel to that voter's slot when it is as late or later (the rule the parser applied with a
-  // std::unordered_map before issue 16); a new voter takes the next slot, so the kept votels stay
-  // in order of first appearance.
+namespace {
+
+// One pass in input order over an open-addressed table of (hash tag, kept index + 1) entries, at
+// most two thirds full. A voter seen before sends its votel to that voter's slot when it is as
+// late or later (the rule the parser applied with a std::unordered_map before issue 16); a new
+// voter takes the next slot, so the kept votels stay in order of first appearance. Entries are
+// 32 bits (8 of tag) when the indices fit in 24 bits, else 64 (32 of tag): the table is the only
+// memory the pass touches for the first time, and on this machine a page fault costs about as
+// much as a hundred probes.
+template <typename Entry>
+void replace_voters_with(AnalysisRequest& request) {
+  constexpr int kIndexBits = sizeof(Entry) == 4 ? 24 : 32;
+  constexpr int kTagBits = static_cast<int>(sizeof(Entry)) * 8 - kIndexBits;
+  constexpr Entry kIndexMask = (Entry{1} << kIndexBits) - 1;
   std::vector<Votel>& votes = request.votes;
   std::vector<Point>& points = request.points;
   std::vector<std::uint64_t>& hashes = request.voter_hashes;
   const bool parallel = points.size() == votes.size();
   const std::size_t n = votes.size();
-  if (hashes.size() != n) {
-    hashes.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      hashes[i] = name_hash(votes[i].voter);
-    }
-  }
   const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(n + n / 2, 16));
-  const std::unique_ptr<std::uint64_t[]> table(new std::uint64_t[capacity]());
+  const std::unique_ptr<Entry[]> table(new Entry[capacity]());
   const std::size_t mask = capacity - 1;
   // The probes land anywhere in a table larger than the cache: the first probe of the vote
   // kAhead votes on is prefetched, so that the misses overlap.
@@ -373,17 +375,18 @@ void replace_voters(AnalysisRequest& request) {
       __builtin_prefetch(&table[hashes[i + kAhead] & mask], 1);
     }
     const std::uint64_t h = hashes[i];
-    const std::uint64_t tag = h >> 32;
+    const auto tag = static_cast<Entry>(static_cast<Entry>(h >> (64 - kTagBits)) << kIndexBits);
     std::size_t at = h & mask;
     std::size_t slot = n;  // n: a voter not seen before
     for (;; at = (at + 1) & mask) {
-      const std::uint64_t entry = table[at];
+      const Entry entry = table[at];
       if (entry == 0) {
-        table[at] = tag << 32 | (kept + 1);
+        table[at] = static_cast<Entry>(tag | static_cast<Entry>(kept + 1));
         break;
       }
-      const std::size_t index = (entry & 0xFFFFFFFFULL) - 1;
-      if (entry >> 32 == tag && hashes[index] == h && votes[index].voter == votes[i].voter) {
+      const std::size_t index = static_cast<std::size_t>(entry & kIndexMask) - 1;
+      if ((entry & ~kIndexMask) == tag && hashes[index] == h &&
+          votes[index].voter == votes[i].voter) {
         slot = index;
         break;
       }
@@ -408,6 +411,24 @@ void replace_voters(AnalysisRequest& request) {
   hashes.resize(kept);
   if (parallel) {
     points.resize(kept);
+  }
+}
+
+}  // namespace
+
+void replace_voters(AnalysisRequest& request) {
+  std::vector<std::uint64_t>& hashes = request.voter_hashes;
+  const std::size_t n = request.votes.size();
+  if (hashes.size() != n) {
+    hashes.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      hashes[i] = name_hash(request.votes[i].voter);
+    }
+  }
+  if (n < (std::size_t{1} << 24)) {
+    replace_voters_with<std::uint32_t>(request);
+  } else {
+    replace_voters_with<std::uint64_t>(request);
   }
 }
 
