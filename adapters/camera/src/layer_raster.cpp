@@ -39,11 +39,37 @@ void merge_lines(const std::vector<double>& centres, const std::vector<std::uint
 
 }  // namespace
 
+void LineIndex::build(const std::vector<double>& lines) {
+  lines_ = lines.data();
+  n_ = lines.size();
+  origin_ = lines.front();
+  const double span = lines.back() - lines.front();
+  const std::size_t buckets = std::max<std::size_t>(1, n_);
+  scale_ = span > 0 ? static_cast<double>(buckets) / span : 0.0;
+  first_.assign(buckets + 1, 0U);
+  if (scale_ == 0.0) {
+    return;  // one line, or all at one place: every look-up walks from the start
+  }
+  // first_[b]: the first line strictly above bucket b's left end (upper_bound of it). Only a
+  // start for the walk in upper_bound(), so rounding here cannot make a look-up wrong.
+  std::size_t j = 0;
+  for (std::size_t b = 0; b <= buckets; ++b) {
+    const double left = origin_ + static_cast<double>(b) / scale_;
+    while (j < n_ && lines_[j] <= left) {
+      ++j;
+    }
+    first_[b] = static_cast<std::uint32_t>(j);
+  }
+}
+
 void LayerRaster::reset(const std::vector<double>& xs, const std::vector<std::uint32_t>& ps,
                         const std::vector<double>& ys, const std::vector<std::uint32_t>& qs,
                         double half_w, double half_h) {
+  clear();  // all zero before the buffers take their new shape; zeros in any shape are zeros
   merge_lines(xs, ps, half_w, x_lines_, lo_x_, hi_x_, slot_x_);
   merge_lines(ys, qs, half_h, y_lines_, lo_y_, hi_y_, slot_y_);
+  x_index_.build(x_lines_);
+  y_index_.build(y_lines_);
   const std::size_t nx = x_lines_.size();
   const std::size_t ny = y_lines_.size();
   partial_.resize((ny - 1) * (nx - 1));
@@ -60,11 +86,17 @@ double LayerRaster::typical_cell_size() const {
 }
 
 void LayerRaster::clear() {
-  std::fill(partial_.begin(), partial_.end(), 0.0);
-  std::fill(cover_.begin(), cover_.end(), 0.0);
+  // integrate() leaves both buffers zero as it reads them, so a whole pass over them is needed
+  // only after requests were added and never integrated.
+  if (dirty_) {
+    std::fill(partial_.begin(), partial_.end(), 0.0);
+    std::fill(cover_.begin(), cover_.end(), 0.0);
+    dirty_ = false;
+  }
 }
 
 void LayerRaster::add_request(const PreparedRequests& r, std::size_t i, double weight) {
+  dirty_ = true;
   const std::uint32_t begin = r.first[i], end = r.first[i + 1];
   for (std::uint32_t v = begin; v < end; ++v) {
     const std::uint32_t w = v + 1 < end ? v + 1 : begin;
@@ -103,10 +135,10 @@ void LayerRaster::add_edge(double ax, double ay, double bx, double by, double we
 
   // Row: Y[k] <= y < Y[k+1]. Column: X[j] <= x < X[j+1], with j = -1 left of the grid and nx - 1
   // right of it (j is kept shifted by one so that it stays unsigned).
-  std::size_t k = static_cast<std::size_t>(std::upper_bound(Y, Y + ny - 1, y_lo) - Y) - 1;
+  std::size_t k = std::min(y_index_.upper_bound(y_lo), ny - 1) - 1;
   double y = y_lo;
   double x = x_at(y);
-  std::size_t js = static_cast<std::size_t>(std::upper_bound(X, X + nx, x) - X);  // j + 1
+  std::size_t js = x_index_.upper_bound(x);  // j + 1
 
   double* partial_row = &partial_[k * (nx - 1)];
   double* cover_row = &cover_[k * nx];
@@ -162,18 +194,24 @@ void LayerRaster::integrate() {
   const std::size_t ny = y_lines_.size();
   const double* X = x_lines_.data();
   for (std::size_t k = 0; k + 1 < ny; ++k) {
-    const double* partial_row = &partial_[k * (nx - 1)];
-    const double* cover_row = &cover_[k * nx];
+    double* partial_row = &partial_[k * (nx - 1)];
+    double* cover_row = &cover_[k * nx];
     const double* below = &g_[k * nx];
     double* g_row = &g_[(k + 1) * nx];
     double cover = 0, running = 0;
     g_row[0] = 0;
+    // Each value is zeroed once read, which leaves the buffers ready for the next layer without
+    // a separate pass over them (they are the raster's largest memory).
     for (std::size_t j = 0; j + 1 < nx; ++j) {
       cover += cover_row[j];
       running += partial_row[j] + cover * (X[j + 1] - X[j]);
       g_row[j + 1] = below[j + 1] + running;
+      cover_row[j] = 0;
+      partial_row[j] = 0;
     }
+    cover_row[nx - 1] = 0;  // written by edges at the grid's right end, never read
   }
+  dirty_ = false;
 }
 
 }  // namespace rapteam::camera::detail

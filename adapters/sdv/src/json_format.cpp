@@ -1,9 +1,12 @@
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
-#include <unordered_map>
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +19,25 @@ namespace {
 
 using Json = nlohmann::json;
 using OrderedJson = nlohmann::ordered_json;
+
+// A 64-bit hash of a voter name, eight bytes at a time (names are short: one or two words).
+std::uint64_t name_hash(std::string_view name) {
+  std::uint64_t h = name.size() * 0x9E3779B97F4A7C15ULL;
+  const char* p = name.data();
+  std::size_t left = name.size();
+  while (left > 0) {
+    std::uint64_t w = 0;
+    const std::size_t take = left < 8 ? left : 8;
+    std::memcpy(&w, p, take);
+    h = (h ^ w) * 0xBF58476D1CE4E5B9ULL;
+    h ^= h >> 31;
+    p += take;
+    left -= take;
+  }
+  h ^= h >> 29;
+  h *= 0x94D049BB133111EBULL;
+  return h ^ (h >> 32);
+}
 
 // Thrown inside the parser only; parse_analysis_request turns it into an error message.
 struct InputError : std::runtime_error {
@@ -247,7 +269,9 @@ AnalysisRequest parse(std::string_view text) {
     throw InputError("votes: the vote list is empty; a voting image needs at least one vote");
   }
   request.votes_read = votes.size();
-  std::unordered_map<std::string, std::size_t> slot;  // voter -> index in request.votes
+  request.votes.reserve(votes.size());
+  request.points.reserve(votes.size());
+  request.voter_hashes.reserve(votes.size());
   for (std::size_t i = 0; i < votes.size(); ++i) {
     const std::string where = "votes[" + std::to_string(i) + "]";
     const Json& v = votes[i];
@@ -285,20 +309,116 @@ AnalysisRequest parse(std::string_view text) {
                        ": missing field \"sigma\" (give a top-level \"sigma\", or one "
                        "per vote)");
     }
-    // A voter's later votel replaces the earlier one; "later" is by t, then by input order.
-    const auto [it, fresh] = slot.try_emplace(votel.voter, request.votes.size());
-    if (fresh) {
-      request.votes.push_back(std::move(votel));
-    } else if (votel.t >= request.votes[it->second].t) {
-      request.votes[it->second] = std::move(votel);
-    }
+    // Every votel is kept here; replace_voters() keeps each voter's latest.
+    request.shaped = request.shaped || votel.covariance.has_value();
+    request.points.push_back(votel.at);
+    request.voter_hashes.push_back(name_hash(votel.voter));
+    request.votes.push_back(std::move(votel));
   }
   return request;
 }
 
 }  // namespace
 
+namespace {
+
+// One pass in input order over an open-addressed table of (hash tag, kept index + 1) entries, at
+// most two thirds full. A voter seen before sends its votel to that voter's slot when it is as
+// late or later (the rule the parser applied with a std::unordered_map before issue 16); a new
+// voter takes the next slot, so the kept votels stay in order of first appearance. Entries are
+// 32 bits (8 of tag) when the indices fit in 24 bits, else 64 (32 of tag): the table is the only
+// memory the pass touches for the first time, and on this machine a page fault costs about as
+// much as a hundred probes.
+template <typename Entry>
+void replace_voters_with(AnalysisRequest& request) {
+  constexpr int kIndexBits = sizeof(Entry) == 4 ? 24 : 32;
+  constexpr int kTagBits = static_cast<int>(sizeof(Entry)) * 8 - kIndexBits;
+  constexpr Entry kIndexMask = (Entry{1} << kIndexBits) - 1;
+  std::vector<Votel>& votes = request.votes;
+  std::vector<Point>& points = request.points;
+  std::vector<std::uint64_t>& hashes = request.voter_hashes;
+  const bool parallel = points.size() == votes.size();
+  const std::size_t n = votes.size();
+  const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(n + n / 2, 16));
+  const std::unique_ptr<Entry[]> table(new Entry[capacity]());
+  const std::size_t mask = capacity - 1;
+  // The probes land anywhere in a table larger than the cache: the first probe of the vote
+  // kAhead votes on is prefetched, so that the misses overlap.
+  constexpr std::size_t kAhead = 16;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) {
+      __builtin_prefetch(&table[hashes[i + kAhead] & mask], 1);
+    }
+    const std::uint64_t h = hashes[i];
+    const auto tag = static_cast<Entry>(static_cast<Entry>(h >> (64 - kTagBits)) << kIndexBits);
+    std::size_t at = h & mask;
+    std::size_t slot = n;  // n: a voter not seen before
+    for (;; at = (at + 1) & mask) {
+      const Entry entry = table[at];
+      if (entry == 0) {
+        table[at] = static_cast<Entry>(tag | static_cast<Entry>(kept + 1));
+        break;
+      }
+      const std::size_t index = static_cast<std::size_t>(entry & kIndexMask) - 1;
+      if ((entry & ~kIndexMask) == tag && hashes[index] == h &&
+          votes[index].voter == votes[i].voter) {
+        slot = index;
+        break;
+      }
+    }
+    if (slot == n) {
+      if (kept != i) {
+        hashes[kept] = h;
+        votes[kept] = std::move(votes[i]);
+        if (parallel) {
+          points[kept] = points[i];
+        }
+      }
+      ++kept;
+    } else if (votes[i].t >= votes[slot].t) {
+      votes[slot] = std::move(votes[i]);
+      if (parallel) {
+        points[slot] = points[i];
+      }
+    }
+  }
+  votes.resize(kept);
+  hashes.resize(kept);
+  if (parallel) {
+    points.resize(kept);
+  }
+}
+
+}  // namespace
+
+void replace_voters(AnalysisRequest& request) {
+  std::vector<std::uint64_t>& hashes = request.voter_hashes;
+  const std::size_t n = request.votes.size();
+  if (hashes.size() != n) {
+    hashes.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      hashes[i] = name_hash(request.votes[i].voter);
+    }
+  }
+  if (n < (std::size_t{1} << 24)) {
+    replace_voters_with<std::uint32_t>(request);
+  } else {
+    replace_voters_with<std::uint64_t>(request);
+  }
+}
+
 ParsedRequest parse_analysis_request(std::string_view json) {
+  ParsedRequest parsed = parse_analysis_request_as_read(json);
+  if (!parsed) {
+    return parsed;
+  }
+  AnalysisRequest request = std::move(parsed).value();
+  replace_voters(request);
+  return request;
+}
+
+ParsedRequest parse_analysis_request_as_read(std::string_view json) {
   try {
     return parse(json);
   } catch (const InputError& e) {
@@ -311,19 +431,33 @@ ParsedRequest parse_analysis_request(std::string_view json) {
 
 ImageAnalysis analyze_request(const AnalysisRequest& request) {
   ImageAnalysis out{Ensemble(request.grid, request.covariance, request.kernel), {}, {}};
-  std::vector<Placement> placements;
-  placements.reserve(request.votes.size());
-  for (const Votel& v : request.votes) {
-    placements.push_back(
-        {v.at, v.covariance ? out.ensemble.kernel(*v.covariance) : Ensemble::default_kernel});
+  const std::size_t n = request.votes.size();
+  if (request.points.size() == n && !request.shaped) {
+    // Every voter has the default shape: the ensemble needs the positions only.
+    out.ensemble.assign(std::span<const Point>(request.points));
+  } else {
+    std::vector<Placement> placements;
+    placements.reserve(n);
+    for (const Votel& v : request.votes) {
+      placements.push_back(
+          {v.at, v.covariance ? out.ensemble.kernel(*v.covariance) : Ensemble::default_kernel});
+    }
+    out.ensemble.assign(placements);
   }
-  out.ensemble.assign(placements);
-  out.consensus = find_consensus(out.ensemble, request.consensus);
-  out.in_majority.resize(request.votes.size());
-  const CellLocator locate(request.grid);
-  for (std::size_t i = 0; i < request.votes.size(); ++i) {
-    out.in_majority[i] = out.consensus.in_majority(locate.cell(request.votes[i].at));
+  ConsensusFinder finder;
+  finder.find(out.ensemble, request.consensus, out.consensus);
+
+  // Membership: whether each cell lies in the majority region, then one look-up per vote through
+  // the bin the ensemble already found for it (no second pass over the positions).
+  const Consensus& c = out.consensus;
+  std::vector<std::uint8_t> majority_cell(c.labels.size(), 0);
+  if (c.majority) {
+    for (std::size_t cell = 0; cell < c.labels.size(); ++cell) {
+      majority_cell[cell] = c.labels[cell] == *c.majority ? 1 : 0;
+    }
   }
+  out.in_majority.resize(n);
+  out.ensemble.lookup_assigned(majority_cell, out.in_majority);
   return out;
 }
 
