@@ -118,7 +118,7 @@ AnalysisRequest& parsed_crowd(std::size_t n) {
   auto found = cache.find(n);
   if (found == cache.end()) {
     ParsedRequest parsed = parse_analysis_request(bench::crowd_json(n));
-    found = cache.emplace(n, std::move(*parsed.request)).first;
+    found = cache.emplace(n, std::move(parsed).value()).first;
   }
   return found->second;
 }

@@ -99,9 +99,9 @@ TEST(SdvGoldenAnalysis, OutputsEqualThoseOfTheCodeBeforeIssue16) {
   const bool print = std::getenv("RAPTEAM_SDV_PRINT_GOLDEN") != nullptr;
   for (const Golden& g : kGolden) {
     const ParsedRequest parsed = parse_analysis_request(request_json(g.workload));
-    ASSERT_TRUE(parsed) << g.workload.name << ": " << parsed.error;
-    const ImageAnalysis analysis = analyze_request(*parsed.request);
-    const std::string text = format_analysis(*parsed.request, analysis, 0.0, -1);
+    ASSERT_TRUE(parsed) << g.workload.name << ": " << parsed.error();
+    const ImageAnalysis analysis = analyze_request(parsed.value());
+    const std::string text = format_analysis(parsed.value(), analysis, 0.0, -1);
     char threshold[64];
     std::snprintf(threshold, sizeof threshold, "%.17g", analysis.consensus.threshold);
     const int majority = analysis.consensus.majority.value_or(0);

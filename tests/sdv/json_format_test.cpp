@@ -91,14 +91,15 @@ TEST(SdvJsonFormat, ReplaceVotersKeepsEachVotersLatestVotelInOrderOfFirstAppeara
       expected[it->second] = r;
     }
   }
-  ParsedRequest as_read = parse_analysis_request_as_read(json);
-  ASSERT_TRUE(as_read) << as_read.error;
-  ASSERT_EQ(as_read.request->votes.size(), 20000u);
-  replace_voters(*as_read.request);
+  ParsedRequest read = parse_analysis_request_as_read(json);
+  ASSERT_TRUE(read) << read.error();
+  AnalysisRequest as_read = std::move(read).value();
+  ASSERT_EQ(as_read.votes.size(), 20000u);
+  replace_voters(as_read);
   const ParsedRequest parsed = parse_analysis_request(json);
-  ASSERT_TRUE(parsed) << parsed.error;
+  ASSERT_TRUE(parsed) << parsed.error();
   for (const AnalysisRequest* r :
-       std::initializer_list<const AnalysisRequest*>{&*as_read.request, &*parsed.request}) {
+       std::initializer_list<const AnalysisRequest*>{&as_read, &parsed.value()}) {
     ASSERT_EQ(r->votes.size(), expected.size());
     ASSERT_EQ(r->points.size(), expected.size());
     EXPECT_EQ(r->votes_read, 20000u);
