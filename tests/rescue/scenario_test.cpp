@@ -67,6 +67,34 @@ TEST(Scenario, EveryProblemIsReportedNotJustTheFirst) {
   EXPECT_THROW(Simulation{s}, std::invalid_argument);
 }
 
+TEST(Scenario, CityWhoseLotCountWouldWrapAnIntIsRefusedNotBuilt) {
+  Scenario s = default_scenario();
+  s.city.blocks_x = 1000;
+  s.city.blocks_y = 1000;
+  s.city.lots_x = 100;
+  s.city.lots_y = 100;  // 10^10 lots: wrapped an int, and City::build wrote past its lot table
+  EXPECT_THAT(only_error(s), HasSubstr("make 10000000000 lots; at most 1000000 are allowed"));
+  EXPECT_THROW(Simulation{s}, std::invalid_argument);
+  s.city.blocks_x = 46341;  // each dimension is bounded too
+  EXPECT_THAT(validate(s), testing::Contains("city.blocks_x: 46341 must be between 1 and 1000"));
+}
+
+TEST(Scenario, CountsAreBoundedByTheScenarioLimits) {
+  Scenario s = default_scenario();
+  s.steps = ScenarioLimits::kMaxSteps + 1;
+  s.team.brigades = ScenarioLimits::kMaxBrigades + 1;
+  s.team.robots = ScenarioLimits::kMaxRobots + 1;
+  s.team.paramedics = ScenarioLimits::kMaxParamedics + 1;
+  s.civilians.count = ScenarioLimits::kMaxCivilians + 1;
+  EXPECT_THAT(validate(s), SizeIs(5));
+  s.steps = ScenarioLimits::kMaxSteps;
+  s.team.brigades = ScenarioLimits::kMaxBrigades;
+  s.team.robots = ScenarioLimits::kMaxRobots;
+  s.team.paramedics = ScenarioLimits::kMaxParamedics;
+  s.civilians.count = ScenarioLimits::kMaxCivilians;
+  EXPECT_THAT(validate(s), IsEmpty());
+}
+
 TEST(Scenario, StartOfAnUnknownUnitSaysWhichUnitsExist) {
   Scenario s = default_scenario();
   s.team.starts.push_back({"brigade-x", {0, 0}});

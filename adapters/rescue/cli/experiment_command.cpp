@@ -9,11 +9,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <rapteam/rescue_cli/commands.hpp>
 #include <rapteam/rescue_team/experiment.hpp>
 #include <rapteam/rescue_team/run_store.hpp>
 
 #include "cli_support.hpp"
-#include <rapteam/rescue_cli/commands.hpp>
 
 namespace rapteam::cli {
 
@@ -112,10 +112,10 @@ void add_experiment_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--first-seed", args->first_seed, "The first seed")->capture_default_str();
   cmd->add_option("--steps", args->steps, "Steps per run")
-      ->check(CLI::Range(1, 100000))
+      ->check(CLI::Range(1, rescue::ScenarioLimits::kMaxSteps))
       ->capture_default_str();
   cmd->add_option("--brigades", args->brigades, "Team sizes")
-      ->check(CLI::Range(1, 100000))
+      ->check(CLI::Range(1, rescue::ScenarioLimits::kMaxBrigades))
       ->capture_default_str();
   cmd->add_option("--db", args->db, "SQLite file the runs are stored in")->capture_default_str();
   cmd->add_flag("--no-db", args->no_db, "Do not store the runs");

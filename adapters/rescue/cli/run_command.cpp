@@ -14,11 +14,11 @@
 #include <nlohmann/json.hpp>
 
 #include <rapteam/rescue/svg.hpp>
+#include <rapteam/rescue_cli/commands.hpp>
 #include <rapteam/rescue_team/run_store.hpp>
 #include <rapteam/rescue_team/summary_json.hpp>
 
 #include "cli_support.hpp"
-#include <rapteam/rescue_cli/commands.hpp>
 
 namespace rapteam::cli {
 
@@ -188,12 +188,13 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed,
                   "The city's seed (and the team's, unless the file sets it)");
   cmd->add_option("--steps", args->steps, "Steps to run (30 simulated seconds each)")
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(1, rescue::ScenarioLimits::kMaxSteps));
   cmd->add_option("--brigades", args->brigades, "Number of fire brigades")
-      ->check(CLI::Range(0, 100000));
-  cmd->add_option("--robots", args->robots, "Number of search robots")->check(CLI::Range(0, 10000));
+      ->check(CLI::Range(0, rescue::ScenarioLimits::kMaxBrigades));
+  cmd->add_option("--robots", args->robots, "Number of search robots")
+      ->check(CLI::Range(0, rescue::ScenarioLimits::kMaxRobots));
   cmd->add_option("--paramedics", args->paramedics, "Number of paramedics")
-      ->check(CLI::Range(0, 10000));
+      ->check(CLI::Range(0, rescue::ScenarioLimits::kMaxParamedics));
   cmd->add_option("--max-asked", args->max_asked,
                   "maxAsked (seed 003, Algorithm 3): 0%, 100%, a count, or infinite");
   cmd->add_option("--chief", args->chief,

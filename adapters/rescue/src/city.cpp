@@ -73,13 +73,16 @@ City City::build(const Scenario& scenario, Rng& rng) {
   return city;
 }
 
-int City::lot_count() const {
-  return params_.blocks_x * params_.blocks_y * params_.lots_x * params_.lots_y;
+std::size_t City::lot_count() const {
+  const auto z = [](int v) { return static_cast<std::size_t>(v); };
+  return z(params_.blocks_x) * z(params_.blocks_y) * z(params_.lots_x) * z(params_.lots_y);
 }
 
-int City::lot_index(LotRef l) const {
-  return ((l.block_y * params_.blocks_x + l.block_x) * params_.lots_y + l.lot_y) * params_.lots_x +
-         l.lot_x;
+std::size_t City::lot_index(LotRef l) const {
+  const auto z = [](int v) { return static_cast<std::size_t>(v); };
+  return ((z(l.block_y) * z(params_.blocks_x) + z(l.block_x)) * z(params_.lots_y) + z(l.lot_y)) *
+             z(params_.lots_x) +
+         z(l.lot_x);
 }
 
 double City::width_m() const {
@@ -95,7 +98,7 @@ std::optional<BuildingId> City::building_at(LotRef l) const {
       l.lot_x < 0 || l.lot_x >= c.lots_x || l.lot_y < 0 || l.lot_y >= c.lots_y) {
     return std::nullopt;
   }
-  const BuildingId id = lot_to_building_[static_cast<std::size_t>(lot_index(l))];
+  const BuildingId id = lot_to_building_[lot_index(l)];
   if (id == kNone) {
     return std::nullopt;
   }
@@ -126,7 +129,7 @@ void City::place_buildings(const Scenario& scenario, Rng& rng) {
   const double inner = c.block_pitch_m - c.street_width_m;
   const double lot_w = inner / c.lots_x;
   const double lot_h = inner / c.lots_y;
-  lot_to_building_.assign(static_cast<std::size_t>(lot_count()), kNone);
+  lot_to_building_.assign(lot_count(), kNone);
 
   for (int by = 0; by < c.blocks_y; ++by) {
     for (int bx = 0; bx < c.blocks_x; ++bx) {
@@ -162,7 +165,7 @@ void City::place_buildings(const Scenario& scenario, Rng& rng) {
             b.brokenness = d.brokenness;
             b.burn_rate = d.burn_rate;
           }
-          lot_to_building_[static_cast<std::size_t>(lot_index(lot))] = b.id;
+          lot_to_building_[lot_index(lot)] = b.id;
           buildings_.push_back(b);
         }
       }
@@ -249,7 +252,8 @@ void City::link_entrances() {
 void City::link_radiation(const FireParams& fire) {
   const CityParams& c = params_;
   // Buildings by block, so that neighbours are looked for only in nearby blocks.
-  std::vector<std::vector<BuildingId>> by_block(static_cast<std::size_t>(c.blocks_x * c.blocks_y));
+  std::vector<std::vector<BuildingId>> by_block(static_cast<std::size_t>(c.blocks_x) *
+                                                static_cast<std::size_t>(c.blocks_y));
   for (const Building& b : buildings_) {
     by_block[static_cast<std::size_t>(b.lot.block_y * c.blocks_x + b.lot.block_x)].push_back(b.id);
   }

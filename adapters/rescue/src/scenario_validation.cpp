@@ -57,9 +57,26 @@ class Checker {
     }
   }
 
+  void between(const std::string& field, long long value, long long min, long long max) {
+    if (value < min || value > max) {
+      fail(field, ": ", value, " must be between ", min, " and ", max);
+    }
+  }
+
+  // The number of lots, in a type that cannot wrap for any int dimensions.
+  long long lot_count() const {
+    const CityParams& c = s_.city;
+    return static_cast<long long>(c.blocks_x) * c.blocks_y * c.lots_x * c.lots_y;
+  }
+
+  // Whether the grid's dimensions are within ScenarioLimits, so that the checks that walk it or
+  // index into it are safe.
   bool grid_ok() const {
     const CityParams& c = s_.city;
-    return c.blocks_x >= 1 && c.blocks_y >= 1 && c.lots_x >= 1 && c.lots_y >= 1;
+    using L = ScenarioLimits;
+    return c.blocks_x >= 1 && c.blocks_x <= L::kMaxBlocks && c.blocks_y >= 1 &&
+           c.blocks_y <= L::kMaxBlocks && c.lots_x >= 1 && c.lots_x <= L::kMaxLotsPerBlock &&
+           c.lots_y >= 1 && c.lots_y <= L::kMaxLotsPerBlock && lot_count() <= L::kMaxLots;
   }
 
   bool lot_inside(const LotRef& l) const {
@@ -118,14 +135,23 @@ class Checker {
     return std::min(inner / std::max(1, c.lots_x), inner / std::max(1, c.lots_y));
   }
 
-  void check_basics() { at_least("steps", s_.steps, 0); }
+  void check_basics() { between("steps", s_.steps, 1, ScenarioLimits::kMaxSteps); }
 
   void check_city() {
     const CityParams& c = s_.city;
-    at_least("city.blocks_x", c.blocks_x, 1);
-    at_least("city.blocks_y", c.blocks_y, 1);
-    at_least("city.lots_x", c.lots_x, 1);
-    at_least("city.lots_y", c.lots_y, 1);
+    using L = ScenarioLimits;
+    between("city.blocks_x", c.blocks_x, 1, L::kMaxBlocks);
+    between("city.blocks_y", c.blocks_y, 1, L::kMaxBlocks);
+    between("city.lots_x", c.lots_x, 1, L::kMaxLotsPerBlock);
+    between("city.lots_y", c.lots_y, 1, L::kMaxLotsPerBlock);
+    if (c.blocks_x >= 1 && c.blocks_y >= 1 && c.lots_x >= 1 && c.lots_y >= 1 &&
+        lot_count() > L::kMaxLots) {
+      // Named after the first dimension; the others are named too, so that the message is
+      // located at whichever of them the file wrote.
+      fail("city.blocks_x: ", c.blocks_x, " x ", c.blocks_y, " blocks (city.blocks_y) of ",
+           c.lots_x, " x ", c.lots_y, " lots (city.lots_x, city.lots_y) make ", lot_count(),
+           " lots; at most ", L::kMaxLots, " are allowed");
+    }
     positive("city.block_pitch_m", c.block_pitch_m);
     non_negative("city.street_width_m", c.street_width_m);
     if (c.street_width_m >= c.block_pitch_m) {
@@ -163,7 +189,7 @@ class Checker {
     }
     at_least("city.refuge_count", c.refuge_count, 0);
     if (grid_ok()) {
-      const long long lots = static_cast<long long>(c.blocks_x) * c.blocks_y * c.lots_x * c.lots_y;
+      const long long lots = lot_count();
       if (c.generate && c.refuge_lots.empty() && c.refuge_count > lots) {
         fail("city.refuge_count: ", c.refuge_count, " refuges do not fit in ", lots, " lots");
       }
@@ -241,8 +267,12 @@ class Checker {
     positive("units.capability_distance_scale_m", u.capability_distance_scale_m);
     const double reach = farthest_entrance_m();
     if (reach > u.extinguish_range_m) {
+      // A derived value: the causes are named, so that the message is located at the one the
+      // file wrote when it did not write the range itself.
       fail("units.extinguish_range_m: ", u.extinguish_range_m, " m is less than the ", reach,
-           " m from a lot's centre to its entrance, so brigades could not reach every fire");
+           " m from a lot's centre to its entrance (made by city.block_pitch_m, "
+           "city.street_width_m, city.lots_x and city.lots_y), so brigades could not reach every "
+           "fire");
     }
   }
 
@@ -275,7 +305,11 @@ class Checker {
 
   void check_civilians() {
     const CivilianParams& c = s_.civilians;
-    at_least("civilians.count", c.count, 0);
+    between("civilians.count", c.count, 0, ScenarioLimits::kMaxCivilians);
+    if (c.listed.size() > static_cast<std::size_t>(ScenarioLimits::kMaxCivilians)) {
+      fail("civilians.listed: ", c.listed.size(), " listed civilians; at most ",
+           ScenarioLimits::kMaxCivilians, " are allowed");
+    }
     at_least("civilians.max_hp", c.max_hp, 1);
     at_least("civilians.initial_damage_min", c.initial_damage_min, 0);
     if (c.initial_damage_max < c.initial_damage_min) {
@@ -327,9 +361,9 @@ class Checker {
 
   void check_team() {
     const TeamComposition& t = s_.team;
-    at_least("team.brigades", t.brigades, 0);
-    at_least("team.robots", t.robots, 0);
-    at_least("team.paramedics", t.paramedics, 0);
+    between("team.brigades", t.brigades, 0, ScenarioLimits::kMaxBrigades);
+    between("team.robots", t.robots, 0, ScenarioLimits::kMaxRobots);
+    between("team.paramedics", t.paramedics, 0, ScenarioLimits::kMaxParamedics);
     std::set<std::string> seen;
     for (std::size_t i = 0; i < t.starts.size(); ++i) {
       const StartPosition& p = t.starts[i];

@@ -162,7 +162,9 @@ TEST(ValidateCommand, ChecksScenarioFilesAsRapteamRunLoadsThem) {
   const std::string bad = temp_file("bad-scenario.xml", R"(<Scenario Name="x" Steps="-4"/>)");
   const Result r = validate({bad});
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err, bad + ":1:27: error: steps: -4 must be at least 0\nrapteam validate: 1 error\n");
+  EXPECT_EQ(
+      r.err,
+      bad + ":1:27: error: steps: -4 must be between 1 and 100000\nrapteam validate: 1 error\n");
 }
 #endif
 

@@ -76,10 +76,11 @@ class City {
   /// Width (east-west) and height (north-south) of the city in metres.
   double width_m() const;
   double height_m() const;
-  /// Number of lots (built or not).
-  int lot_count() const;
+  /// Number of lots (built or not); computed in std::size_t, which no valid city can overflow
+  /// (validate() bounds it by ScenarioLimits::kMaxLots).
+  std::size_t lot_count() const;
   /// Dense index of a lot, for per-lot tables; requires the lot to be inside the city.
-  int lot_index(LotRef lot) const;
+  std::size_t lot_index(LotRef lot) const;
 
  private:
   City() = default;

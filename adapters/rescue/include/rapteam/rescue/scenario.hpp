@@ -175,6 +175,21 @@ struct Breakdown {
   std::string unit;
 };
 
+/// The largest scenario validate() accepts: what a run on a 24 GB machine can hold and finish.
+/// The command line's ranges (rapteam run/experiment --steps, --brigades, --robots,
+/// --paramedics) are these same numbers, and plans/rescue/scenario.xsd states them too; see
+/// docs/rescue-simulator.md, "Limits". Sizes derived from them (lots, lot indices) fit in an int.
+struct ScenarioLimits {
+  static constexpr int kMaxSteps = 100'000;
+  static constexpr int kMaxBlocks = 1'000;          ///< per side (BlocksX, BlocksY)
+  static constexpr int kMaxLotsPerBlock = 100;      ///< per side (LotsX, LotsY)
+  static constexpr long long kMaxLots = 1'000'000;  ///< BlocksX x BlocksY x LotsX x LotsY
+  static constexpr int kMaxBrigades = 100'000;
+  static constexpr int kMaxRobots = 10'000;
+  static constexpr int kMaxParamedics = 10'000;
+  static constexpr int kMaxCivilians = 100'000;  ///< generated ones (Count) and listed ones
+};
+
 /// A complete scenario. Scenario files (XML) map onto this struct one to one.
 struct Scenario {
   std::string name = "default";
