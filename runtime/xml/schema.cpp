@@ -125,6 +125,31 @@ bool is_integer_type(const x::DatatypeValidator* dv) {
   return false;
 }
 
+// xs:decimal and the types restricted from it (its integers included): numbers without exponent.
+bool is_decimal_type(const x::DatatypeValidator* dv) {
+  for (; dv != nullptr; dv = dv->getBaseValidator()) {
+    if (to_utf8(dv->getTypeLocalName()) == "decimal" &&
+        to_utf8(dv->getTypeUri()) == "http://www.w3.org/2001/XMLSchema") {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Whether `value` is a number in exponent notation ("1e3", "2.5E-1"): what xs:decimal refuses
+// although it is a number, so that the message can say why.
+bool has_exponent(std::string_view value) {
+  const auto e = value.find_first_of("eE");
+  if (e == std::string_view::npos) {
+    return false;
+  }
+  const auto digits = [](std::string_view t) {
+    return !t.empty() && t.find_first_not_of("0123456789.+- \t\r\n") == std::string_view::npos &&
+           t.find_first_of("0123456789") != std::string_view::npos;
+  };
+  return digits(value.substr(0, e)) && digits(value.substr(e + 1));
+}
+
 std::string number_text(const x::XMLNumber* n) {
   return n == nullptr ? std::string() : to_utf8(n->getFormattedString());
 }
@@ -387,6 +412,9 @@ std::optional<std::string> Schema::Impl::check_value(const AttributeRule& rule,
     x::ValidationContextImpl context(x::XMLPlatformUtils::fgMemoryManager);
     rule.type->validate(text.c_str(), &context, x::XMLPlatformUtils::fgMemoryManager);
   } catch (const x::XMLException&) {
+    if (!is_integer_type(rule.type) && is_decimal_type(rule.type) && has_exponent(value)) {
+      return rule.expected + ", written without an exponent (xs:decimal)";
+    }
     return rule.expected;
   } catch (const x::OutOfMemoryException&) {
     return rule.expected;

@@ -17,6 +17,69 @@ std::string first_error(std::string_view xml) {
   return loaded.errors.empty() ? std::string() : loaded.errors.front().str();
 }
 
+TEST(ScenarioFile, CityWhoseLotCountPassesTwoToThe31IsRefusedAtItsAttribute) {
+  // 1000 x 1000 blocks of 100 x 100 lots: 10^10 lots, which wrapped an int and crashed run.
+  EXPECT_EQ(first_error("<Scenario>\n"
+                        "  <City BlocksX=\"1000\" BlocksY=\"1000\" LotsX=\"100\" LotsY=\"100\"/>\n"
+                        "</Scenario>"),
+            "city.xml:2:18: error: city.blocks_x: 1000 x 1000 blocks (city.blocks_y) of 100 x 100 "
+            "lots (city.lots_x, city.lots_y) make 10000000000 lots; at most 1000000 are allowed");
+  // Without BlocksX in the file, at the first dimension the file did write.
+  EXPECT_THAT(first_error("<Scenario>\n  <City BlocksY=\"1000\" LotsX=\"100\" LotsY=\"100\"/>\n"
+                          "</Scenario>"),
+              HasSubstr("city.xml:2:18: error: city.blocks_x: 50 x 1000 blocks"));
+  EXPECT_EQ(first_error("<Scenario>\n  <City BlocksX=\"50000\"/>\n</Scenario>"),
+            "city.xml:2:18: error: city.blocks_x: 50000 must be between 1 and 1000");
+}
+
+TEST(ScenarioFile, CountsAboveTheScenarioLimitsAreRefusedAtTheirAttributes) {
+  auto loaded = load_scenario_from_text(
+      "<Scenario Steps=\"1000000000\">\n"
+      "  <Civilians Count=\"1000000000\"/>\n"
+      "  <Team Brigades=\"1000000000\" Robots=\"10001\" Paramedics=\"10001\"/>\n"
+      "</Scenario>",
+      "big.xml");
+  ASSERT_FALSE(loaded.ok());
+  std::vector<std::string> errors;
+  for (const auto& e : loaded.errors) {
+    errors.push_back(e.str());
+  }
+  EXPECT_THAT(errors,
+              testing::UnorderedElementsAre(
+                  "big.xml:1:18: error: steps: 1000000000 must be between 1 and 100000",
+                  "big.xml:2:21: error: civilians.count: 1000000000 must be between 0 and 100000",
+                  "big.xml:3:19: error: team.brigades: 1000000000 must be between 0 and 100000",
+                  "big.xml:3:40: error: team.robots: 10001 must be between 0 and 10000",
+                  "big.xml:3:60: error: team.paramedics: 10001 must be between 0 and 10000"));
+  // The largest allowed counts load (and agree with rapteam run's --steps, --brigades ranges).
+  EXPECT_TRUE(
+      load_scenario_from_text(R"(<Scenario Steps="100000"><Team Brigades="100000" Robots="10000" )"
+                              R"(Paramedics="10000"/></Scenario>)",
+                              "max.xml")
+          .ok());
+  EXPECT_THAT(first_error(R"(<Scenario Steps="0"/>)"), HasSubstr("steps: 0 must be between 1"));
+}
+
+TEST(ScenarioFile, ADecimalWithAnExponentIsRefusedSayingSo) {
+  EXPECT_EQ(first_error("<Scenario>\n  <Units ExtinguishRange=\"1e3\"/>\n</Scenario>"),
+            "city.xml:2:27: error: attribute 'ExtinguishRange' of <Units> must be a number, "
+            "written without an exponent (xs:decimal); found '1e3'");
+  EXPECT_EQ(first_error("<Scenario>\n  <Units ExtinguishRange=\"far\"/>\n</Scenario>"),
+            "city.xml:2:27: error: attribute 'ExtinguishRange' of <Units> must be a number; "
+            "found 'far'");
+}
+
+TEST(ScenarioFile, ExtinguishRangeAgainstTheLotSizeIsLocatedAtTheCityAttributeThatMakesIt) {
+  // The file writes no ExtinguishRange: the message is located at the BlockPitch that makes the
+  // default range too short, not at 1:1.
+  EXPECT_THAT(first_error("<Scenario>\n  <City BlockPitch=\"400\" MaxSide=\"10\"/>\n"
+                          "</Scenario>"),
+              HasSubstr("city.xml:2:21: error: units.extinguish_range_m: "));
+  // Written, it is located at the range itself.
+  EXPECT_THAT(first_error("<Scenario>\n  <Units ExtinguishRange=\"1\"/>\n</Scenario>"),
+              HasSubstr("city.xml:2:27: error: units.extinguish_range_m: "));
+}
+
 TEST(ScenarioFile, AnEmptyScenarioIsTheDefault) {
   auto loaded = load_scenario_from_text("<Scenario/>", "empty.xml");
   ASSERT_TRUE(loaded.ok());

@@ -2,6 +2,7 @@
 // converted by AttributeReader, then rescue::validate() for what only the whole scenario can say;
 // its messages name the field ("ignitions[1].lot: ..."), which is mapped back to the place in the
 // file where that field was written.
+#include <cctype>
 #include <charconv>
 #include <climits>
 #include <map>
@@ -24,11 +25,11 @@ std::string_view scenario_xsd() {
 
 namespace {
 
+using rapteam::Diagnostic;
 using rescue::CityParams;
 using rescue::CivilianParams;
 using rescue::FireParams;
 using rescue::UnitParams;
-using rapteam::Diagnostic;
 using xml::AttributeReader;
 using xml::Element;
 using xml::Need;
@@ -194,7 +195,10 @@ class ScenarioReader {
     where_[std::move(path)] = at != nullptr ? at->value_where : e.where;
   }
 
-  // The longest recorded path that the message's field starts with; else the root element.
+  // The longest recorded path that the message's field starts with. When the file did not write
+  // that field itself (a check about a derived value, such as the extinguish range against the
+  // lot size the city's attributes make), the first other field the message names that the file
+  // did write; else the element of the longest match, else the root element.
   xml::SourceLocation locate(const std::string& message) const {
     const std::string fieldname = message.substr(0, message.find(':'));
     std::string best;
@@ -205,6 +209,31 @@ class ScenarioReader {
            fieldname[path.size()] == '[')) {
         best = path;
         at = where;
+      }
+    }
+    if (best == fieldname) {
+      return at;
+    }
+    const auto is_name_char = [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_' || ch == '.' ||
+             ch == '[' || ch == ']';
+    };
+    std::size_t first = std::string::npos;
+    for (const auto& [path, where] : where_) {
+      if (path.find('.') == std::string::npos) {
+        continue;  // a section ("city"), not a field
+      }
+      for (std::size_t pos = message.find(path, fieldname.size()); pos != std::string::npos;
+           pos = message.find(path, pos + 1)) {
+        const std::size_t end = pos + path.size();
+        const bool whole =
+            (pos == 0 || !is_name_char(message[pos - 1])) &&
+            (end == message.size() || !is_name_char(message[end]) ||
+             (message[end] == '.' && (end + 1 == message.size() || message[end + 1] == ' ')));
+        if (whole && pos < first) {
+          first = pos;
+          at = where;
+        }
       }
     }
     return at;
@@ -586,7 +615,8 @@ rapteam::Loaded<ScenarioFile> load_scenario(const std::filesystem::path& file) {
   return read_document(xml::parse_file(file, options));
 }
 
-rapteam::Loaded<ScenarioFile> load_scenario_from_text(std::string_view text, std::string_view name) {
+rapteam::Loaded<ScenarioFile> load_scenario_from_text(std::string_view text,
+                                                      std::string_view name) {
   xml::ParseOptions options;
   options.schema = &schema();
   return read_document(xml::parse_text(text, name, options));

@@ -1,0 +1,3 @@
+<Scenario>
+  <Units ExtinguishRange="1e3" BrigadeSpeed="2.5E+1"/>
+</Scenario>

@@ -1,0 +1,3 @@
+<Scenario>
+  <City BlockPitch="400" MaxSide="10"/>
+</Scenario>
