@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <new>
@@ -187,14 +188,19 @@ Loaded<Document> parse_file(const std::filesystem::path& file, const ParseOption
 }
 
 std::optional<RootElement> peek_root_element(const std::filesystem::path& file) {
-  // The root's start tag comes after at most a declaration and some comments: the first 64 KiB
-  // are plenty, and a large file is not read further.
-  constexpr std::size_t kPrefix = 64 * 1024;
+  // The root's start tag may come after any amount of prolog (long comments) and may itself be
+  // long (a long plan name), so the kind is read from the parse, which stops at the end of that
+  // tag; the text is bounded by the parse's own size limit, as parse_file() bounds the whole
+  // document (a file larger than that is refused by the loader anyway).
+  const std::size_t limit = Limits{}.max_bytes;
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     return std::nullopt;
   }
-  std::string text(kPrefix, '\0');
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  std::string text(ec ? limit : static_cast<std::size_t>(std::min<std::uintmax_t>(size, limit)),
+                   '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (check_text(text, file.string())) {

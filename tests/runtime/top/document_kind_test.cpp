@@ -29,6 +29,16 @@ TEST(DocumentKind, FromTheRootElement) {
   EXPECT_EQ(sniff_document_kind("/nonexistent.xml"), DocumentKind::Unknown);
 }
 
+TEST(DocumentKind, PlanWhoseRootStartTagEndsAfter64KiBIsStillAPlan) {
+  const std::string comment = "<!-- " + std::string(70 * 1024, 'c') + " -->\n";
+  EXPECT_EQ(kind_of("long-prolog.xml", comment + "<TeamPlanTemplate Name=\"A\"/>"),
+            DocumentKind::Plans);
+  EXPECT_EQ(
+      kind_of("long-name.xml", "<TeamPlanTemplate Name=\"" + std::string(70 * 1024, 'n') + "\"/>"),
+      DocumentKind::Plans);
+  EXPECT_EQ(kind_of("long-roster.xml", comment + "<Roster/>"), DocumentKind::Roster);
+}
+
 TEST(DocumentKind, OfTheShippedFiles) {
   const std::string dir = std::string(RAPTEAM_SOURCE_DIR) + "/plans/rescue/";
   EXPECT_EQ(sniff_document_kind(dir + "fight-fire.xml"), DocumentKind::Plans);

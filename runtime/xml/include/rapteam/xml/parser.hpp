@@ -49,9 +49,9 @@ struct RootElement {
   SourceLocation where;
 };
 
-/// The root element's name, read from the start of the file without validating (and without
-/// reading the rest of a large file); nullopt if the file cannot be read or does not start like
-/// an XML document. For telling document kinds apart.
+/// The root element's name, from a parse (without validating) that stops at the end of the root's
+/// start tag, however far into the file that is (up to Limits::max_bytes); nullopt if the file
+/// cannot be read or does not start like an XML document. For telling document kinds apart.
 std::optional<RootElement> peek_root_element(const std::filesystem::path& file);
 
 }  // namespace rapteam::xml
