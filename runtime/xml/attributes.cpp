@@ -72,8 +72,6 @@ std::optional<std::int64_t> parse_integer(std::string_view text) {
   return value;
 }
 
-constexpr double kMaxSeconds = 1e9;
-
 }  // namespace
 
 bool RealRange::contains(double v) const {
@@ -197,14 +195,18 @@ std::optional<bool> AttributeReader::boolean(std::string_view name, Need need) {
 
 std::optional<Duration> AttributeReader::seconds(std::string_view name, RealRange range,
                                                  Need need) {
-  // The runtime counts microseconds in 64 bits; a billion seconds (about 31 years) is far below
-  // overflow and above any sensible plan or roster setting.
-  range.max = std::min(range.max, kMaxSeconds);
+  // The runtime counts microseconds in 64 bits; the range stops at what checked_seconds() takes.
+  range.max = std::min(range.max, kMaxInputSeconds);
+  range.min = std::max(range.min, -kMaxInputSeconds);
   const auto value = real(name, range, need);
   if (!value) {
     return std::nullopt;
   }
-  return rapteam::seconds(*value);
+  const auto d = checked_seconds(*value);
+  if (!d) {
+    bad_value(*find(name, need), range.describe());
+  }
+  return d;
 }
 
 std::optional<std::size_t> AttributeReader::choice_index(std::string_view name,

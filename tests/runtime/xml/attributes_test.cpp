@@ -1,5 +1,7 @@
 // Typed attribute access: values converted, ranges enforced, and a diagnostic at the attribute
 // for each mistake.
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include <rapteam/xml/attributes.hpp>
@@ -113,3 +115,17 @@ TEST(Ranges, DescribeThemselves) {
 
 }  // namespace
 }  // namespace rapteam::xml
+
+TEST(CheckedSeconds, RefusesNonFiniteAndOutOfRangeSecondsInsteadOfMeaningAtOnce) {
+  EXPECT_EQ(rapteam::checked_seconds(1.5), std::chrono::milliseconds(1500));
+  EXPECT_EQ(rapteam::checked_seconds(-2.0), std::chrono::seconds(-2));
+  EXPECT_EQ(rapteam::checked_seconds(1e9), std::chrono::seconds(1'000'000'000));
+  EXPECT_FALSE(rapteam::checked_seconds(1e13));
+  EXPECT_FALSE(rapteam::checked_seconds(-1e13));
+  EXPECT_FALSE(rapteam::checked_seconds(std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(rapteam::checked_seconds(std::numeric_limits<double>::quiet_NaN()));
+  // The unchecked conversion, for the program's own values, is never undefined: it saturates.
+  EXPECT_EQ(rapteam::seconds(std::numeric_limits<double>::infinity()),
+            std::chrono::seconds(1'000'000'000));
+  EXPECT_EQ(rapteam::seconds(std::numeric_limits<double>::quiet_NaN()), rapteam::Duration::zero());
+}

@@ -215,7 +215,11 @@ CameraSpec camera_spec(const top::RapSpec& spec) {
   const Parameters p(camera_manifest(), spec.parameters, spec.where, "camera RAP", spec.id);
   CameraSpec c;
   c.ranges = read_ranges(p, c.ranges);
-  c.servo = seconds(p.number("servo", 1.0));
+  const auto servo = checked_seconds(p.number("servo", 1.0));
+  if (!servo) {
+    p.fail("parameter 'servo' must be at most 1e9 seconds");
+  }
+  c.servo = *servo;
   if (p.text("x") || p.text("y") || p.text("z")) {
     c.start = camera::Frame{p.number("x", c.ranges.w / 2), p.number("y", c.ranges.h / 2),
                             p.number("z", c.ranges.zmax)};
@@ -241,10 +245,11 @@ DirectorOptions director_options(const top::RapSpec& spec, const top::Roster* ro
     }
   }
   o.camera = read_ranges(p, base);
-  o.period = seconds(p.number("period", 1.0));
-  if (o.period <= Duration::zero()) {
-    p.fail("parameter 'period' must be at least a microsecond");
+  const auto period = checked_seconds(p.number("period", 1.0));
+  if (!period || *period <= Duration::zero()) {
+    p.fail("parameter 'period' must be at least a microsecond and at most 1e9 seconds");
   }
+  o.period = *period;
   o.search.epsilon = p.number("eps", 0.1);
   o.search.algorithm = p.string("algorithm", "bnb") == "lattice"
                            ? camera::Algorithm::exhaustive_lattice

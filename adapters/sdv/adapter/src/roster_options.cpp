@@ -217,10 +217,11 @@ CrowdRapOptions crowd_rap_options(const top::RapSpec& spec) {
   o.max_votes_per_voter = p.integer("max-votes-per-voter", 1000);
 
   DecisionSpec common;
-  common.period = seconds(p.number("period", 30.0));
-  if (common.period <= Duration::zero()) {
-    p.fail("parameter 'period' must be at least a microsecond");
+  const auto period = checked_seconds(p.number("period", 30.0));
+  if (!period || *period <= Duration::zero()) {
+    p.fail("parameter 'period' must be at least a microsecond and at most 1e9 seconds");
   }
+  common.period = *period;
   common.retries = p.integer("retries", 2);
   common.beliefs.decision_class = p.string("belief", "Consensus");
   common.beliefs.choice_field = p.string("choice-field", "choice");

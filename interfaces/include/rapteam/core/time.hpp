@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 namespace rapteam {
@@ -23,9 +24,32 @@ struct RunClock {
 
 using TimePoint = RunClock::time_point;
 
-/// Seconds (possibly fractional) as a Duration, rounded to the microsecond.
-constexpr Duration seconds(double s) {
+/// The longest duration, in seconds, that input (plans, rosters, plan tests, parameters) may ask
+/// for: a billion seconds (about 31 years), far inside what a Duration holds (about 292,000
+/// years) and above any sensible setting.
+inline constexpr double kMaxInputSeconds = 1e9;
+
+/// Seconds from input as a Duration, rounded to the microsecond; nullopt if `s` is not finite or
+/// its magnitude exceeds kMaxInputSeconds (converting such a value is undefined behaviour, and
+/// INF or 1e13 used to come out as "at once"). Every place where seconds read from input become a
+/// Duration goes through this, and reports the nullopt as an error.
+constexpr std::optional<Duration> checked_seconds(double s) {
+  if (!(s >= -kMaxInputSeconds && s <= kMaxInputSeconds)) {  // also false for NaN
+    return std::nullopt;
+  }
   return Duration(static_cast<Duration::rep>(s * 1e6 + (s >= 0 ? 0.5 : -0.5)));
+}
+
+/// Seconds (possibly fractional) as a Duration, rounded to the microsecond: for the program's own
+/// values. Never undefined: NaN is zero, and values beyond kMaxInputSeconds saturate there (input
+/// uses checked_seconds() and refuses them instead).
+constexpr Duration seconds(double s) {
+  if (!(s == s)) {
+    return Duration::zero();
+  }
+  return *checked_seconds(s < -kMaxInputSeconds  ? -kMaxInputSeconds
+                          : s > kMaxInputSeconds ? kMaxInputSeconds
+                                                 : s);
 }
 
 /// A duration in seconds, for printing and JSON.

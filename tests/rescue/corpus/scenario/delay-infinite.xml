@@ -1,0 +1,3 @@
+<Scenario>
+  <Coordination ResponseDelay="INF" RecirculationDelay="1e13"/>
+</Scenario>
