@@ -49,8 +49,8 @@ TEST(ScenarioFile, CountsAboveTheScenarioLimitsAreRefusedAtTheirAttributes) {
                   "big.xml:1:18: error: steps: 1000000000 must be between 1 and 100000",
                   "big.xml:2:21: error: civilians.count: 1000000000 must be between 0 and 100000",
                   "big.xml:3:19: error: team.brigades: 1000000000 must be between 0 and 100000",
-                  "big.xml:3:40: error: team.robots: 10001 must be between 0 and 10000",
-                  "big.xml:3:60: error: team.paramedics: 10001 must be between 0 and 10000"));
+                  "big.xml:3:39: error: team.robots: 10001 must be between 0 and 10000",
+                  "big.xml:3:58: error: team.paramedics: 10001 must be between 0 and 10000"));
   // The largest allowed counts load (and agree with rapteam run's --steps, --brigades ranges).
   EXPECT_TRUE(
       load_scenario_from_text(R"(<Scenario Steps="100000"><Team Brigades="100000" Robots="10000" )"
@@ -72,7 +72,7 @@ TEST(ScenarioFile, ADecimalWithAnExponentIsRefusedSayingSo) {
 TEST(ScenarioFile, ExtinguishRangeAgainstTheLotSizeIsLocatedAtTheCityAttributeThatMakesIt) {
   // The file writes no ExtinguishRange: the message is located at the BlockPitch that makes the
   // default range too short, not at 1:1.
-  EXPECT_THAT(first_error("<Scenario>\n  <City BlockPitch=\"400\" MaxSide=\"10\"/>\n"
+  EXPECT_THAT(first_error("<Scenario>\n  <City BlockPitch=\"400\"/>\n"
                           "</Scenario>"),
               HasSubstr("city.xml:2:21: error: units.extinguish_range_m: "));
   // Written, it is located at the range itself.

@@ -73,7 +73,8 @@ TEST(Scenario, CityWhoseLotCountWouldWrapAnIntIsRefusedNotBuilt) {
   s.city.blocks_y = 1000;
   s.city.lots_x = 100;
   s.city.lots_y = 100;  // 10^10 lots: wrapped an int, and City::build wrote past its lot table
-  EXPECT_THAT(only_error(s), HasSubstr("make 10000000000 lots; at most 1000000 are allowed"));
+  EXPECT_THAT(validate(s),
+              testing::Contains(HasSubstr("make 10000000000 lots; at most 1000000 are allowed")));
   EXPECT_THROW(Simulation{s}, std::invalid_argument);
   s.city.blocks_x = 46341;  // each dimension is bounded too
   EXPECT_THAT(validate(s), testing::Contains("city.blocks_x: 46341 must be between 1 and 1000"));

@@ -112,10 +112,10 @@ void add_experiment_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--first-seed", args->first_seed, "The first seed")->capture_default_str();
   cmd->add_option("--steps", args->steps, "Steps per run")
-      ->check(CLI::Range(1, rescue::ScenarioLimits::kMaxSteps))
+      ->check(CLI::Range(1, rapteam::rescue::ScenarioLimits::kMaxSteps))
       ->capture_default_str();
   cmd->add_option("--brigades", args->brigades, "Team sizes")
-      ->check(CLI::Range(1, rescue::ScenarioLimits::kMaxBrigades))
+      ->check(CLI::Range(1, rapteam::rescue::ScenarioLimits::kMaxBrigades))
       ->capture_default_str();
   cmd->add_option("--db", args->db, "SQLite file the runs are stored in")->capture_default_str();
   cmd->add_flag("--no-db", args->no_db, "Do not store the runs");

@@ -188,13 +188,13 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed,
                   "The city's seed (and the team's, unless the file sets it)");
   cmd->add_option("--steps", args->steps, "Steps to run (30 simulated seconds each)")
-      ->check(CLI::Range(1, rescue::ScenarioLimits::kMaxSteps));
+      ->check(CLI::Range(1, rapteam::rescue::ScenarioLimits::kMaxSteps));
   cmd->add_option("--brigades", args->brigades, "Number of fire brigades")
-      ->check(CLI::Range(0, rescue::ScenarioLimits::kMaxBrigades));
+      ->check(CLI::Range(0, rapteam::rescue::ScenarioLimits::kMaxBrigades));
   cmd->add_option("--robots", args->robots, "Number of search robots")
-      ->check(CLI::Range(0, rescue::ScenarioLimits::kMaxRobots));
+      ->check(CLI::Range(0, rapteam::rescue::ScenarioLimits::kMaxRobots));
   cmd->add_option("--paramedics", args->paramedics, "Number of paramedics")
-      ->check(CLI::Range(0, rescue::ScenarioLimits::kMaxParamedics));
+      ->check(CLI::Range(0, rapteam::rescue::ScenarioLimits::kMaxParamedics));
   cmd->add_option("--max-asked", args->max_asked,
                   "maxAsked (seed 003, Algorithm 3): 0%, 100%, a count, or infinite");
   cmd->add_option("--chief", args->chief,

@@ -1,3 +1,3 @@
 <Scenario>
-  <City BlockPitch="400" MaxSide="10"/>
+  <City BlockPitch="400"/>
 </Scenario>
