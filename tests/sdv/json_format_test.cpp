@@ -91,9 +91,9 @@ TEST(SdvJsonFormat, ReplaceVotersKeepsEachVotersLatestVotelInOrderOfFirstAppeara
       expected[it->second] = r;
     }
   }
-  ParsedRequest read = parse_analysis_request_as_read(json);
-  ASSERT_TRUE(read) << read.error();
-  AnalysisRequest as_read = std::move(read).value();
+  ParsedRequest parsed_as_read = parse_analysis_request_as_read(json);
+  ASSERT_TRUE(parsed_as_read) << parsed_as_read.error();
+  AnalysisRequest as_read = std::move(parsed_as_read).value();
   ASSERT_EQ(as_read.votes.size(), 20000u);
   replace_voters(as_read);
   const ParsedRequest parsed = parse_analysis_request(json);
