@@ -38,23 +38,29 @@ std::string temp_file(const std::string& name, const std::string& text) {
   return path;
 }
 
-Result validate(const std::vector<std::string>& files) {
+// Runs `rapteam ARGS` (each argument quoted), capturing its exit status and both outputs.
+Result run_cli(const std::string& args) {
   // CTest runs each test in its own process, several at once: the pid and a per-process count
   // keep their output files apart.
   static int run = 0;
   const std::string base = ::testing::TempDir() + "/validate_" + std::to_string(::getpid()) + "_" +
                            std::to_string(++run);
-  std::string command = std::string("'") + RAPTEAM_CLI + "' validate";
-  for (const auto& f : files) {
-    command += " '" + f + "'";
-  }
-  command += " >'" + base + ".out' 2>'" + base + ".err'";
+  const std::string command =
+      std::string("'") + RAPTEAM_CLI + "' " + args + " >'" + base + ".out' 2>'" + base + ".err'";
   const int raw = std::system(command.c_str());
   Result r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   r.out = slurp(base + ".out");
   r.err = slurp(base + ".err");
   return r;
+}
+
+Result validate(const std::vector<std::string>& files) {
+  std::string args = "validate";
+  for (const auto& f : files) {
+    args += " '" + f + "'";
+  }
+  return run_cli(args);
 }
 
 TEST(ValidateCommand, AcceptsTheShippedPlanAndRoster) {
@@ -214,15 +220,7 @@ TEST(ValidateCommand, AValueOutOfItsManifestsRangeIsLocated) {
 }
 
 Result run_adapters(const std::string& flags) {
-  const std::string base = ::testing::TempDir() + "/adapters_" + std::to_string(::getpid());
-  const std::string command = std::string("'") + RAPTEAM_CLI + "' adapters " + flags + " >'" +
-                              base + ".out' 2>'" + base + ".err'";
-  const int raw = std::system(command.c_str());
-  Result r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(base + ".out");
-  r.err = slurp(base + ".err");
-  return r;
+  return run_cli("adapters " + flags);
 }
 
 TEST(AdaptersCommand, ListsTheSdvAndCameraAdaptersWithTheirParameters) {
