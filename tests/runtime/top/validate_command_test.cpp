@@ -64,6 +64,9 @@ Result validate(const std::vector<std::string>& files) {
 }
 
 TEST(ValidateCommand, AcceptsTheShippedPlanAndRoster) {
+#if !RAPTEAM_WITH_RESCUE
+  GTEST_SKIP() << "the shipped roster names the rescue component's adapters, not in this build";
+#endif
   const Result r = validate({kRescue + "fight-fire.xml", kRescue + "roster.xml"});
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "ok: 1 plan file (1 plan), 1 roster (1 team, 4 RAPs), checked together\n");
@@ -71,6 +74,9 @@ TEST(ValidateCommand, AcceptsTheShippedPlanAndRoster) {
 }
 
 TEST(ValidateCommand, AcceptsFilesInAnyOrderAndAlone) {
+#if !RAPTEAM_WITH_RESCUE
+  GTEST_SKIP() << "the shipped roster names the rescue component's adapters, not in this build";
+#endif
   EXPECT_EQ(validate({kRescue + "roster.xml", kRescue + "fight-fire.xml"}).status, 0);
   const Result plans = validate({kRescue + "fight-fire.xml"});
   EXPECT_EQ(plans.status, 0);
@@ -97,6 +103,9 @@ TEST(ValidateCommand, PrintsEachErrorAsFileLineColumn) {
 }
 
 TEST(ValidateCommand, ChecksPlansAgainstTheRoster) {
+#if !RAPTEAM_WITH_RESCUE
+  GTEST_SKIP() << "the shipped roster names the rescue component's adapters, not in this build";
+#endif
   const std::string plan = temp_file("needs-medic.xml", R"(<TeamPlanTemplate Name="Treat">
   <Team><Id Name="Response Team"/></Team>
   <Precondition><Key Name="patient" Type="Input"/></Precondition>
