@@ -44,7 +44,7 @@ int buriedness_for(const CivilianParams& p, const Building& b) {
 Simulation::Simulation(Scenario scenario) : Simulation(scenario, Rng(scenario.seed)) {}
 
 Simulation::Simulation(Scenario scenario, Rng rng)
-    : scenario_(std::move(scenario)), rng_(std::move(rng)), city_(City::build(scenario_, rng_)) {
+    : scenario_(std::move(scenario)), rng_(rng), city_(City::build(scenario_, rng_)) {
   fires_ = initial_fire_state(city_);
   civilians_in_.resize(static_cast<std::size_t>(city_.building_count()));
   place_units(rng_);

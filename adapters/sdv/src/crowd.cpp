@@ -6,7 +6,7 @@ namespace rapteam::sdv {
 
 Crowd::Crowd(std::string name, CrowdOptions options, SdvStore* store)
     : name_(std::move(name)),
-      options_(std::move(options)),
+      options_(options),
       store_(store),
       board_(store ? store->load_leadership(name_, options_.leadership)
                    : LeadershipBoard(options_.leadership)) {

@@ -117,10 +117,10 @@ std::string render_svg(const Ensemble& ensemble, const Consensus& consensus,
     const bool majority = consensus.majority && *consensus.majority == region.label;
     std::ostringstream path;
     path.precision(6);
-    const int col0 = static_cast<int>(region.bbox.x0 / cw + 0.5);
-    const int row0 = static_cast<int>(region.bbox.y0 / ch + 0.5);
-    const int col1 = static_cast<int>(region.bbox.x1 / cw + 0.5);
-    const int row1 = static_cast<int>(region.bbox.y1 / ch + 0.5);
+    const int col0 = static_cast<int>(std::lround(region.bbox.x0 / cw));
+    const int row0 = static_cast<int>(std::lround(region.bbox.y0 / ch));
+    const int col1 = static_cast<int>(std::lround(region.bbox.x1 / cw));
+    const int row1 = static_cast<int>(std::lround(region.bbox.y1 / ch));
     for (int row = row0; row < row1; ++row) {
       for (int col = col0; col < col1; ++col) {
         if (label(col, row) != region.label) {
