@@ -21,7 +21,7 @@ median_elapsed() {  # command args... -> median elapsed_us of 20 runs
 echo "== rapteam sdv, elapsed_us (median of 20, core $core)"
 for n in 100000 1000000; do
   "$build/bench/sdv/rapteam_sdv_workload" "$n" > "$tmp/votes-$n.json"
-  echo "votes=$n elapsed_us=$(median_elapsed "$build/runtime/cli/rapteam" sdv --compact \
+  echo "votes=$n elapsed_us=$(median_elapsed "$build/runtime/apps/rapteam" sdv --compact \
     -i "$tmp/votes-$n.json")"
 done
 
@@ -34,7 +34,7 @@ run "$build/bench/sdv/rapteam_sdv_bench" \
 echo "== rapteam frame --threads 1, elapsed_us (median of 20, core $core)"
 for eps in 0.05 0.02; do
   "$build/bench/camera/frame_workload" 1000 "$eps" > "$tmp/problem-$eps.json"
-  echo "eps=$eps elapsed_us=$(median_elapsed "$build/runtime/cli/rapteam" frame --threads 1 \
+  echo "eps=$eps elapsed_us=$(median_elapsed "$build/runtime/apps/rapteam" frame --threads 1 \
     --input "$tmp/problem-$eps.json")"
 done
 
