@@ -112,29 +112,27 @@ void check_plan_tests(const std::vector<fs::path>& files, Session& session) {
 void check_unknown(const std::vector<fs::path>& files, Session& session);
 
 void check_others(const std::vector<fs::path>& files, Session& session) {
+  // Each file's root is read once (it may mean parsing up to the end of a long start tag).
+  std::map<std::string, std::vector<fs::path>, std::less<>> by_root;
   std::vector<fs::path> unknown;
-  for (const auto& type : session.component_types) {
-    std::vector<fs::path> mine;
-    for (const auto& file : files) {
-      const auto root = xml::peek_root_element(file);
-      if (root && root->name == type.root_element) {
-        mine.push_back(file);
-      }
-    }
-    if (mine.empty()) {
-      continue;
-    }
-    if (const std::size_t good = type.check(mine, session.errors); good > 0) {
-      session.summary.push_back(count(good, type.one, type.many));
-    }
-  }
   for (const auto& file : files) {
     const auto root = xml::peek_root_element(file);
     const bool owned =
         root && std::any_of(session.component_types.begin(), session.component_types.end(),
                             [&](const auto& t) { return t.root_element == root->name; });
-    if (!owned) {
+    if (owned) {
+      by_root[root->name].push_back(file);
+    } else {
       unknown.push_back(file);
+    }
+  }
+  for (const auto& type : session.component_types) {
+    const auto mine = by_root.find(type.root_element);
+    if (mine == by_root.end()) {
+      continue;
+    }
+    if (const std::size_t good = type.check(mine->second, session.errors); good > 0) {
+      session.summary.push_back(count(good, type.one, type.many));
     }
   }
   if (!unknown.empty()) {
