@@ -96,16 +96,7 @@ std::optional<RapId> TeamHarness::holder(std::string_view proxy, std::string_vie
   if (instance == nullptr) {
     return std::nullopt;
   }
-  auto index = instance->role_index(label);
-  if (!index) {
-    return std::nullopt;
-  }
-  const auto& role = instance->roles[*index];
-  if (role.status != state::RoleState::Status::Assigned &&
-      role.status != state::RoleState::Status::Done) {
-    return std::nullopt;
-  }
-  return role.holder;
+  return team_->proxy(proxy).holder(RoleRef{instance->id, std::string(label)});
 }
 
 std::vector<RapId> TeamHarness::holders(std::string_view plan_template, const Binding& binding,
