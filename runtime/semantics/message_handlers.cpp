@@ -40,8 +40,10 @@ void Semantics::on_message(const Message& message) {
         }
         // Kept with the time it was observed, not received: it is that old a fact.
         const TimePoint observed = std::min(evidence.observed_at, s.effects_.now());
+        // It informs (it may end other plans it is about) but starts none here: the proxy that
+        // saw it starts what it starts and establishes that with the team (issue 9, item 6).
         if (s.state_.beliefs.post(evidence.belief, state::Origin::Peer, observed, from).changed) {
-          s.push(BeliefChanged{evidence.belief.cls(), evidence.belief.id()});
+          s.push(BeliefChanged{evidence.belief.cls(), evidence.belief.id(), false});
         }
       }
       state::PlanInstance* plan = s.state_.plans.find(m.plan);

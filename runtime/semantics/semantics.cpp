@@ -104,7 +104,7 @@ void Semantics::dispatch(const Change& change) {
     Semantics& s;
     void operator()(const BeliefChanged& c) const {
       if (const auto* record = s.state_.beliefs.find(c.cls, c.id)) {
-        s.coordinate_belief(*record);
+        s.coordinate_belief(*record, c.may_start);
       }
     }
     void operator()(const PlanStarted& c) const {

@@ -46,10 +46,36 @@ bool in_constraint(const top::RoleConstraint& c, std::size_t role) {
 
 }  // namespace
 
-// Algorithm 1, lines 5 and 8: does this belief start a team plan, or end one?
-void Semantics::coordinate_belief(const state::BeliefRecord& record) {
+// Algorithm 1, lines 5 and 8: does this belief start a team plan, or end one? `may_start` is
+// false for evidence relayed with a plan-ended: Algorithm 1 starts plans on a proxy's own beliefs,
+// and a teammate's reason for ending a plan must not make every member the owner of whatever plan
+// that reason starts (the teammate that saw it starts that plan and establishes it).
+void Semantics::coordinate_belief(const state::BeliefRecord& record, bool may_start) {
+  if (may_start) {
+    start_plans(record);
+  }
+  // endTeamPlan α?(b): the active plans this belief is about may have ended, or may now start a
+  // sub-plan.
   const Belief& belief = record.belief;
-  // startTeamPlan α?(b): a precondition group holds for the binding this belief carries.
+  for (const top::PlanTemplate& plan : team_.plans().templates()) {
+    auto binding = binding_from(belief, team_.input_keys(plan));
+    if (!binding) {
+      continue;
+    }
+    state::PlanInstance* instance = state_.plans.active_for(plan.name, *binding);
+    if (instance == nullptr || !instance->member) {
+      continue;
+    }
+    check_postconditions(*instance);
+    if (instance->active() && instance->instantiated_here) {
+      start_subplans(*instance);
+    }
+  }
+}
+
+// startTeamPlan α?(b): a precondition group holds for the binding this belief carries.
+void Semantics::start_plans(const state::BeliefRecord& record) {
+  const Belief& belief = record.belief;
   for (const top::PlanTemplate* plan : team_.top_level_templates()) {
     for (const top::Condition& group : plan->preconditions) {
       if (!group.belief_class.empty() && group.belief_class != belief.cls()) {
@@ -80,22 +106,6 @@ void Semantics::coordinate_belief(const state::BeliefRecord& record) {
         instantiate(*plan, std::move(*binding), "");
         break;
       }
-    }
-  }
-  // endTeamPlan α?(b): the active plans this belief is about may have ended, or may now start a
-  // sub-plan.
-  for (const top::PlanTemplate& plan : team_.plans().templates()) {
-    auto binding = binding_from(belief, team_.input_keys(plan));
-    if (!binding) {
-      continue;
-    }
-    state::PlanInstance* instance = state_.plans.active_for(plan.name, *binding);
-    if (instance == nullptr || !instance->member) {
-      continue;
-    }
-    check_postconditions(*instance);
-    if (instance->active() && instance->instantiated_here) {
-      start_subplans(*instance);
     }
   }
 }

@@ -93,6 +93,50 @@ TEST_F(Instantiation, OnlySensedBeliefsInstantiateUnderTheSensedOnlyPolicy) {
   EXPECT_EQ(team().active_plans("Fight Fire"), std::vector<std::string>{"Fight Fire[location=b4]"});
 }
 
+// Issue 9, item 6: the evidence a plan-ended carries tells each member why the plan ended; it
+// must not make every member the owner of another plan that evidence happens to start (seed 003,
+// Algorithm 1 starts plans on a proxy's own beliefs). The proxy that saw the change starts the
+// next plan once and establishes it with the team; the others join it.
+TEST_F(Instantiation, EvidenceRelayedWithPlanEndedStartsNoPlanAtTheReceivers) {
+  load(rescue_roster(), R"(<TeamPlans>
+<TeamPlanTemplate Name="Pick">
+  <Team><Id Name="Response Team"/></Team>
+  <Precondition><Key Name="order" Type="Input"/><Key Name="ready" Value="true"/></Precondition>
+  <Postcondition Type="achieved"><Key Name="picked" Value="true"/></Postcondition>
+  <Role Name="Pick" Capability="FightFire"/>
+</TeamPlanTemplate>
+<TeamPlanTemplate Name="Pack">
+  <Team><Id Name="Response Team"/></Team>
+  <Precondition><Key Name="order" Type="Input"/><Key Name="picked" Value="true"/></Precondition>
+  <Postcondition Type="achieved"><Key Name="packed" Value="true"/></Postcondition>
+  <Role Name="Pack" Capability="FightFire"/>
+</TeamPlanTemplate>
+</TeamPlans>)");
+  const auto order = [] { return Belief("Order", "o1").set("order", "o1").set("ready", true); };
+  sense("observer", order());
+  settle();
+  ASSERT_EQ(messages(MessageType::PlanEstablished), 4u);  // the observer told its 4 teammates
+  sense("observer", order().set("picked", true));         // ends Pick, starts Pack
+  settle();
+  const Binding o1 = binding("order", "o1");
+  std::uint64_t instantiated = 0;
+  for (const char* proxy : {"brigade-1", "brigade-2", "brigade-3", "chief", "observer"}) {
+    instantiated += team().proxy(proxy).counters().plans_instantiated;
+    // Everyone was told why Pick ended and believes it; only the observer owns Pack.
+    ASSERT_NE(team().proxy(proxy).belief("Order", "o1"), nullptr) << proxy;
+    EXPECT_EQ(*team().proxy(proxy).belief("Order", "o1")->belief.get("picked"), Value(true));
+    ASSERT_NE(plan(proxy, "Pick", o1), nullptr) << proxy;
+    EXPECT_EQ(plan(proxy, "Pick", o1)->ended, rapteam::Termination::Achieved) << proxy;
+    ASSERT_NE(plan(proxy, "Pack", o1), nullptr) << proxy;
+    EXPECT_TRUE(plan(proxy, "Pack", o1)->active()) << proxy;
+    EXPECT_EQ(plan(proxy, "Pack", o1)->instantiated_here, std::string(proxy) == "observer")
+        << proxy;
+  }
+  EXPECT_EQ(instantiated, 2u);  // Pick once, Pack once
+  EXPECT_EQ(messages(MessageType::PlanEstablished), 8u);
+  EXPECT_EQ(team().holders("Pack", o1, "Pack"), std::vector<RapId>{"brigade-1"});
+}
+
 TEST_F(Instantiation, OrOfAndPreconditions) {
   load(rescue_roster(), R"(
 <TeamPlanTemplate Name="Search Building">

@@ -11,9 +11,12 @@
 namespace rapteam::coordination {
 
 struct Params {
-  /// Which proxies may instantiate a plan (issue: "which proxies may instantiate is a policy"):
-  /// any proxy whose beliefs satisfy the precondition, or only one whose own RAP sensed the
-  /// triggering belief.
+  /// Which beliefs may instantiate a plan on this proxy (docs/top-language.md, "Instantiation"):
+  /// AnyProxy (the default): a belief its RAP sensed or that was put on its blackboard by its
+  /// owner (Proxy::inject, of any origin); SensedOnly: only a belief its own RAP sensed
+  /// (Origin::Rap). Under both, the evidence a teammate's plan-ended carries starts no plan: it
+  /// informs (it is remembered and may end other plans) and the teammate that saw it starts what
+  /// it starts.
   enum class Instantiation { AnyProxy, SensedOnly };
   Instantiation instantiation = Instantiation::AnyProxy;
 

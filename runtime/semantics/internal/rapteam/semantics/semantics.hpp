@@ -21,6 +21,7 @@
 //                            Instantiation.AChangedBeliefAboutTheSameBuildingMakesNoSecondPlan,
 //                            Instantiation.ABeliefThatDoesNotMatchThePreconditionStartsNothing,
 //                            Instantiation.OnlySensedBeliefsInstantiateUnderTheSensedOnlyPolicy,
+//                            Instantiation.EvidenceRelayedWithPlanEndedStartsNoPlanAtTheReceivers,
 //                            Instantiation.OrOfAndPreconditions,
 //                            Instantiation.AFireThatBurnsAgainAfterItsPlanEndedGetsANewIncarnation
 //     establish              establishJointCommitment (line 2): tell the team, if communicate?
@@ -195,6 +196,9 @@ class Semantics {
   // Changes: what happened inside the proxy, queued until settle() hands them to the rules.
   struct BeliefChanged {
     std::string cls, id;
+    /// False for the evidence a plan-ended carries: it tells this proxy why a plan ended (and may
+    /// end others), but starts no plan here (docs/top-language.md, "Instantiation").
+    bool may_start = true;
   };
   struct PlanStarted {
     std::string plan;
@@ -218,7 +222,8 @@ class Semantics {
   void dispatch(const Change& change);
 
   // Coordination (Algorithm 1, STEAM) ------------------------------------------------------------
-  void coordinate_belief(const state::BeliefRecord& record);
+  void coordinate_belief(const state::BeliefRecord& record, bool may_start);
+  void start_plans(const state::BeliefRecord& record);
   void instantiate(const top::PlanTemplate& plan, Binding binding, const std::string& parent);
   void establish(state::PlanInstance& plan);
   state::PlanInstance* join(const PlanDescriptor& descriptor, const RapId& from, bool member);
