@@ -3,7 +3,10 @@
 // let a brigade see fires, and watch the team instantiate plans, allocate roles (escalating to the
 // fire chief when the brigades are all busy), put the fires out and end the plans everywhere.
 //
-//   build/release/examples/01_fight_fire [plans/rescue]
+//   build/release/examples/01_fight_fire [PLANS-DIR [ROSTER]]
+//
+// (defaults: plans/rescue for seed 003's fight-fire.xml, examples/01_fight_fire_roster.xml for
+// three brigades and the chief)
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -101,8 +104,9 @@ std::shared_ptr<const T> load_or_exit(rapteam::Loaded<T> loaded) {
 
 int main(int argc, char** argv) {
   const std::filesystem::path dir = argc > 1 ? argv[1] : RAPTEAM_PLANS_DIR;
+  const std::filesystem::path roster_file = argc > 2 ? argv[2] : RAPTEAM_EXAMPLE_ROSTER;
   auto plans = load_or_exit(top::load_plans({dir / "fight-fire.xml"}));
-  auto roster = load_or_exit(top::load_roster(dir / "roster.xml"));
+  auto roster = load_or_exit(top::load_roster(roster_file));
 
   // Every RAP gets the adapter its roster entry names: each adapter registers under its name,
   // with the manifest of the roster parameters it reads (none here). A name nobody registered

@@ -10,4 +10,8 @@ if(RAPTEAM_BUILD_TESTS)
   set_tests_properties(example.sharecam PROPERTIES
     PASS_REGULAR_EXPRESSION "sharecam: PASS" FAIL_REGULAR_EXPRESSION "sharecam: FAIL"
     TIMEOUT 120 LABELS example)
+  # Its plans and roster agree (the camera adapters are registered in every build with camera).
+  add_test(NAME shipped-files.example-sharecam
+           COMMAND rapteam validate ${CMAKE_CURRENT_SOURCE_DIR}/sharecam.xml
+                   ${CMAKE_CURRENT_SOURCE_DIR}/sharecam-roster.xml)
 endif()

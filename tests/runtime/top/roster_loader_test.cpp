@@ -124,7 +124,7 @@ TEST(RosterLoader, ShipsARescueRoster) {
   }
   EXPECT_EQ(brigades, 3);
   EXPECT_EQ(experts, 1);
-  EXPECT_EQ(roster.members("Response Team").size(), 4u);
+  EXPECT_EQ(roster.members("Response Team").size(), 9u);
 }
 
 TEST(RosterErrors, DuplicateNamesPointAtTheSecond) {

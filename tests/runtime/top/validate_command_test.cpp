@@ -69,7 +69,7 @@ TEST(ValidateCommand, AcceptsTheShippedPlanAndRoster) {
 #endif
   const Result r = validate({kRescue + "fight-fire.xml", kRescue + "roster.xml"});
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out, "ok: 1 plan file (1 plan), 1 roster (1 team, 4 RAPs), checked together\n");
+  EXPECT_EQ(r.out, "ok: 1 plan file (1 plan), 1 roster (1 team, 9 RAPs), checked together\n");
   EXPECT_EQ(r.err, "");
 }
 
