@@ -276,12 +276,23 @@ void Semantics::start_roles(state::PlanInstance& plan) {
   }
 }
 
-// Sub-plans start with their parent, under the parent's binding, when their own preconditions
-// hold (at once if they have none).
+// Sub-plans start with their parent, under the parent's binding restricted to the child's
+// inputs (the whole binding for a child without inputs: TeamContext::input_keys), when their own
+// preconditions hold (at once if they have none). Each <SubPlan> starts at most once per parent
+// instance: a child that ended is not started again by the next belief about the binding (for a
+// child without preconditions that would be any belief at all, its own evidence included).
 void Semantics::start_subplans(state::PlanInstance& plan) {
   for (const auto& ref : plan.plan->subplans) {
     const top::PlanTemplate* child = team_.plans().find(ref.template_name);
     if (child == nullptr) {
+      continue;
+    }
+    const bool started =
+        std::any_of(plan.children.begin(), plan.children.end(), [&](const std::string& id) {
+          const auto* known = state_.plans.find(id);
+          return known != nullptr && known->plan == child;
+        });
+    if (started) {
       continue;
     }
     Binding binding = restrict_binding(plan.binding, team_.input_keys(*child));

@@ -2,6 +2,7 @@
 rapteam_add_test(plan_semantics_tests
   SOURCES
     instantiation_test.cpp
+    subplan_test.cpp
     termination_test.cpp
     allocation_test.cpp
     autonomy_test.cpp

@@ -190,6 +190,50 @@ TEST(PlanErrors, ASubPlansInputsMustBeBoundByTheParent) {
                           "plan 'Fight Fire' does not bind (it binds input location)"));
 }
 
+// Issue 9, item 12: a sub-plan with no inputs of its own runs under its parent's whole binding,
+// so every plan that uses it must bind the same inputs; otherwise one parent would start it with
+// a binding the other's beliefs could never be about.
+TEST(PlanErrors, ASubPlanWithoutInputsIsUsedOnlyByPlansThatBindTheSameInputs) {
+  EXPECT_THAT(errors_of(R"(<TeamPlans>
+  <TeamPlanTemplate Name="Pack Order"><Team><Id Name="T"/></Team>
+    <Precondition><Key Name="order" Type="Input"/></Precondition>
+    <SubPlan Name="Quality Check"/>
+  </TeamPlanTemplate>
+  <TeamPlanTemplate Name="Fill Bin"><Team><Id Name="T"/></Team>
+    <Precondition><Key Name="bin" Type="Input"/></Precondition>
+    <SubPlan Name="Quality Check"/>
+  </TeamPlanTemplate>
+  <TeamPlanTemplate Name="Quality Check"><Team><Id Name="T"/></Team></TeamPlanTemplate>
+</TeamPlans>)"),
+              ElementsAre("p.xml:8:5: error: sub-plan 'Quality Check' has no inputs of its own, "
+                          "so it runs under its parent's whole binding: plan 'Fill Bin' binds "
+                          "input bin, but plan 'Pack Order' (p.xml:4:5) binds input order; give "
+                          "'Quality Check' inputs of its own"));
+}
+
+// A sub-plan without inputs passes its parent's binding on, so its own sub-plans may use those
+// inputs.
+TEST(PlanErrors, ASubPlanWithoutInputsPassesItsParentsInputsOn) {
+  EXPECT_THAT(errors_of(R"(<TeamPlans>
+  <TeamPlanTemplate Name="Pack Order"><Team><Id Name="T"/></Team>
+    <Precondition><Key Name="order" Type="Input"/></Precondition>
+    <SubPlan Name="Quality Check"/>
+  </TeamPlanTemplate>
+  <TeamPlanTemplate Name="Quality Check"><Team><Id Name="T"/></Team>
+    <SubPlan Name="Weigh"/>
+    <SubPlan Name="Scan"/>
+  </TeamPlanTemplate>
+  <TeamPlanTemplate Name="Weigh"><Team><Id Name="T"/></Team>
+    <Precondition><Key Name="order" Type="Input"/><Key Name="packed" Value="true"/></Precondition>
+  </TeamPlanTemplate>
+  <TeamPlanTemplate Name="Scan"><Team><Id Name="T"/></Team>
+    <Precondition><Key Name="bin" Type="Input"/></Precondition>
+  </TeamPlanTemplate>
+</TeamPlans>)"),
+              ElementsAre("p.xml:8:5: error: sub-plan 'Scan' needs input 'bin', which plan "
+                          "'Quality Check' does not bind (it binds input order)"));
+}
+
 TEST(PlanErrors, ASubPlanIsNamedOnce) {
   EXPECT_THAT(errors_of(R"(<TeamPlans>
   <TeamPlanTemplate Name="A"><Team><Id Name="T"/></Team>
@@ -239,6 +283,55 @@ TEST(PlanErrors, EveryErrorOfAFileIsReportedAndTheFileRejectedWhole) {
   ASSERT_EQ(loaded.errors.size(), 2u);
   EXPECT_EQ(loaded.errors[0].where.str(), "p.xml:7:21");
   EXPECT_EQ(loaded.errors[1].where.str(), "p.xml:8:29");
+}
+
+// docs/top-language.md, "In how many passes errors are reported": each pass reports every error
+// it finds, on what passed the passes before it.
+TEST(PlanErrors, ASchemaErrorHidesTheTemplateErrorsOfItsFile) {
+  EXPECT_THAT(errors_of(R"(<TeamPlanTemplate Name="A"><Team><Id Name="T"/></Team>
+  <Precondition><Key Name="x" Type="Input"/></Precondition>
+  <Role Name="R" Priority="high"/><Role Name="R" Priority="2"/>
+</TeamPlanTemplate>)"),
+              ElementsAre("p.xml:3:28: error: attribute 'Priority' of <Role> must be a number "
+                          "from 0 to 1; found 'high'",
+                          "p.xml:3:60: error: attribute 'Priority' of <Role> must be a number "
+                          "from 0 to 1; found '2'"));
+}
+
+TEST(PlanErrors, ATemplateErrorKeepsItsFileOutOfTheLibraryChecks) {
+  EXPECT_THAT(errors_of(R"(<TeamPlans>
+  <TeamPlanTemplate Name="A"><Team><Id Name="T"/></Team>
+    <Precondition><Key Name="x" Type="Input"/></Precondition>
+    <Role Name="R"/><Role Name="R"/>
+    <SubPlan Name="Nope"/>
+  </TeamPlanTemplate>
+  <TeamPlanTemplate Name="A"><Team><Id Name="T"/></Team></TeamPlanTemplate>
+</TeamPlans>)"),
+              ElementsAre("p.xml:4:21: error: role label 'R' is used twice in plan 'A' (first "
+                          "at p.xml:4:5); give each role its own Label"));
+}
+
+TEST(PlanErrors, ABrokenFileStillLeavesTheOtherFilesCyclesReported) {
+  const std::string dir = ::testing::TempDir();
+  const std::string cyclic = dir + "/passes_cyclic.xml";
+  const std::string broken = dir + "/passes_broken.xml";
+  std::ofstream(cyclic) << R"(<TeamPlanTemplate Name="A"><Team><Id Name="T"/></Team>
+  <Precondition><Key Name="x" Type="Input"/></Precondition>
+  <SubPlan Name="A"/>
+  <SubPlan Name="Elsewhere"/>
+</TeamPlanTemplate>)";
+  std::ofstream(broken) << R"(<TeamPlanTemplate Name="B"><Team><Id Name="T"/></Team>
+  <Role Name="R" Priority="high"/>
+</TeamPlanTemplate>)";
+  auto loaded = load_plans({cyclic, broken});
+  std::vector<std::string> out;
+  for (const auto& d : loaded.errors) {
+    out.push_back(d.str());
+  }
+  EXPECT_THAT(out, ElementsAre(cyclic + ":3:3: error: sub-plan cycle: 'A' -> 'A'; a plan cannot "
+                                        "contain itself",
+                               broken + ":2:28: error: attribute 'Priority' of <Role> must be a "
+                                        "number from 0 to 1; found 'high'"));
 }
 
 TEST(PlanErrors, ABrokenFileDoesNotMakeReferencesIntoItLookUnknown) {
