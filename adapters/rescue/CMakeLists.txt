@@ -24,8 +24,10 @@ rapteam_add_library(rapteam_rescue_sim ALIAS rapteam::rescue_sim INSTALL
     src/svg_score_plot.cpp)
 target_link_libraries(rapteam_rescue_sim PRIVATE rapteam::core)
 
-# rapteam::rescue_team: the team of proxies that fights the disaster (docs/rescue.md).
-rapteam_add_library(rapteam_rescue_team ALIAS rapteam::rescue_team
+# rapteam::rescue_team: the team of proxies that fights the disaster (docs/rescue.md). Installed
+# with rescue_sim: the two share include/, so its headers are installed anyway and must come
+# with their library.
+rapteam_add_library(rapteam_rescue_team ALIAS rapteam::rescue_team INSTALL
   SOURCES
     src/team/names.cpp
     src/team/parameters.cpp
@@ -63,6 +65,9 @@ rapteam_embed_text(rapteam_rescue_team FILE ${PROJECT_SOURCE_DIR}/plans/rescue/w
                    FUNCTION watch_fire_xml NAMESPACE rapteam::rescue_team::embedded)
 rapteam_embed_text(rapteam_rescue_team FILE ${PROJECT_SOURCE_DIR}/plans/rescue/scenario.xsd
                    FUNCTION scenario_xsd NAMESPACE rapteam::rescue_team::embedded)
+# The installed copy is for editors, beside the plan and roster schemas (RAPTEAM_SCHEMA_DIR).
+install(FILES ${PROJECT_SOURCE_DIR}/plans/rescue/scenario.xsd
+        DESTINATION ${RAPTEAM_SCHEMA_INSTALL_DIR})
 
 add_library(rapteam_rescue_cli STATIC
   cli/run_command.cpp

@@ -27,3 +27,15 @@ execute_process(COMMAND "${WORK_DIR}/build/consumer" RESULT_VARIABLE result)
 if(result)
   message(FATAL_ERROR "the consumer ran but failed: ${result}")
 endif()
+# Every installed header directory comes with its library: the rescue team's headers (installed
+# with rescue_sim's, which share include/) need rapteam::rescue_team, which the consumer links.
+if(EXISTS "${WORK_DIR}/prefix/include/rapteam/rescue_team")
+  if(NOT EXISTS "${WORK_DIR}/build/rescue_consumer")
+    message(FATAL_ERROR "rapteam/rescue_team headers are installed, but the package gives no "
+                        "rapteam::rescue_team to build against them")
+  endif()
+  execute_process(COMMAND "${WORK_DIR}/build/rescue_consumer" RESULT_VARIABLE result)
+  if(result)
+    message(FATAL_ERROR "the rescue consumer ran but failed: ${result}")
+  endif()
+endif()
