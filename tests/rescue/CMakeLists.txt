@@ -25,7 +25,13 @@ rapteam_add_test(rapteam_rescue_team_tests
     city_camera_test.cpp
     chief_test.cpp
     run_store_test.cpp
+    experiment_svg_test.cpp
   LIBS rapteam::rescue_team)
+
+# The rescue commands as a user runs them: the built binary and what it prints.
+rapteam_add_test(rescue_command_tests SOURCES rescue_command_test.cpp)
+target_compile_definitions(rescue_command_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>")
+add_dependencies(rescue_command_tests rapteam)
 
 # The scenario loader's fuzz target; in ordinary builds CTest replays its corpus.
 rapteam_add_fuzz_target(fuzz_scenario_loader

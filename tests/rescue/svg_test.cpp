@@ -1,6 +1,8 @@
 #include "rapteam/rescue/svg.hpp"
 
+#include <cmath>
 #include <memory>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -98,7 +100,7 @@ TEST(Svg, CityMapIsAWellFormedSvgWithEveryBuildingAndUnit) {
   EXPECT_EQ(svg.root_name(), "svg");
   // Buildings, blocks, the background and legend swatches are rects; buildings dominate.
   EXPECT_GE(svg.count("rect"), static_cast<std::size_t>(sim.city().building_count()));
-  EXPECT_EQ(svg.count_with("circle", "fill", "#e8141b"), 3u);  // three brigades
+  EXPECT_EQ(svg.count_with("circle", "fill", "#00c8e6"), 3u);  // three brigades
   EXPECT_EQ(svg.count_with("rect", "fill", "#1f5fe0"), 1u);    // one robot
   EXPECT_NE(out.str().find("map &lt;test&gt; &amp; &quot;quotes&quot;"), std::string::npos);
 }
@@ -117,6 +119,42 @@ TEST(Svg, CityMapColoursBuildingsByFireState) {
   // One group of heating buildings, one of unburnt ones.
   EXPECT_EQ(svg.count_with("g", "fill", "#ffd21f"), 1u);
   EXPECT_EQ(svg.count_with("g", "fill", "#b4b4b4"), 1u);
+}
+
+// Issue 9, item 21: the legend's colour for each thing drawn, by its label.
+std::string swatch_colour(const std::string& svg, const std::string& label) {
+  const std::regex swatch("fill=\"(#[0-9a-fA-F]{6})\"[^>]*/><text[^>]*>" + label + "</text>");
+  std::smatch m;
+  return std::regex_search(svg, m, swatch) ? m[1].str() : std::string();
+}
+
+// How far apart two colours look, roughly: the distance between them in RGB (0 to 441).
+double colour_distance(const std::string& a, const std::string& b) {
+  double sum = 0.0;
+  for (std::size_t i = 1; i < 7; i += 2) {
+    const double d =
+        std::stoi(a.substr(i, 2), nullptr, 16) - std::stoi(b.substr(i, 2), nullptr, 16);
+    sum += d * d;
+  }
+  return std::sqrt(sum);
+}
+
+TEST(Svg, BrigadesAreDrawnInAColourNoBuildingStateHas) {
+  Simulation sim(default_scenario());
+  std::ostringstream out;
+  write_city_map_svg(out, sim);
+  const std::string text = out.str();
+  const std::string brigade = swatch_colour(text, "fire brigade");
+  ASSERT_FALSE(brigade.empty());
+  EXPECT_EQ(ParsedSvg(text).count_with("circle", "fill", brigade), 3u);
+  for (int state = 0; state < kFireStateCount; ++state) {
+    const std::string label(to_string(static_cast<FireState>(state)));
+    const std::string colour = swatch_colour(text, label);
+    ASSERT_FALSE(colour.empty()) << label;
+    // Not merely another string: a red brigade on an inferno building (#d01010) reads as one.
+    EXPECT_GT(colour_distance(colour, brigade), 100.0) << label << " " << colour;
+  }
+  EXPECT_GT(colour_distance(swatch_colour(text, "refuge"), brigade), 100.0);
 }
 
 TEST(Svg, ScorePlotIsAWellFormedSvgWithOneLinePerScore) {

@@ -8,9 +8,8 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <rapteam/rescue_team/scenario_file.hpp>
-
 #include <rapteam/rescue_cli/commands.hpp>
+#include <rapteam/rescue_team/scenario_file.hpp>
 
 namespace rapteam::cli::rescue {
 
@@ -86,8 +85,15 @@ std::string format_summary(const rescue_team::RunSummary& s) {
   out += fmt::format("  plans created                  {}\n", s.plans_created);
   out +=
       fmt::format("  roles created / allocated      {} / {}\n", s.roles_created, s.roles_allocated);
-  out += fmt::format("  roles handled by fire chief    {} (tasks performed {}, {:.0f} %)\n",
-                     s.chief_roles, s.chief_performed, 100.0 * s.chief_performed_share);
+  // The chief's roles are role-allocation roles, one per escalation to him: a role that comes
+  // back to him counts again, so they may outnumber the roles created.
+  out += fmt::format(
+      "  fire chief's roles             {} role-allocation roles escalated to him (each "
+      "escalation\n"
+      "                                 counts: one role may reach him many times)\n",
+      s.chief_roles);
+  out += fmt::format("  tasks he performed             {} ({:.0f} % of his roles)\n",
+                     s.chief_performed, 100.0 * s.chief_performed_share);
   out +=
       fmt::format("  escalations, allocation passes {}, {}\n", s.escalations, s.allocation_passes);
   out += fmt::format("  messages sent                  {} ({:.1f} per allocated role)\n",

@@ -14,13 +14,13 @@
 #include <nlohmann/json.hpp>
 
 #include <rapteam/rescue/svg.hpp>
+#include <rapteam/rescue_cli/commands.hpp>
 #include <rapteam/rescue_team/experiment.hpp>
 #include <rapteam/rescue_team/run_store.hpp>
 #include <rapteam/rescue_team/scenario_file.hpp>
 #include <rapteam/rescue_team/summary_json.hpp>
 
 #include "cli_support.hpp"
-#include <rapteam/rescue_cli/commands.hpp>
 
 namespace rapteam::cli {
 
@@ -36,6 +36,14 @@ struct ReportArgs {
   std::vector<int> map_steps;
   bool json = false;
 };
+
+// What the columns of the run list mean (the numbers a person reads there).
+constexpr const char* kRunColumns =
+    "\ndestroyed: share of the city destroyed by fire (seed 003's score; higher is worse)\n"
+    "saved: civilians rescued\n"
+    "chief roles: role-allocation roles escalated to the fire chief (Table 2's \"fire chief "
+    "roles\"); every\n"
+    "  escalation counts, so one role that comes back to him counts again\n";
 
 void report_run(const rt::RunStore& store, const ReportArgs& args) {
   const auto stored = store.run(*args.run);
@@ -171,14 +179,16 @@ void report(const ReportArgs& args) {
                  rt::experiment_svg(result));
     }
   }
-  std::printf("%5s  %-58s %10s %8s %8s %9s\n", "run", "label", "destroyed", "saved", "chief",
-              "messages");
+  // The label comes last and whole: runs of one experiment differ only at its end (the chief).
+  std::printf("%5s  %10s %6s %12s %9s  %s\n", "run", "destroyed", "saved", "chief roles",
+              "messages", "label");
   for (const auto& r : runs) {
-    std::printf("%5lld  %-58s %9.2f%% %8d %8llu %9llu\n", static_cast<long long>(r.id),
-                r.label.substr(0, 58).c_str(), 100.0 * r.summary.destroyed_share,
-                r.summary.civilians_rescued, static_cast<unsigned long long>(r.summary.chief_roles),
-                static_cast<unsigned long long>(r.summary.messages));
+    std::printf("%5lld  %9.2f%% %6d %12llu %9llu  %s\n", static_cast<long long>(r.id),
+                100.0 * r.summary.destroyed_share, r.summary.civilians_rescued,
+                static_cast<unsigned long long>(r.summary.chief_roles),
+                static_cast<unsigned long long>(r.summary.messages), r.label.c_str());
   }
+  std::printf("%s", kRunColumns);
 }
 
 }  // namespace

@@ -14,6 +14,9 @@ constexpr std::array<std::string_view, kFireStateCount> kStateColour = {
     "#b4b4b4", "#ffd21f", "#ff8c00", "#d01010", "#6495ed",
     "#9cc59c", "#6e9f6e", "#3f6440", "#202020"};
 constexpr std::string_view kRefugeColour = "#2fa86a";
+// Fire brigades are drawn in cyan, a hue no building state uses: red would read as a building in
+// inferno (or a burning one), the very thing a brigade is sent to.
+constexpr std::string_view kBrigadeColour = "#00c8e6";
 constexpr std::string_view kStreetColour = "#f2f2f2";
 constexpr std::string_view kBlockColour = "#e1e1dc";
 
@@ -128,7 +131,7 @@ void write_city_map_svg(std::ostream& out, const Simulation& sim, const CityMapO
       switch (u.kind) {
         case UnitKind::FireBrigade:
           out << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"" << svg::num(mark * 0.6)
-              << "\" fill=\"#e8141b\"" << broken << "/>";
+              << "\" fill=\"" << kBrigadeColour << "\"" << broken << "/>";
           break;
         case UnitKind::SearchRobot:
           out << "<rect x=\"" << svg::num(p.x * scale - mark * 0.55) << "\" y=\""
@@ -171,7 +174,7 @@ void write_city_map_svg(std::ostream& out, const Simulation& sim, const CityMapO
     }
     swatch(kRefugeColour, "refuge", top);
     x = 8;
-    swatch("#e8141b", "fire brigade", top + 22);
+    swatch(kBrigadeColour, "fire brigade", top + 22);
     swatch("#1f5fe0", "search robot", top + 22);
     swatch("#ffffff", "paramedic", top + 22);
     swatch("#7b2fd0", "trapped civilian", top + 22);
