@@ -28,8 +28,12 @@
 //                            says so. Instantiation.TwoProxiesThatSeeTheSameFireAtOnceEndUpWith...
 //     join                   a teammate established a plan: take part in its commitment
 //                            Instantiation.TwoProxiesThatSeeTheSameFireAtOnceEndUpWith...
-//     start_roles            open the plan's roles (Sequence and XOR constraints), start sub-plans
-//                            Constraints.XorFillsExactlyOneOfItsRoles,
+//     start_roles            open the plan's roles (Sequence and XOR constraints)
+//                            Constraints.XorFillsExactlyOneOfItsRoles
+//     start_subplans         a parent's sub-plans, under its binding, once each per parent
+//                            SubPlans.AChildRunsUnderTheParentsBindingRestrictedToItsOwnInputs,
+//                            SubPlans.AChildWithoutInputsRunsUnderTheParentsWholeBinding,
+//                            SubPlans.AChildThatEndedIsNotStartedAgainUnderTheSameParent,
 //                            Termination.SubPlansEndWithTheirParent
 //     open_sequence_successor the next role of a Sequence opens when the one before is done
 //                            Constraints.ASequenceAllocatesTheNextRoleWhenThePreviousIsDone
@@ -40,7 +44,8 @@
 //     terminate_unachievable an unachievable postcondition holds. Termination.Unachievable
 //     terminate_irrelevant   an irrelevant postcondition holds. Termination.Irrelevant
 //     end_commitment         endJointCommitment (line 6): tell every member, release roles, end
-//                            sub-plans. Termination.SubPlansEndWithTheirParent,
+//                            sub-plans (as irrelevant). Termination.SubPlansEndWithTheirParent,
+//                            SubPlans.ASubPlanEndsIrrelevantWhenItsParentEndsWhateverTheParentsType,
 //                            Termination.ALateAcceptanceOfAnEndedPlanIsTurnedAway
 //     time_limit_reached     a time-limited plan becomes a meta-reasoning question
 //                            Constraints.ATimeLimitWithNoExpertAppliesItsDefault,
