@@ -55,6 +55,11 @@ class Proxy::Hooks final : public Effects {
       proxy_.adapter_->revoked(role, reason);
     }
   }
+  void tell_teammate_free(const RapId& teammate, const std::vector<RoleRef>& roles) override {
+    if (proxy_.adapter_) {
+      proxy_.adapter_->teammate_free(teammate, roles);
+    }
+  }
   Executor::TimerId schedule(Duration delay, Timer timer) override;
   void cancel(Executor::TimerId id) override { proxy_.services_.executor.cancel(id); }
   TimePoint now() const override { return proxy_.services_.executor.now(); }

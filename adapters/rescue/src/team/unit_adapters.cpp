@@ -25,6 +25,8 @@ std::string_view reason_text(RevokeReason reason) {
       return "withdrawn";
     case RevokeReason::Filled:
       return "filled";
+    case RevokeReason::PartnerLost:
+      return "partner-lost";
   }
   return "?";
 }

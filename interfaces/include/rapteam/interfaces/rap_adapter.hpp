@@ -51,7 +51,11 @@ using OfferId = std::uint64_t;
 /// Why a RAP no longer has a role: its plan ended; another RAP has it now (a conflict was
 /// resolved, or a more important role displaced it); it was withdrawn (an XOR sibling was filled,
 /// the proxy took control back); or, for an allocation role, the role it was allocating is filled.
-enum class RevokeReason { PlanEnded, Reassigned, Withdrawn, Filled };
+/// PartnerLost is the one revocation that is not for good: a role under an AND constraint must not
+/// go on alone, and a partner role lost its holder (given up, failed, reassigned by an expert), so
+/// the RAP stops; it still holds the role (it counts towards its load), and is told assigned()
+/// again, for the same role, once every partner is assigned again (docs/role-allocation.md).
+enum class RevokeReason { PlanEnded, Reassigned, Withdrawn, Filled, PartnerLost };
 
 /// What an adapter can tell its proxy. Calls may come at any time after attach(); the proxy
 /// queues them and handles each after whatever it is doing now.
@@ -105,8 +109,18 @@ class RapAdapter {
   /// "Tell RAP it has b" (Algorithm 2, line 11): the RAP has `role` and may start it. Roles under
   /// an AND constraint are told only once all of them are assigned.
   virtual void assigned(const RoleInfo& role) = 0;
-  /// The RAP no longer has `role`.
+  /// The RAP no longer has `role` (or, with RevokeReason::PartnerLost, must pause it).
   virtual void revoked(const RoleInfo& role, RevokeReason reason) = 0;
+  /// For an allocation expert that performs its role-allocation roles itself (Perform="ask", or
+  /// "ask-then-decide" until its proxy takes control back) and holds some: its proxy learned that
+  /// the load of `teammate` fell (it finished or gave up a role, a plan it worked on ended, it
+  /// reported a lower load) and that it now has a free slot. `roles` are the held allocation
+  /// roles (each names the domain role to fill) that `teammate` could take, in the order they
+  /// reached the expert. The expert may now assign one (RapContext::assign); doing nothing keeps
+  /// holding them. Called once per fall of the teammate's load, never when the expert holds no
+  /// role it could take. The default does nothing: an adapter that ignores it can still look at
+  /// RapContext::teammates() whenever it likes.
+  virtual void teammate_free(const RapId& /*teammate*/, const std::vector<RoleRef>& /*roles*/) {}
 };
 
 }  // namespace rapteam

@@ -34,6 +34,12 @@ class ScriptedRap final : public RapAdapter {
     RoleInfo role;
     TimePoint at{};
   };
+  /// RapAdapter::teammate_free: a teammate became free for some of its allocation roles.
+  struct TeammateFree {
+    RapId teammate;
+    std::vector<RoleRef> roles;
+    TimePoint at{};
+  };
 
   /// How it answers offers from now on, and after how long.
   void answer_offers(Answer answer, Duration delay = Duration::zero()) {
@@ -47,11 +53,15 @@ class ScriptedRap final : public RapAdapter {
   void withdraw(OfferId offer) override;
   void assigned(const RoleInfo& role) override;
   void revoked(const RoleInfo& role, RevokeReason reason) override;
+  void teammate_free(const RapId& teammate, const std::vector<RoleRef>& roles) override {
+    teammates_free_.push_back(TeammateFree{teammate, roles, context().now()});
+  }
 
   /// Everything its proxy told it, in order.
   const std::vector<Offer>& offers() const { return offers_; }
   const std::vector<Told>& told() const { return told_; }
   const std::vector<Revocation>& revocations() const { return revocations_; }
+  const std::vector<TeammateFree>& teammates_free() const { return teammates_free_; }
 
   /// The roles it holds now (told and not revoked), by kind.
   std::vector<RoleInfo> holding(RoleKind kind = RoleKind::Domain) const;
@@ -77,6 +87,7 @@ class ScriptedRap final : public RapAdapter {
   std::vector<Offer> offers_;
   std::vector<Told> told_;
   std::vector<Revocation> revocations_;
+  std::vector<TeammateFree> teammates_free_;
 };
 
 /// The adapter name of a ScriptedRap in a roster.
