@@ -61,10 +61,12 @@ void Semantics::on_message(const Message& message) {
       if (plan == nullptr || !plan->active()) {
         return;
       }
+      const std::size_t holder = s.index_of(m.holder);
+      const std::uint32_t load_before = s.expected_load(holder);
       if (plan->roles[index].status == Status::Assigned && plan->roles[index].holder == m.holder) {
         s.clear_holder(*plan, index);
       }
-      s.retry_performing_tasks();
+      s.retry_held_roles({{holder, load_before}});
     }
 
     void operator()(const msg::RoleAssigned& m) const { s.on_role_assigned(from, m); }
@@ -89,8 +91,9 @@ void Semantics::on_message(const Message& message) {
       if (!index || *index == s.state_.me.index) {
         return;
       }
+      const std::uint32_t load_before = s.expected_load(*index);
       s.state_.team.apply(*index, m.report, s.effects_.now());
-      s.retry_performing_tasks();
+      s.retry_held_roles({{*index, load_before}});
     }
 
     void operator()(const msg::RoleProgress& m) const {
@@ -104,10 +107,12 @@ void Semantics::on_message(const Message& message) {
       }
       role.progress = std::clamp(m.progress, 0.0, 1.0);
       if (m.done) {
+        const std::size_t holder = s.index_of(m.holder);
+        const std::uint32_t load_before = s.expected_load(holder);
         role.status = Status::Done;
-        s.state_.team.note_released(RoleRef{m.plan, m.label}, s.index_of(m.holder));
+        s.state_.team.note_released(RoleRef{m.plan, m.label}, holder);
         s.open_sequence_successor(*plan, index, false);
-        s.retry_performing_tasks();
+        s.retry_held_roles({{holder, load_before}});
       }
     }
 
@@ -232,6 +237,8 @@ void Semantics::on_timer(const Timer& timer) {
       task.timer = 0;
       if (task.stage == Stage::Performing) {
         perform_allocation(task);
+      } else if (task.stage == Stage::Waiting && task.dropped) {
+        return_to_team(task);
       } else if (task.stage == Stage::Waiting) {
         new_round(task);
       }

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The fire chief performs role-allocation roles himself: he assigns, holds, or drops. -->
+<!-- The fire chief performs role-allocation roles himself: he assigns, holds, or drops (and a
+     dropped role goes back to the team). -->
 <PlanTests>
   <Roster File="team-with-people.xml"/>
   <Plans File="people-plans.xml"/>
@@ -18,10 +19,15 @@
     <ExpectHolder Proxy="observer" Plan="Fight Fire[location=b8]" Role="Primary" Rap=""/>
     <Assign Rap="chief" Plan="Fight Fire[location=b8]" Role="Primary" To="brigade-2"/>
     <Drop Rap="chief" Plan="Fight Fire[location=b9]" Role="Primary"/>
-    <Settle/>
+    <Advance Seconds="0.5"/>
     <ExpectHolder Proxy="observer" Plan="Fight Fire[location=b8]" Role="Primary" Rap="brigade-2"/>
     <ExpectHolder Proxy="observer" Plan="Fight Fire[location=b9]" Role="Primary" Rap=""/>
     <ExpectAllocationRoles Rap="chief" Count="0"/>
     <ExpectMessages Type="role-assigned" From="chief" To="brigade-2" Count="1"/>
+    <!-- A dropped role goes back to the team after the RecirculationDelay (1 s): the chief's
+         proxy passes it to the most able capable RAP, alice, who takes it. -->
+    <Advance Seconds="1"/>
+    <ExpectHolder Proxy="observer" Plan="Fight Fire[location=b9]" Role="Primary" Rap="alice"/>
+    <ExpectMessages Type="allocation-pass" From="chief" To="alice" Count="1"/>
   </Test>
 </PlanTests>

@@ -3,6 +3,7 @@
 // when maxAsked RAPs said no, and come back when a RAP gives its role up.
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -255,9 +256,10 @@ void Semantics::perform_allocation_autonomously(AllocationTask& task) {
       best_capability = c;
     }
   }
-  // Otherwise it is held until someone is free: retry_performing_tasks() runs again whenever
-  // this proxy learns that a teammate's load fell (a role released or done, a plan ended, a
-  // capability report), so a held role costs nothing while nothing changes.
+  // Otherwise it is held until someone is free: retry_held_roles() runs it again whenever this
+  // proxy learns that a teammate's load fell (a role released or done, a plan ended, a
+  // capability report, its own RAP's role done or given up), so a held role costs nothing while
+  // nothing changes.
   if (best) {
     task.holding = false;
     expert_assign(task, team_.roster().raps()[*best].id);
@@ -295,7 +297,13 @@ void Semantics::expert_assign(AllocationTask& task, const RapId& rap) {
   effects_.send(Message{{}, rap, msg::RoleAssigned{plan->descriptor(), task.role.label, my_id()}});
 }
 
-void Semantics::retry_performing_tasks() {
+// Holding (section 4.2: the chief "will 'hold' the role until either a fire brigade becomes
+// available or the plan becomes irrelevant"): news that a teammate's load fell is the only thing
+// that can make a held role assignable, so that news, and nothing else, tries held roles again.
+// A proxy that performs them (an autonomous expert, or one that took control back) assigns at
+// once; an expert who performs them himself is told who has a free slot now, for which of his
+// roles, and decides (RapAdapter::teammate_free).
+void Semantics::retry_held_roles(const std::vector<std::pair<std::size_t, std::uint32_t>>& before) {
   std::vector<RoleRef> waiting;
   for (const auto& [role, task] : state_.tasks) {
     if (task.stage == Stage::Performing && task.assigned_to.empty() && task.proxy_performs) {
@@ -308,6 +316,71 @@ void Semantics::retry_performing_tasks() {
       perform_allocation_autonomously(it->second);
     }
   }
+  const auto& raps = team_.roster().raps();
+  std::set<std::size_t> told;
+  for (const auto& [rap, load_before] : before) {
+    if (rap >= raps.size() || !told.insert(rap).second) {
+      continue;
+    }
+    const std::uint32_t load = expected_load(rap);
+    if (load >= load_before || load >= raps[rap].capacity) {
+      continue;
+    }
+    std::vector<RoleRef> roles;
+    for (const auto& [role, task] : state_.tasks) {
+      if (task.stage != Stage::Performing || !task.told_rap || task.proxy_performs ||
+          !task.assigned_to.empty()) {
+        continue;
+      }
+      auto [plan, index] = find_role(role);
+      if (plan != nullptr && plan->active() && in_team(rap, *plan->plan) &&
+          capability_of(rap, *plan, index, 1) > 0.0) {
+        roles.push_back(role);
+      }
+    }
+    if (!roles.empty()) {
+      log(LogLevel::Debug, fmt::format("tells its RAP that {} is free for {} held role(s)",
+                                       raps[rap].id, roles.size()));
+      effects_.tell_teammate_free(raps[rap].id, roles);
+    }
+  }
+}
+
+std::uint32_t Semantics::expected_load(std::size_t rap) const {
+  if (rap == state_.me.index) {
+    return static_cast<std::uint32_t>(state_.me.roles.size());
+  }
+  return state_.team.estimated_load(rap);
+}
+
+bool Semantics::in_team(std::size_t rap, const top::PlanTemplate& plan) const {
+  const auto& raps = team_.roster().raps();
+  return rap < raps.size() && std::find(raps[rap].teams.begin(), raps[rap].teams.end(),
+                                        plan.team) != raps[rap].teams.end();
+}
+
+// Dropping (ours: the seed's chief only assigns or holds): the expert gives the role back to the
+// team. The domain role is still unfilled, so Algorithm 3 (lines 1-4) still needs a
+// role-allocation role for it: this proxy kept it waiting for the team's RecirculationDelay, and
+// now passes it on at the domain level as a new round, to the most able capable RAP
+// (select, line 12) - even under maxAsked = 0%, which would otherwise escalate it straight back
+// to the expert who just dropped it. From there it is allocated as any role is, and may reach an
+// expert again by escalation; it ends only when it is filled or its plan ends.
+void Semantics::return_to_team(AllocationTask& task) {
+  auto [plan, index] = find_role(task.role);
+  if (plan == nullptr || !plan->active() || plan->roles[index].status != Status::Open) {
+    drop_task(task.role, RevokeReason::Filled);
+    return;
+  }
+  log(LogLevel::Info,
+      fmt::format("{} goes back to the team after its expert dropped it", task.role.str()));
+  task.dropped = false;
+  task.stage = Stage::Deciding;
+  task.level = 1;
+  task.asked.assign(1, my_id());  // the expert's own RAP: it just gave the role back
+  ++task.round;
+  state_.team.expire_passes(effects_.now(), params_.pass_memory);
+  pass_on(task);
 }
 
 // A role whose RAP rejects it later, fails or leaves goes back to allocation, from this proxy,
@@ -370,6 +443,9 @@ void Semantics::on_allocation_pass(const RapId& from, const msg::AllocationPass&
     return;
   }
   const RoleRef role{plan->id, pass.label};
+  // A role this proxy passed on earlier came back (it was passed round, or escalated): it no
+  // longer counts towards the load of the teammate it was passed to.
+  state_.team.resolve_pass(role);
   auto& state = plan->roles[*index];
   if (state.status == Status::Waiting) {
     // The sender knows the role is open (a Sequence predecessor finished, a time limit ran out)
@@ -413,6 +489,13 @@ void Semantics::on_role_assigned(const RapId& from, const msg::RoleAssigned& ass
   };
   if (state_.plans.ended(assigned.plan.id)) {
     refuse("the plan has ended");
+    return;
+  }
+  // Only the plan's team takes part in it: an expert's choice outside it is refused like an
+  // incapable one, before this proxy joins the plan.
+  if (const top::PlanTemplate* templ = team_.plans().find(assigned.plan.template_name);
+      templ != nullptr && !in_team(state_.me.index, *templ)) {
+    refuse(fmt::format("this RAP is not in the plan's team '{}'", templ->team));
     return;
   }
   state::PlanInstance* plan = join(assigned.plan, from, true);
@@ -599,6 +682,7 @@ void Semantics::set_holder(state::PlanInstance& plan, std::size_t role, const Ra
   state.holder = holder;
   state.assigned_at = at;
   state.started = false;
+  state.paused = false;
   if (holder != my_id()) {
     const std::size_t index = index_of(holder);
     if (index < team_.roster().raps().size()) {
@@ -618,22 +702,29 @@ void Semantics::clear_holder(state::PlanInstance& plan, std::size_t role) {
   if (state.status == Status::Assigned && state.holder != my_id()) {
     state_.team.note_released(ref, index_of(state.holder));
   }
-  if (state.status == Status::Assigned) {
+  const bool lost = state.status == Status::Assigned;
+  if (lost) {
     state.status = Status::Open;
   }
   state.holder.clear();
   state.started = false;
+  state.paused = false;
+  if (lost && plan.active()) {
+    hold_and_partners(plan, role);
+  }
 }
 
 void Semantics::release_own_role(state::PlanInstance& plan, std::size_t role, RevokeReason reason) {
   auto& state = plan.roles[role];
   const RoleRef ref{plan.id, plan.label(role)};
   const bool domain = role < plan.plan->roles.size();
-  if (state.started) {
+  if (state.started || state.paused) {
+    // A paused AND role is still the RAP's (RevokeReason::PartnerLost): it hears the end too.
     effects_.revoke_rap(
         make_role_info(plan, role, domain ? RoleKind::Domain : RoleKind::MetaReasoning, 0), reason);
   }
   state.started = false;
+  state.paused = false;
   if (domain && state_.me.roles.erase(ref) > 0) {
     push(OwnStateChanged{});
   }
@@ -707,12 +798,16 @@ void Semantics::on_rap_progress(const RoleRef& role, double fraction, bool done)
   auto& state = plan->roles[index];
   state.progress = std::isfinite(fraction) ? std::clamp(fraction, 0.0, 1.0) : state.progress;
   if (done) {
+    const std::uint32_t load_before = expected_load(state_.me.index);
     state.status = Status::Done;
     state.progress = 1.0;
     if (state_.me.roles.erase(role) > 0) {
       push(OwnStateChanged{});
     }
     open_sequence_successor(*plan, index, true);
+    communicate_progress(*plan, index, done);
+    retry_held_roles({{state_.me.index, load_before}});
+    return;
   }
   communicate_progress(*plan, index, done);
 }
@@ -726,10 +821,15 @@ void Semantics::on_rap_give_up(const RoleRef& role, const std::string& reason) {
     return;
   }
   plan->roles[index].started = false;  // the RAP knows: no revocation to tell it
+  plan->roles[index].paused = false;
+  const std::uint32_t load_before = expected_load(state_.me.index);
   if (state_.me.roles.erase(role) > 0) {
     push(OwnStateChanged{});
   }
   reallocate_on_failure(role, reason.empty() ? "its RAP gave it up" : reason);
+  if (state_.me.available) {
+    retry_held_roles({{state_.me.index, load_before}});
+  }
 }
 
 void Semantics::on_rap_failed(const std::string& reason) {
@@ -783,8 +883,19 @@ void Semantics::on_rap_drop(const RoleRef& role) {
     return;
   }
   log(LogLevel::Info, fmt::format("{} dropped by its allocation expert", role.str()));
-  it->second.told_rap = false;  // the RAP dropped it itself: nothing to revoke
-  drop_task(role, RevokeReason::Withdrawn);
+  // The role is still unfilled: the task stays here, waiting, and goes back to the team after the
+  // recirculation delay (return_to_team). The RAP dropped it itself: nothing to revoke.
+  AllocationTask& task = it->second;
+  if (task.timer != 0) {
+    effects_.cancel(task.timer);
+    task.timer = 0;
+  }
+  task.told_rap = false;
+  task.proxy_performs = false;
+  task.holding = false;
+  task.refused.clear();
+  task.dropped = true;
+  wait_and_retry(task);
 }
 
 }  // namespace rapteam::proxy

@@ -163,6 +163,7 @@ void Semantics::tell_rap(const RoleRef& ref) {
     }
   }
   role.started = true;
+  role.paused = false;
   if (index >= plan->plan->roles.size()) {
     // The meta-reasoning question of a time-limited plan.
     const auto mode = state_.me.spec->autonomy.perform;
@@ -187,6 +188,36 @@ void Semantics::start_together(const RoleRef& ref) {
     const auto& role = plan->roles[i];
     if (role.status == Status::Assigned && role.holder == my_id() && !role.started) {
       tell_rap(RoleRef{plan->id, plan->label(i)});
+    }
+  }
+}
+
+// The AND hold. An AND constraint says its roles are done together (a paramedic without the robot
+// at the building can do nothing), so it holds while they run, not only when they start: STEAM's
+// role monitoring makes a role that loses its holder (given up, failed, reassigned by an expert) a
+// repair of that one role - it goes back to allocation - while the partners stay committed. So a
+// partner of this RAP that was told to start is paused, not withdrawn: its RAP is told to stop
+// (RevokeReason::PartnerLost) and keeps the role; start_together tells it again once every role
+// of the constraint is assigned again.
+void Semantics::hold_and_partners(state::PlanInstance& plan, std::size_t role) {
+  for (const auto& constraint : plan.plan->constraints) {
+    if (constraint.kind != top::RoleConstraint::Kind::And ||
+        std::find(constraint.roles.begin(), constraint.roles.end(), role) ==
+            constraint.roles.end()) {
+      continue;
+    }
+    for (std::size_t partner : constraint.roles) {
+      auto& state = plan.roles[partner];
+      if (partner == role || state.status != Status::Assigned || state.holder != my_id() ||
+          !state.started) {
+        continue;
+      }
+      log(LogLevel::Info, fmt::format("{}/{} waits: its AND partner {} lost its holder", plan.id,
+                                      plan.label(partner), plan.label(role)));
+      state.started = false;
+      state.paused = true;
+      effects_.revoke_rap(make_role_info(plan, partner, RoleKind::Domain, 0),
+                          RevokeReason::PartnerLost);
     }
   }
 }

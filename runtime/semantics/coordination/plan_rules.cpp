@@ -347,6 +347,13 @@ void Semantics::end_commitment(state::PlanInstance& plan, Termination how,
     plan.time_limit_timer = 0;
   }
   bool my_load_changed = false;
+  std::vector<std::pair<std::size_t, std::uint32_t>> loads_before;  // of the roles' holders
+  for (const auto& role : plan.roles) {
+    if (role.status == Status::Assigned) {
+      const std::size_t holder = index_of(role.holder);
+      loads_before.emplace_back(holder, expected_load(holder));
+    }
+  }
   for (std::size_t i = 0; i < plan.roles.size(); ++i) {
     const RoleRef ref{plan.id, plan.label(i)};
     auto& role = plan.roles[i];
@@ -385,7 +392,7 @@ void Semantics::end_commitment(state::PlanInstance& plan, Termination how,
   if (my_load_changed) {
     push(OwnStateChanged{});
   }
-  retry_performing_tasks();
+  retry_held_roles(loads_before);
 }
 
 // A time-limited plan that outlived its limit becomes a meta-reasoning question: a coordination

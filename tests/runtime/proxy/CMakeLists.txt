@@ -10,6 +10,7 @@ rapteam_add_test(plan_semantics_tests
     communication_test.cpp
     priority_test.cpp
     proxy_test.cpp
+    allocation_experts_test.cpp
   LIBS rapteam::testing)
 
 # The adapter registry and its manifests (and the harness built through it).

@@ -162,11 +162,16 @@ TEST_F(Allocation, APersonChiefAssignsHoldsAndDrops) {
   EXPECT_FALSE(holder("brigade-1", "Fight Fire", at("b8"), "Primary"));
   rap("chief").assign({"Fight Fire[location=b8]", "Primary"}, "brigade-3");
   rap("chief").drop({"Fight Fire[location=b9]", "Primary"});
-  settle();
+  advance(std::chrono::milliseconds(500));
   EXPECT_EQ(holder("brigade-1", "Fight Fire", at("b8"), "Primary"), "brigade-3");
   EXPECT_FALSE(holder("brigade-1", "Fight Fire", at("b9"), "Primary"));
-  EXPECT_TRUE(team().proxy("chief").tasks().empty());
+  EXPECT_TRUE(rap("chief").holding(RoleKind::Allocation).empty());
   EXPECT_EQ(team().proxy("chief").counters().allocations_performed, 1u);
+  // The dropped role went back to the team after the recirculation delay (1 s), and the one
+  // free brigade took it.
+  advance(std::chrono::seconds(1));
+  EXPECT_EQ(holder("brigade-1", "Fight Fire", at("b9"), "Primary"), "brigade-2");
+  EXPECT_TRUE(team().proxy("chief").tasks().empty());
 }
 
 TEST_F(Allocation, AnExpertMayAssignABusyBrigadeWhoseOldRoleIsReallocated) {

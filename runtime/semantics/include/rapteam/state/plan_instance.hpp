@@ -36,6 +36,7 @@ struct RoleState {
   TimePoint assigned_at{};  ///< when the holder took it; the earlier of two claims wins
   double progress = 0.0;
   bool started = false;  ///< (own RAP) told to start; AND-constrained roles wait for partners
+  bool paused = false;   ///< (own RAP) told to stop until an AND partner has a holder again
 };
 
 std::string_view to_string(RoleState::Status s);

@@ -39,6 +39,7 @@ struct AllocationTask {
   bool told_rap = false;        ///< Performing: the expert RAP was told it has the task
   bool proxy_performs = false;  ///< Performing: the proxy decides (autonomous, or took control)
   bool holding = false;         ///< Performing: held because nobody capable is free
+  bool dropped = false;         ///< Waiting: its expert dropped it; it goes back to the team
 };
 
 /// An offer waiting for the RAP's answer.

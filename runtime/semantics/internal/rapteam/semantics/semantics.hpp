@@ -72,11 +72,23 @@
 //     perform_allocation     an expert's RAP (or proxy) assigns, holds or drops the role (4.2)
 //                            Allocation.APersonChiefAssignsHoldsAndDrops,
 //                            Allocation.TheChiefHoldsARoleUntilABrigadeIsFree
+//     retry_held_roles       holding: a teammate's load fell, so held roles are tried again (an
+//                            autonomous expert) or the expert is told who is free (teammate_free)
+//                            AllocationExperts.AnAutonomousExpertAssignsAHeldRoleWhen...,
+//                            AllocationExperts.AHeldRoleTheExpertsProxyOncePassedOnIsAssigned...,
+//                            AllocationExperts.AnExpertWhoseOwnRapFinishesItsRoleAssigns...,
+//                            AllocationExperts.AnExpertWhoAsksItsPersonIsToldWhenATeammate...
+//     return_to_team         dropping: after RecirculationDelay the dropped role is passed to the
+//                            most able capable RAP, a new round (Algorithm 3, lines 1-4)
+//                            AllocationExperts.ADroppedRoleGoesBackToTheTeamAfterTheRecirculation...,
+//                            AllocationExperts.ADroppedRoleNobodyTakesComesBackToTheExpert...
 //     take_back_allocation   the expert's transfer of control: its RAP did not act in time, the
 //                            proxy performs the allocation as an autonomous expert would, once
 //                            Autonomy.AnAskThenDecideExpertWhoDoesNotActHasItsProxyAssign
-//     expert_assign          give a role to a chosen RAP directly ("new role")
-//                            Allocation.AnExpertMayAssignABusyBrigadeWhoseOldRoleIsReallocated
+//     expert_assign          give a role to a chosen RAP directly ("new role"); the RAP's proxy
+//                            refuses one outside the plan's team or incapable of the role
+//                            Allocation.AnExpertMayAssignABusyBrigadeWhoseOldRoleIsReallocated,
+//                            AllocationExperts.AnAssignmentToARapOutsideThePlansTeamIsRefused...
 //     reallocate_on_failure  a RAP rejected a role later, failed or left: allocate it again
 //                            Allocation.AFailedRapsRoleIsReallocated,
 //                            Allocation.ARapThatGivesItsRoleUpLaterHasItReallocated,
@@ -100,6 +112,9 @@
 //                            Autonomy.APersonIsAskedAndAccepts
 //     start_together         the AND start: roles under an AND constraint start once every
 //                            partner is assigned. Constraints.AndRolesStartOnlyWhenBothAreAssigned
+//     hold_and_partners      the AND hold: a role that loses its holder pauses its started
+//                            partners, who keep their roles and start again with the new holder
+//                            AllocationExperts.AnAndPartnerIsHeldWhenTheExpertReassigns...
 //   Priorities (section 4.1.2)
 //     priority_of            a role's priority: the plan's, unless a Priority belief about the
 //                            plan's binding overrides it (rapteam/semantics/priority.hpp)
@@ -153,6 +168,8 @@ class Effects {
   virtual void withdraw_offer(OfferId offer) = 0;
   virtual void tell_rap(const RoleInfo& role) = 0;
   virtual void revoke_rap(const RoleInfo& role, RevokeReason reason) = 0;
+  /// RapAdapter::teammate_free: `teammate` has a free slot for the allocation roles `roles`.
+  virtual void tell_teammate_free(const RapId& teammate, const std::vector<RoleRef>& roles) = 0;
   /// Runs `timer` on this proxy after `delay` (through its event loop, then settles).
   virtual Executor::TimerId schedule(Duration delay, Timer timer) = 0;
   virtual void cancel(Executor::TimerId id) = 0;
@@ -248,6 +265,13 @@ class Semantics {
   void perform_allocation(AllocationTask& task);
   void perform_allocation_autonomously(AllocationTask& task);
   void expert_assign(AllocationTask& task, const RapId& rap);
+  /// Dropping: the expert gave the role back; after the recirculation delay it is passed to the
+  /// most able capable RAP as a new round at the domain level.
+  void return_to_team(AllocationTask& task);
+  /// Holding: this proxy learned that teammates' loads may have fallen (`before`: each one's
+  /// expected load before the news). Held roles the proxy performs are tried again; an expert who
+  /// performs them himself is told of each teammate that now has a free slot for one of them.
+  void retry_held_roles(const std::vector<std::pair<std::size_t, std::uint32_t>>& before);
   void reallocate_on_failure(const RoleRef& role, const std::string& reason);
   /// maxAsked = infinite: a Waiting task starts a new round (its retry timer ran out).
   void new_round(AllocationTask& task);
@@ -284,6 +308,10 @@ class Semantics {
   /// The AND start: the holder of `role` is now known, so roles of this RAP under an AND
   /// constraint with it that waited for their partners may start.
   void start_together(const RoleRef& role);
+  /// The AND hold: `role` lost its holder, so this RAP's roles under an AND constraint with it
+  /// that were told to start are paused (RevokeReason::PartnerLost) and kept; start_together
+  /// tells them again once every partner is assigned.
+  void hold_and_partners(state::PlanInstance& plan, std::size_t role);
 
   // Shared bookkeeping --------------------------------------------------------------------------
   /// This RAP takes the role (unless an earlier claim holds it) and announces it to the members;
@@ -302,7 +330,6 @@ class Semantics {
                              const RapId& from);
   void withdraw_xor_siblings(state::PlanInstance& plan, std::size_t role);
   void open_sequence_successor(state::PlanInstance& plan, std::size_t role, bool allocate_here);
-  void retry_performing_tasks();
 
   // Queries ------------------------------------------------------------------------------------
   const top::TeamSpec* team_of(const state::PlanInstance& plan) const;
@@ -323,6 +350,10 @@ class Semantics {
   RoleInfo make_role_info(const state::PlanInstance& plan, std::size_t role, RoleKind kind,
                           std::uint32_t level) const;
   std::size_t index_of(const RapId& rap) const;
+  /// The load this proxy expects `rap` to have (its own RAP's: the domain roles it holds).
+  std::uint32_t expected_load(std::size_t rap) const;
+  /// Whether `rap` is a member of the team that `plan` is for.
+  bool in_team(std::size_t rap, const top::PlanTemplate& plan) const;
   const RapId& my_id() const { return state_.me.spec->id; }
   std::pair<state::PlanInstance*, std::size_t> find_role(const RoleRef& role);
   void log(LogLevel level, std::string text) { effects_.log(level, text); }
