@@ -1,5 +1,7 @@
 // `rapteam test FILE...`: runs declarative plan tests (docs/testing-plans.md), one line per test,
-// then "N passed, N failed". Exits 0 only if every test of every file passed.
+// then "N passed, N failed". Exits 0 only if every test of every file passed. --trace prints every
+// step, message and RAP call of each test with its simulated time; --filter TEXT runs only the
+// tests whose name contains TEXT.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -14,11 +16,17 @@ void add_test_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("test", "Run declarative plan tests (<PlanTests> files)");
   auto files = std::make_shared<std::vector<std::string>>();
   cmd->add_option("files", *files, "plan test files")->required()->check(CLI::ExistingFile);
-  cmd->callback([files] {
+  auto options = std::make_shared<testing::PlanTestRunOptions>();
+  cmd->add_flag("--trace", options->trace,
+                "print every step, message and RAP call of each test, with the simulated time");
+  cmd->add_option("--filter", options->filter, "run only the tests whose name contains this text");
+  cmd->callback([files, options] {
+    std::size_t filtered_out = 0;
     std::size_t passed = 0;
     std::size_t failed = 0;
     for (const auto& file : *files) {
-      const auto report = testing::run_plan_test_file(file);
+      const auto report = testing::run_plan_test_file(file, *options);
+      filtered_out += report.filtered_out;
       for (const auto& error : report.errors) {
         std::fprintf(stderr, "%s\n", error.str().c_str());
       }
@@ -30,6 +38,9 @@ void add_test_command(CLI::App& app) {
       for (const auto& test : report.tests) {
         std::printf("%s %s: %s\n", test.passed() ? "ok  " : "FAIL", file.c_str(),
                     test.name.c_str());
+        for (const auto& line : test.trace) {
+          std::printf("     | %s\n", line.c_str());
+        }
         for (const auto& failure : test.failures) {
           std::printf("     %s\n", failure.c_str());
         }
@@ -37,7 +48,12 @@ void add_test_command(CLI::App& app) {
       passed += report.passed();
       failed += report.failed();
     }
-    std::printf("%zu passed, %zu failed\n", passed, failed);
+    if (filtered_out > 0) {
+      std::printf("%zu passed, %zu failed, %zu not matching --filter\n", passed, failed,
+                  filtered_out);
+    } else {
+      std::printf("%zu passed, %zu failed\n", passed, failed);
+    }
     if (failed > 0) {
       throw CLI::RuntimeError(1);
     }

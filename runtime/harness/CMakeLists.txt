@@ -5,6 +5,9 @@ rapteam_add_library(rapteam_harness ALIAS rapteam::harness INSTALL SOURCES
   scripted_rap.cpp
   team_harness.cpp
   allocation_workload.cpp
+  plan_test_model.cpp
+  plan_test_loader.cpp
+  plan_test_checker.cpp
   plan_test_runner.cpp)
 target_link_libraries(rapteam_harness PUBLIC rapteam::runtime
                                       PRIVATE fmt::fmt nlohmann_json::nlohmann_json)

@@ -77,6 +77,22 @@ bool TeamHarness::settle() {
   return team_->run_until_idle(settle_limit_);
 }
 
+bool TeamHarness::drain() {
+  auto& executor = team_->executor();
+  std::size_t ran = 0;
+  for (;;) {
+    ran += executor.run_until(executor.now(), settle_limit_ - ran);
+    const auto next = team_->transport().next_delivery();
+    if (ran >= settle_limit_) {
+      return false;
+    }
+    if (!next) {
+      return true;
+    }
+    ran += executor.run_until(*next, settle_limit_ - ran);
+  }
+}
+
 const state::PlanInstance* TeamHarness::plan(std::string_view proxy, std::string_view plan_template,
                                              const Binding& binding) {
   const proxy::Proxy& p = team_->proxy(proxy);

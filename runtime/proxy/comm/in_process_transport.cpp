@@ -70,6 +70,28 @@ void InProcessTransport::set_link(const RapId& from, const RapId& to, LinkConfig
   it->second.config = config;
 }
 
+void InProcessTransport::partition(std::set<RapId> side) {
+  partition_ = std::move(side);
+}
+
+bool InProcessTransport::partitioned(const RapId& from, const RapId& to) const {
+  return !partition_.empty() && partition_.contains(from) != partition_.contains(to);
+}
+
+std::optional<TimePoint> InProcessTransport::next_delivery() const {
+  if (in_flight_.empty()) {
+    return std::nullopt;
+  }
+  return *in_flight_.begin();
+}
+
+void InProcessTransport::record(TraceEntry entry) {
+  trace_.push_back(std::move(entry));
+  if (trace_observer_) {
+    trace_observer_(trace_.back());
+  }
+}
+
 InProcessTransport::LinkState* InProcessTransport::overridden(const RapId& from, const RapId& to) {
   if (links_.empty()) {
     return nullptr;
@@ -123,15 +145,21 @@ void InProcessTransport::send(Message message) {
     }
     state->last_delivery = at;
   }
-  if (lose(config.loss)) {
+  // A partition loses the message without drawing from the generator, so that a test with a
+  // partition sees the same losses elsewhere as one without.
+  if (partitioned(message.from, message.to) || lose(config.loss)) {
     ++counters_.lost[type];
     if (tracing_) {
-      trace_.push_back(
+      record(
           TraceEntry{at, message.from, message.to, message.type(), message_subject(message), true});
     }
     return;
   }
-  executor_.schedule_at(at, [this, m = std::move(message)]() mutable { deliver(std::move(m)); });
+  in_flight_.insert(at);
+  executor_.schedule_at(at, [this, at, m = std::move(message)]() mutable {
+    in_flight_.erase(in_flight_.find(at));
+    deliver(std::move(m));
+  });
 }
 
 void InProcessTransport::deliver(Message message) {
@@ -144,8 +172,8 @@ void InProcessTransport::deliver(Message message) {
   }
   ++counters_.delivered[static_cast<std::size_t>(message.type())];
   if (tracing_) {
-    trace_.push_back(TraceEntry{executor_.now(), message.from, message.to, message.type(),
-                                message_subject(message), false});
+    record(TraceEntry{executor_.now(), message.from, message.to, message.type(),
+                      message_subject(message), false});
   }
   if (observer_) {
     const Message copy = message;

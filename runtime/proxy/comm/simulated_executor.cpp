@@ -60,6 +60,18 @@ std::size_t SimulatedExecutor::run_until(TimePoint until) {
   return ran;
 }
 
+std::size_t SimulatedExecutor::run_until(TimePoint until, std::size_t limit) {
+  std::size_t ran = 0;
+  for (auto due = next_due(); ran < limit && due && *due <= until; due = next_due()) {
+    run_one();
+    ++ran;
+  }
+  if (ran < limit && now_ < until) {
+    now_ = until;
+  }
+  return ran;
+}
+
 std::size_t SimulatedExecutor::run_until_idle(std::size_t limit) {
   std::size_t ran = 0;
   while (ran < limit && run_one()) {

@@ -4,6 +4,7 @@
 // every kind of RAP; a person who "does not answer" is a ScriptedRap that stays silent.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -53,21 +54,32 @@ class ScriptedRap final : public RapAdapter {
   const std::vector<Told>& told() const { return told_; }
   const std::vector<Revocation>& revocations() const { return revocations_; }
 
-  /// The roles it holds now (told and not revoked), by kind.
+  /// The roles it holds now, by kind, in the order it was told them: told, and since then neither
+  /// revoked by its proxy nor let go by the RAP itself (give_up(), done(), drop(), or fail(),
+  /// which lets go of every role). A role told again later counts again.
   std::vector<RoleInfo> holding(RoleKind kind = RoleKind::Domain) const;
   bool holds(const RoleRef& role) const;
+
+  /// Called with a line for every call its proxy makes on it and every action it takes ("offer 3
+  /// Fight Fire[location=b3]/Primary (domain)", "accepts offer 3"), as it happens: a test's trace.
+  void on_event(std::function<void(const std::string&)> observer) {
+    observer_ = std::move(observer);
+  }
 
   /// Acting as the RAP (each is an event for its proxy, handled when the executor runs).
   RapContext& context();
   void answer(OfferId offer, bool accept);
-  void fail(const std::string& reason = "failed") { context().failed(reason); }
-  void give_up(const RoleRef& role, const std::string& reason = "gave up") {
-    context().give_up(role, reason);
-  }
-  void done(const RoleRef& role) { context().done(role); }
-  void assign(const RoleRef& role, const RapId& rap) { context().assign(role, rap); }
+  void fail(const std::string& reason = "failed");
+  void give_up(const RoleRef& role, const std::string& reason = "gave up");
+  void done(const RoleRef& role);
+  void progress(const RoleRef& role, double fraction);
+  void assign(const RoleRef& role, const RapId& rap);
   /// Drops an allocation role it holds; it no longer counts as holding it.
   void drop(const RoleRef& role);
+  /// Answers a time-limited plan's question (a meta-reasoning role): nullopt goes on with it.
+  void decide(const std::string& plan, std::optional<Termination> end);
+  void report_capability(const std::string& capability, double value);
+  void report_state(std::vector<Field> state);
   void observe(Belief belief) { context().observe(std::move(belief)); }
 
  private:
@@ -77,6 +89,11 @@ class ScriptedRap final : public RapAdapter {
   std::vector<Offer> offers_;
   std::vector<Told> told_;
   std::vector<Revocation> revocations_;
+  std::vector<RoleInfo> held_;  // told, not revoked, not let go
+  std::function<void(const std::string&)> observer_;
+
+  void note(const std::string& line) const;
+  void let_go(const RoleRef& role, RoleKind kind);
 };
 
 /// The adapter name of a ScriptedRap in a roster.

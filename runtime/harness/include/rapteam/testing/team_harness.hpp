@@ -54,8 +54,15 @@ class TeamHarness {
   void sense(std::string_view id, Belief belief) { team_->sense(id, std::move(belief)); }
   /// Runs everything due within `duration` of simulated time.
   void advance(Duration duration) { team_->run_for(duration); }
-  /// Runs until nothing is left to do; returns false if the settle limit was hit first.
+  /// Runs until nothing is left to do, timers included (the clock jumps to each one); returns
+  /// false if the settle limit was hit first.
   bool settle();
+  /// What a declarative <Settle/> does: runs what is due now and what follows from it, moving the
+  /// clock only as far as the messages in flight need to arrive (a timer due on the way fires); a
+  /// timer due after the last message (a time limit, an offer's timeout, a recirculation delay, a
+  /// scripted RAP's delayed answer) waits for advance(). Returns false if the settle limit was
+  /// hit first (the team keeps messages going for ever).
+  bool drain();
   TimePoint now() { return team_->executor().now(); }
 
   /// The plan instance a proxy knows for a template and binding (the latest incarnation).

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -52,6 +54,18 @@ class InProcessTransport final : public Transport {
   /// Overrides the link from `from` to `to` (one direction).
   void set_link(const RapId& from, const RapId& to, LinkConfig link);
 
+  /// Splits the network in two (a test's partition): every message between a proxy of `side` and
+  /// one outside it is lost (counted and traced as lost) until heal(). A new partition replaces
+  /// the last one. Messages already on their way are delivered.
+  void partition(std::set<RapId> side);
+  void heal() { partition_.clear(); }
+  /// Whether a message from `from` to `to` crosses the partition.
+  bool partitioned(const RapId& from, const RapId& to) const;
+
+  /// When the earliest message now on its way is due to arrive; nullopt when none is in flight.
+  /// What a test's "settle" waits for: messages in flight, not timers.
+  std::optional<TimePoint> next_delivery() const;
+
   void attach(const RapId& proxy, Handler handler) override;
   void detach(const RapId& proxy) override;
   void send(Message message) override;
@@ -63,6 +77,11 @@ class InProcessTransport final : public Transport {
   /// Observes every message as it is delivered (after the handler ran), e.g. for a test's log.
   void on_delivery(std::function<void(const Message&)> observer) {
     observer_ = std::move(observer);
+  }
+  /// Observes every trace entry as it is recorded (needs record_trace): deliveries when they
+  /// happen, losses when the message is sent. For a test's live trace.
+  void on_trace(std::function<void(const TraceEntry&)> observer) {
+    trace_observer_ = std::move(observer);
   }
 
  private:
@@ -80,6 +99,7 @@ class InProcessTransport final : public Transport {
   LinkState* overridden(const RapId& from, const RapId& to);
   void deliver(Message message);
   bool lose(double probability);
+  void record(TraceEntry entry);
 
   Executor& executor_;
   LinkConfig default_link_;
@@ -92,6 +112,9 @@ class InProcessTransport final : public Transport {
   bool tracing_ = false;
   std::vector<TraceEntry> trace_;
   std::function<void(const Message&)> observer_;
+  std::function<void(const TraceEntry&)> trace_observer_;
+  std::set<RapId> partition_;           // one side of the partition; empty: none
+  std::multiset<TimePoint> in_flight_;  // when each message on its way is due
 };
 
 /// The plan and role a message is about ("Fight Fire[location=b3]/Primary"), for traces and logs.

@@ -25,6 +25,9 @@ class SimulatedExecutor final : public Executor {
   /// Runs every task due at or before `until`, in (time, scheduling order); the clock then reads
   /// `until`. Returns the number of tasks run.
   std::size_t run_until(TimePoint until);
+  /// The same, but stops after `limit` tasks (the clock then reads the last task's time): for a
+  /// caller that must not hang on tasks that keep scheduling more at the same time.
+  std::size_t run_until(TimePoint until, std::size_t limit);
   std::size_t run_for(Duration duration) { return run_until(now_ + duration); }
 
   /// Runs tasks until none is left or `limit` have run (the clock advances to each task's time).

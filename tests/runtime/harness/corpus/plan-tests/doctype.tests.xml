@@ -1,0 +1,1 @@
+<!DOCTYPE PlanTests [<!ENTITY a "aaaa">]><PlanTests>&a;</PlanTests>

@@ -1,0 +1,1 @@
+<PlanTests><Roster File="r"/><Plans File="p"/><Test Name="t"><Sense Rap="a" Class="C" Id="i"><Field Name="f" Value="&#xD800;"/></Sense>
