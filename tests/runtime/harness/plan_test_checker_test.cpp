@@ -93,6 +93,25 @@ TEST(PlanTestChecker, APlanThatLeavesAnInputUnboundIsAnError) {
   EXPECT_THAT(text, HasSubstr("does not bind 'location'"));
 }
 
+TEST(PlanTestChecker, APlanWhoseInputsAreNotSortedAsProxiesNameItIsAnError) {
+  const auto text = errors_of(
+      "sorted",
+      R"(    <ExpectPlan Proxy="observer" Plan="Rescue[floor=2,building=b7]" State="unknown"/>)");
+  EXPECT_THAT(text, HasSubstr(":5:34: error: Plan 'Rescue[floor=2,building=b7]': write the inputs "
+                              "once each, sorted by name, as every proxy names the plan "
+                              "('Rescue[building=...,floor=...]')"));
+  EXPECT_EQ(
+      errors_of(
+          "sorted-ok",
+          R"(    <ExpectPlan Proxy="observer" Plan="Rescue[building=b7,floor=2]" State="unknown"/>)"),
+      "no error");
+}
+
+TEST(PlanTestChecker, AnExpectationWithNoCountMinOrMaxIsAnError) {
+  const auto text = errors_of("nocount", R"(    <ExpectOffers Rap="alice"/>)");
+  EXPECT_THAT(text, HasSubstr(":5:5: error: <ExpectOffers> needs Count, Min or Max"));
+}
+
 TEST(PlanTestChecker, AnUnknownRoleLabelIsAnErrorWithADidYouMean) {
   const auto text = errors_of(
       "role",

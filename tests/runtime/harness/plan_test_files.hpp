@@ -38,7 +38,8 @@ inline std::string roster(const std::string& chief_perform = "ask") {
 )";
 }
 
-/// Fight Fire (one role), Watch (a time limit of 30 s), Choose (an XOR of two roles).
+/// Fight Fire (one role), Watch (a time limit of 30 s), Choose (an XOR of two roles), Rescue (two
+/// inputs).
 inline std::string plans() {
   return R"(<TeamPlans>
   <TeamPlanTemplate Name="Fight Fire">
@@ -59,6 +60,11 @@ inline std::string plans() {
     <Role Name="FightFire" Label="Hose"/>
     <Role Name="FightFire" Label="Foam"/>
     <Constraint Type="XOR" Roles="Hose Foam"/>
+  </TeamPlanTemplate>
+  <TeamPlanTemplate Name="Rescue">
+    <Team><Id Name="Response Team"/></Team>
+    <Precondition><Key Name="building" Type="Input"/><Key Name="floor" Type="Input"/><Key Name="trapped" Value="True"/></Precondition>
+    <Role Name="FightFire" Label="Rescuer"/>
   </TeamPlanTemplate>
 </TeamPlans>
 )";
