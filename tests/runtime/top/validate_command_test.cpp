@@ -164,7 +164,9 @@ TEST(ValidateCommand, ChecksPlanTestFilesAndWhatTheyName) {
 </PlanTests>)");
   const Result bad = validate({broken});
   EXPECT_EQ(bad.status, 1);
-  EXPECT_THAT(bad.err, HasSubstr("no-such-roster.xml:1:1: error: cannot read the file"));
+  // A missing file is reported where the test file names it (issue 9, item 16).
+  EXPECT_THAT(bad.err,
+              HasSubstr("broken.tests.xml:2:11: error: File: cannot read 'no-such-roster.xml'"));
 }
 
 #if RAPTEAM_WITH_RESCUE
