@@ -169,6 +169,25 @@ TEST(ValidateCommand, ChecksPlanTestFilesAndWhatTheyName) {
               HasSubstr("broken.tests.xml:2:11: error: File: cannot read 'no-such-roster.xml'"));
 }
 
+// Issue 9, item 13: the names a plan test uses are checked by validate, not found at run time.
+TEST(ValidateCommand, ReportsAPlanTestsUnknownNamesAtTheirAttributes) {
+  const std::string dir = std::string(RAPTEAM_SOURCE_DIR) + "/plans/rescue/";
+  const std::string file =
+      temp_file("names.tests.xml", "<PlanTests>\n  <Roster File=\"" + dir +
+                                       "tests/team.xml\"/>\n  <Plans File=\"" + dir +
+                                       "fight-fire.xml\"/>\n" + R"(  <Test Name="t">
+    <Sense Rap="obsrver" Class="Fire" Id="b3"><Field Name="location" Value="b3"/></Sense>
+    <ExpectMessages Type="allocation-pas" Count="1"/>
+  </Test>
+</PlanTests>)");
+  const Result r = validate({file});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, HasSubstr("names.tests.xml:5:12: error: Rap: no RAP 'obsrver' in the roster; "
+                               "did you mean 'observer'?"));
+  EXPECT_THAT(r.err, HasSubstr("names.tests.xml:6:21: error: Type: no message type "
+                               "'allocation-pas'"));
+}
+
 #if RAPTEAM_WITH_RESCUE
 // Scenarios are the rescue component's documents, lent to `rapteam validate`.
 TEST(ValidateCommand, ChecksScenarioFilesAsRapteamRunLoadsThem) {
