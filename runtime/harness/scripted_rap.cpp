@@ -38,6 +38,8 @@ std::string_view reason_name(RevokeReason reason) {
       return "withdrawn";
     case RevokeReason::Filled:
       return "filled";
+    case RevokeReason::PartnerLost:
+      return "paused: an AND partner lost its holder";
   }
   return "withdrawn";
 }
@@ -155,6 +157,7 @@ void ScriptedRap::assigned(const RoleInfo& role) {
 
 void ScriptedRap::revoked(const RoleInfo& role, RevokeReason reason) {
   revocations_.push_back(Revocation{role, reason, context().now()});
+  // A paused AND role (RevokeReason::PartnerLost) stops counting until the RAP is told it again.
   let_go(role.role, role.kind);
   note("no longer has " + describe(role) + ": " + std::string(reason_name(reason)));
 }

@@ -65,8 +65,9 @@ class ScriptedRap final : public RapAdapter {
   const std::vector<TeammateFree>& teammates_free() const { return teammates_free_; }
 
   /// The roles it holds now, by kind, in the order it was told them: told, and since then neither
-  /// revoked by its proxy nor let go by the RAP itself (give_up(), done(), drop(), or fail(),
-  /// which lets go of every role). A role told again later counts again.
+  /// revoked by its proxy (a pause, RevokeReason::PartnerLost, too, until it is told again) nor let
+  /// go by the RAP itself (give_up(), done(), drop(), or fail(), which lets go of every role). A
+  /// role told again later counts again.
   std::vector<RoleInfo> holding(RoleKind kind = RoleKind::Domain) const;
   bool holds(const RoleRef& role) const;
 
