@@ -69,6 +69,7 @@ add_library(rapteam_rescue_cli STATIC
   cli/experiment_command.cpp
   cli/report_command.cpp
   cli/cli_support.cpp
+  cli/store_run.cpp
   cli/scenario_check.cpp)
 target_include_directories(rapteam_rescue_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
 target_link_libraries(rapteam_rescue_cli PUBLIC rapteam::command PRIVATE rapteam::rescue_team fmt::fmt

@@ -25,7 +25,8 @@ rapteam_add_test(rapteam_rescue_team_tests
     city_camera_test.cpp
     chief_test.cpp
     run_store_test.cpp
-  LIBS rapteam::rescue_team)
+    run_store_faults_test.cpp
+  LIBS rapteam::rescue_team rapteam::core_sqlite Threads::Threads)
 
 # The scenario loader's fuzz target; in ordinary builds CTest replays its corpus.
 rapteam_add_fuzz_target(fuzz_scenario_loader

@@ -14,13 +14,13 @@
 #include <nlohmann/json.hpp>
 
 #include <rapteam/rescue/svg.hpp>
+#include <rapteam/rescue_cli/commands.hpp>
 #include <rapteam/rescue_team/experiment.hpp>
 #include <rapteam/rescue_team/run_store.hpp>
 #include <rapteam/rescue_team/scenario_file.hpp>
 #include <rapteam/rescue_team/summary_json.hpp>
 
 #include "cli_support.hpp"
-#include <rapteam/rescue_cli/commands.hpp>
 
 namespace rapteam::cli {
 
@@ -115,7 +115,8 @@ void report_run(const rt::RunStore& store, const ReportArgs& args) {
 void report(const ReportArgs& args) {
   std::unique_ptr<rt::RunStore> store;
   try {
-    store = std::make_unique<rt::RunStore>(args.db);
+    // Reading never writes: a missing file is not created, an empty one not given a schema.
+    store = std::make_unique<rt::RunStore>(args.db, rt::RunStoreOptions{.read_only = true});
   } catch (const rt::StoreError& e) {
     fail("report", e.what());
   }

@@ -2,6 +2,7 @@
 // a progress line, then a summary (or --json); stored in SQLite (--db), with SVGs on request.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -19,6 +20,7 @@
 #include <rapteam/rescue_team/summary_json.hpp>
 
 #include "cli_support.hpp"
+#include "store_run.hpp"
 
 namespace rapteam::cli {
 
@@ -38,6 +40,7 @@ struct RunArgs {
   std::optional<std::string> chief;
   std::string db = std::string(kDefaultDb);
   bool no_db = false;
+  double db_wait_s = 60.0;
   bool json = false;
   std::optional<std::string> svg;
   std::vector<int> map_steps;
@@ -97,7 +100,10 @@ void run(const RunArgs& args) {
   std::unique_ptr<rt::RunStore> store;
   if (!args.no_db) {
     try {
-      store = std::make_unique<rt::RunStore>(args.db);
+      store = std::make_unique<rt::RunStore>(
+          args.db, rt::RunStoreOptions{.read_only = false,
+                                       .lock_wait = std::chrono::milliseconds(
+                                           std::llround(args.db_wait_s * 1000.0))});
     } catch (const rt::StoreError& e) {
       fail("run", e.what());
     }
@@ -135,43 +141,52 @@ void run(const RunArgs& args) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   const rt::RunSummary summary = team_run->summary();
-  std::optional<std::int64_t> id;
-  if (store) {
-    try {
-      id = store->save_run(
-          *team_run,
-          fmt::format("run: {} brigades, maxAsked {}, seed {}, chief {}", summary.brigades,
-                      summary.max_asked, summary.seed, summary.chief),
-          now_stamp());
-    } catch (const rt::StoreError& e) {
-      fail("run", e.what());
-    }
-  }
   if (args.svg) {
     std::ostringstream out;
     rapteam::rescue::write_score_plot_svg(out, team_run->simulation().score_history());
     write_file("run", svg_name(*args.svg, "score"), out.str());
   }
+  // The summary is printed before the run is saved (text), or saved where it can be (JSON, which
+  // names where): a store that cannot take the run never loses what was computed.
+  auto save = [&]() -> SavedRun {
+    return save_run_or_set_aside(
+        "run", *store, args.db, *team_run,
+        fmt::format("run: {} brigades, maxAsked {}, seed {}, chief {}", summary.brigades,
+                    summary.max_asked, summary.seed, summary.chief),
+        now_stamp());
+  };
   if (args.json) {
+    const SavedRun saved = store ? save() : SavedRun{};
     auto j = nlohmann::json::parse(rt::summary_to_json(summary));
     j["elapsed_s"] = elapsed;
-    if (id) {
-      j["run_id"] = *id;
-      j["db"] = args.db;
+    if (saved.id) {
+      j["run_id"] = *saved.id;
+      j["db"] = saved.db;
     }
     std::printf("%s\n", j.dump().c_str());
+    if (store && (!saved.id || saved.set_aside)) {
+      throw CLI::RuntimeError(1);
+    }
     return;
   }
   std::printf("%s", format_summary(summary).c_str());
   std::printf("  wall time                      %.2f s\n", elapsed);
-  if (id) {
-    std::printf("  stored as run %lld in %s (rapteam report %s --run %lld)\n",
-                static_cast<long long>(*id), args.db.c_str(), args.db.c_str(),
-                static_cast<long long>(*id));
-  }
   if (args.svg) {
     std::printf("  SVGs: %s-score.svg and %s-map-step*.svg\n", args.svg->c_str(),
                 args.svg->c_str());
+  }
+  std::fflush(stdout);
+  if (!store) {
+    return;
+  }
+  const SavedRun saved = save();
+  if (saved.id) {
+    std::printf("  stored as run %lld in %s (rapteam report %s --run %lld)\n",
+                static_cast<long long>(*saved.id), saved.db.c_str(), saved.db.c_str(),
+                static_cast<long long>(*saved.id));
+  }
+  if (!saved.id || saved.set_aside) {
+    throw CLI::RuntimeError(1);
   }
 }
 
@@ -202,14 +217,19 @@ void add_run_command(CLI::App& app) {
                   "terminal (you, at this terminal), autonomous (his proxy decides), none");
   cmd->add_option("--db", args->db, "SQLite file the run is stored in")->capture_default_str();
   cmd->add_flag("--no-db", args->no_db, "Do not store the run");
+  cmd->add_option("--db-wait", args->db_wait_s,
+                  "Seconds to wait for another program that holds --db before the run is "
+                  "stored in a side file (DB.unsaved-STAMP.db) instead")
+      ->check(CLI::Range(0.0, 86400.0))
+      ->capture_default_str();
   cmd->add_flag("--json", args->json, "Print the summary as one JSON object");
   cmd->add_option("--svg", args->svg,
                   "Write PREFIX-score.svg and PREFIX-map-stepN.svg (city maps at --map-step)");
   cmd->add_option("--map-step", args->map_steps,
                   "Steps to draw the city at (default with --svg: start, middle, end)");
   cmd->footer(
-      "Exit status: 0 on success, 1 if the scenario or the store has an error, 2 for bad "
-      "options.\nSee docs/rescue.md.");
+      "Exit status: 0 on success, 1 if the scenario or the store has an error (a run the store "
+      "did not take is printed and kept in a side file), 2 for bad options.\nSee docs/rescue.md.");
   cmd->callback([args] { run(*args); });
 }
 

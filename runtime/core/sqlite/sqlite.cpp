@@ -1,3 +1,8 @@
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+#include <system_error>
+
 #include <fmt/format.h>
 #include <sqlite3.h>
 
@@ -22,18 +27,79 @@ std::string excerpt(std::string_view sql) {
   return out;
 }
 
+// A lock held by another connection (the busy timeout passed) is a BusyError, which a caller may
+// retry; everything else a plain StoreError.
+[[noreturn]] void throw_for(sqlite3* db, std::string message) {
+  const int code = db != nullptr ? (sqlite3_extended_errcode(db) & 0xff) : SQLITE_ERROR;
+  if (code == SQLITE_BUSY || code == SQLITE_LOCKED) {
+    throw BusyError(std::move(message));
+  }
+  throw StoreError(std::move(message));
+}
+
+// "file:" URI of a path, for opening it with URI parameters (immutable=1).
+std::string file_uri(const std::string& path) {
+  std::string out = "file:";
+  for (const char c : std::filesystem::absolute(path).string()) {
+    if (c == '?' || c == '#' || c == '%') {
+      out += fmt::format("%{:02X}", static_cast<unsigned char>(c));
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// Whether a read-only connection can read the file; false when SQLite cannot create the WAL's
+// shared-memory file (a folder this process may not write to).
+bool readable(sqlite3* db) {
+  return sqlite3_exec(db, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr) ==
+         SQLITE_OK;
+}
+
 }  // namespace
 
-Database::Database(std::string file) : file_(std::move(file)) {
-  const int rc =
-      sqlite3_open_v2(file_.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+Database::Database(std::string file, OpenOptions options)
+    : file_(std::move(file)), options_(options) {
+  if (!read_only()) {
+    open(file_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+    return;
+  }
+  // Reading never creates: a missing file is said to be missing, not made empty.
+  std::error_code ec;
+  const auto status = std::filesystem::status(file_, ec);
+  if (!std::filesystem::exists(status)) {
+    throw StoreError(fmt::format("cannot open {}: no such file", file_));
+  }
+  if (std::filesystem::is_directory(status)) {
+    throw StoreError(fmt::format("cannot open {}: is a directory, not a store", file_));
+  }
+  open(file_, SQLITE_OPEN_READONLY);
+  if (readable(db_)) {
+    return;
+  }
+  // In a folder we may not write to, SQLite cannot make the -shm file a WAL store is read
+  // through. With no -wal file nobody is writing it (a writer would need to create one there
+  // too), so the file as it is on disk is the whole store: read it as immutable.
+  if (!std::filesystem::exists(file_ + "-wal", ec)) {
+    sqlite3_close_v2(db_);
+    db_ = nullptr;
+    open(file_uri(file_) + "?immutable=1", SQLITE_OPEN_READONLY | SQLITE_OPEN_URI);
+  }
+}
+
+void Database::open(const std::string& name, int flags) {
+  const int rc = sqlite3_open_v2(name.c_str(), &db_, flags, nullptr);
   if (rc != SQLITE_OK) {
     const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     sqlite3_close_v2(db_);
     db_ = nullptr;
     throw StoreError(fmt::format("cannot open {}: {}", file_, message));
   }
-  if (sqlite3_busy_timeout(db_, 5000) != SQLITE_OK) {
+  const auto timeout = std::min<std::chrono::milliseconds::rep>(options_.busy_timeout.count(),
+                                                                std::numeric_limits<int>::max());
+  if (sqlite3_busy_timeout(db_, static_cast<int>(std::max<decltype(timeout)>(timeout, 0))) !=
+      SQLITE_OK) {
     const std::string message = sqlite3_errmsg(db_);
     sqlite3_close_v2(db_);
     db_ = nullptr;
@@ -52,7 +118,7 @@ void Database::exec(std::string_view sql) const {
   if (sqlite3_exec(db_, text.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
     const std::string message = error != nullptr ? error : sqlite3_errmsg(db_);
     sqlite3_free(error);
-    throw StoreError(fmt::format("{}: \"{}\" failed: {}", file_, excerpt(sql), message));
+    throw_for(db_, fmt::format("{}: \"{}\" failed: {}", file_, excerpt(sql), message));
   }
 }
 
@@ -65,7 +131,7 @@ std::int64_t Database::changes() const {
 }
 
 void Database::fail(std::string_view what) const {
-  throw StoreError(fmt::format("{}: {}: {}", file_, what, sqlite3_errmsg(db_)));
+  throw_for(db_, fmt::format("{}: {}: {}", file_, what, sqlite3_errmsg(db_)));
 }
 
 Statement::Statement(const Database& db, std::string_view sql) : db_(&db) {
@@ -125,9 +191,14 @@ bool Statement::step() {
     return false;
   }
   const std::string message = sqlite3_errmsg(db_->handle());
+  const std::string what =
+      fmt::format("{}: \"{}\" failed: {}", db_->file(), excerpt(sqlite3_sql(stmt_)), message);
+  if ((rc & 0xff) == SQLITE_BUSY || (rc & 0xff) == SQLITE_LOCKED) {
+    reset();
+    throw BusyError(what);
+  }
   reset();
-  throw StoreError(
-      fmt::format("{}: \"{}\" failed: {}", db_->file(), excerpt(sqlite3_sql(stmt_)), message));
+  throw StoreError(what);
 }
 
 void Statement::run() {
@@ -173,6 +244,82 @@ Transaction::~Transaction() {
 void Transaction::commit() {
   db_.exec("COMMIT");
   done_ = true;
+}
+
+void sleep_for(std::chrono::milliseconds ms) {
+  sqlite3_sleep(static_cast<int>(
+      std::clamp<std::chrono::milliseconds::rep>(ms.count(), 0, std::numeric_limits<int>::max())));
+}
+
+namespace {
+
+struct Found {
+  int version = 0;
+  std::int64_t tables = 0;
+};
+
+Found look(const Database& db) {
+  Found f;
+  {
+    Statement v(db, "PRAGMA user_version");
+    const ResetOnExit reset(v);
+    f.version = v.step() ? static_cast<int>(v.column_int(0)) : 0;
+  }
+  Statement t(db, "SELECT count(*) FROM sqlite_master WHERE type='table'");
+  const ResetOnExit reset(t);
+  f.tables = t.step() ? t.column_int(0) : 0;
+  return f;
+}
+
+// What the file is, said before anything is written to it.
+void refuse_foreign(const Database& db, const Schema& schema, const Found& f) {
+  if (f.version > schema.version) {
+    throw StoreError(fmt::format("{} has schema version {}, newer than this rapteam's {}",
+                                 db.file(), f.version, schema.version));
+  }
+  if (f.version == 0 && f.tables > 0) {
+    throw StoreError(fmt::format("{} is not a {} (it has other tables)", db.file(), schema.kind));
+  }
+}
+
+}  // namespace
+
+int open_schema(const Database& db, const Schema& schema) {
+  const auto patience = db.options().busy_timeout;
+  // One read transaction: the version and the tables of the same moment (another process may
+  // be creating the schema in between two reads).
+  Found f = retry_while_busy(patience, [&] {
+    db.exec("BEGIN");
+    try {
+      const Found now = look(db);
+      db.exec("COMMIT");
+      return now;
+    } catch (...) {
+      static_cast<void>(sqlite3_exec(db.handle(), "ROLLBACK", nullptr, nullptr, nullptr));
+      throw;
+    }
+  });
+  refuse_foreign(db, schema, f);
+  if (db.read_only()) {
+    return f.version;
+  }
+  if (f.version == 0) {
+    // Another process may be creating the same new store: take the write lock first, then look
+    // again, and create the schema only if it is still empty.
+    retry_while_busy(patience, [&] {
+      Transaction create(db);
+      f = look(db);
+      refuse_foreign(db, schema, f);
+      if (f.version == 0) {
+        db.exec(schema.sql);
+        db.exec(fmt::format("PRAGMA user_version={}", schema.version));
+        f.version = schema.version;
+      }
+      create.commit();
+    });
+  }
+  retry_while_busy(patience, [&] { db.exec("PRAGMA journal_mode=WAL"); });
+  return f.version;
 }
 
 }  // namespace rapteam::sqlite

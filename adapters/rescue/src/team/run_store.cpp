@@ -79,45 +79,30 @@ using sqlite::ResetOnExit;
 using sqlite::Statement;
 using sqlite::Transaction;
 
-std::int64_t single_integer(const Database& db, const char* sql) {
-  Statement s(db, sql);
-  const ResetOnExit reset(s);
-  return s.step() ? s.column_int(0) : 0;
-}
-
-// Checks the schema of an opened file, or creates it in a new one; returns the version.
+// Checks the schema of an opened file, or creates it in a new one (sqlite::open_schema: nothing
+// is written to a file before it is known to be a rescue store); returns the version, 0 for an
+// empty file opened for reading.
 int check_schema(const Database& db) {
-  db.exec("PRAGMA journal_mode=WAL");
-  db.exec("PRAGMA synchronous=NORMAL");
-  db.exec("PRAGMA foreign_keys=ON");
-  const auto version = static_cast<int>(single_integer(db, "PRAGMA user_version"));
-  if (version > RunStore::kSchemaVersion) {
-    throw StoreError(fmt::format("{} has schema version {}, newer than this rapteam's {}",
-                                 db.file(), version, RunStore::kSchemaVersion));
-  }
-  if (version == 0) {
-    // A new file, or another program's database: refuse to add tables to one that has any.
-    if (single_integer(db, "SELECT count(*) FROM sqlite_master WHERE type='table'") > 0) {
-      throw StoreError(
-          fmt::format("{} is not a rapteam rescue store (it has other tables)", db.file()));
-    }
-    Transaction create(db);
-    db.exec(kSchema);
-    db.exec(fmt::format("PRAGMA user_version={}", RunStore::kSchemaVersion));
-    create.commit();
+  const int version = sqlite::open_schema(
+      db, {.kind = "rapteam rescue store", .version = RunStore::kSchemaVersion, .sql = kSchema});
+  if (!db.read_only()) {
+    db.exec("PRAGMA synchronous=NORMAL");
+    db.exec("PRAGMA foreign_keys=ON");
   }
   return version;
 }
 
+sqlite::OpenOptions open_options(const RunStoreOptions& o) {
+  return {.access = o.read_only ? sqlite::Access::ReadOnly : sqlite::Access::ReadWrite,
+          .busy_timeout = o.lock_wait};
+}
+
 }  // namespace
 
-struct RunStore::Impl {
-  explicit Impl(const std::filesystem::path& file) : db(file.string()), schema(check_schema(db)) {}
-
-  // Declaration order matters: the schema must exist before the statements are prepared, and the
-  // statements are finalized before the connection closes.
-  Database db;
-  int schema;
+// The prepared statements of a store that has the schema (an empty file read-only has none).
+struct Statements {
+  explicit Statements(const Database& d) : db(d) {}
+  const Database& db;
   Statement insert_run{
       db,
       "INSERT INTO runs(experiment_id, label, created, scenario_name, seed, steps, brigades, "
@@ -147,14 +132,50 @@ struct RunStore::Impl {
   Statement count_events{db, "SELECT count(*) FROM role_events WHERE run_id=?1"};
 };
 
-RunStore::RunStore(const std::filesystem::path& file) : impl_(std::make_unique<Impl>(file)) {}
+struct RunStore::Impl {
+  Impl(const std::filesystem::path& file, const RunStoreOptions& o)
+      : db(file.string(), open_options(o)), schema(check_schema(db)), options(o) {
+    if (schema != 0) {
+      statements.emplace(db);
+    }
+  }
+  Statements& s() {
+    if (!statements) {
+      throw StoreError(fmt::format("{} was opened for reading", db.file()));
+    }
+    return *statements;
+  }
+
+  // Declaration order matters: the schema must exist before the statements are prepared, and the
+  // statements are finalized before the connection closes.
+  Database db;
+  int schema;
+  RunStoreOptions options;
+  std::optional<Statements> statements;
+};
+
+RunStore::RunStore(const std::filesystem::path& file, RunStoreOptions options)
+    : impl_(std::make_unique<Impl>(file, options)) {}
+
+bool RunStore::empty() const {
+  return impl_->schema == 0;
+}
 
 RunStore::~RunStore() = default;
 
 std::int64_t RunStore::save_run(const TeamRun& run, const std::string& label,
                                 const std::string& created,
                                 std::optional<std::int64_t> experiment) {
-  Impl& s = *impl_;
+  // Another program may hold the store: the whole transaction is tried again, backing off, for
+  // options.lock_wait in all (each try itself waits up to lock_wait for the lock).
+  return sqlite::retry_while_busy(impl_->options.lock_wait,
+                                  [&] { return save_once(run, label, created, experiment); });
+}
+
+std::int64_t RunStore::save_once(const TeamRun& run, const std::string& label,
+                                 const std::string& created,
+                                 std::optional<std::int64_t> experiment) {
+  Statements& s = impl_->s();
   const RunSummary summary = run.summary();
   Transaction tx(s.db);
   auto& r = s.insert_run;
@@ -232,12 +253,16 @@ std::int64_t RunStore::save_run(const TeamRun& run, const std::string& label,
 
 std::int64_t RunStore::begin_experiment(const std::string& parameters_json,
                                         const std::string& created) {
-  impl_->insert_experiment.bind(1, created).bind(2, parameters_json).run();
-  return impl_->db.last_insert_rowid();
+  return sqlite::retry_while_busy(impl_->options.lock_wait, [&] {
+    impl_->s().insert_experiment.bind(1, created).bind(2, parameters_json).run();
+    return impl_->db.last_insert_rowid();
+  });
 }
 
 void RunStore::finish_experiment(std::int64_t id, const std::string& results_json) {
-  impl_->finish_experiment.bind(1, id).bind(2, results_json).run();
+  sqlite::retry_while_busy(impl_->options.lock_wait, [&] {
+    impl_->s().finish_experiment.bind(1, id).bind(2, results_json).run();
+  });
 }
 
 namespace {
@@ -259,7 +284,10 @@ StoredRun read_run_head(const Statement& q) {
 
 std::vector<StoredRun> RunStore::runs() const {
   std::vector<StoredRun> out;
-  auto& q = impl_->select_runs;
+  if (!impl_->statements) {
+    return {};
+  }
+  auto& q = impl_->statements->select_runs;
   const ResetOnExit reset(q);
   while (q.step()) {
     out.push_back(read_run_head(q));
@@ -268,7 +296,10 @@ std::vector<StoredRun> RunStore::runs() const {
 }
 
 std::optional<StoredRun> RunStore::run(std::int64_t id) const {
-  auto& q = impl_->select_run;
+  if (!impl_->statements) {
+    return {};
+  }
+  auto& q = impl_->statements->select_run;
   const ResetOnExit reset(q);
   q.bind(1, id);
   std::optional<StoredRun> out;
@@ -284,7 +315,10 @@ std::optional<StoredRun> RunStore::run(std::int64_t id) const {
 
 std::vector<StoredExperiment> RunStore::experiments() const {
   std::vector<StoredExperiment> out;
-  auto& q = impl_->select_experiments;
+  if (!impl_->statements) {
+    return {};
+  }
+  auto& q = impl_->statements->select_experiments;
   const ResetOnExit reset(q);
   while (q.step()) {
     out.push_back({q.column_int(0), q.column_text(1), q.column_text(2), q.column_text(3)});
@@ -294,7 +328,10 @@ std::vector<StoredExperiment> RunStore::experiments() const {
 
 std::vector<StepSample> RunStore::steps(std::int64_t run) const {
   std::vector<StepSample> out;
-  auto& q = impl_->select_steps;
+  if (!impl_->statements) {
+    return {};
+  }
+  auto& q = impl_->statements->select_steps;
   const ResetOnExit reset(q);
   q.bind(1, run);
   while (q.step()) {
@@ -317,7 +354,10 @@ std::vector<StepSample> RunStore::steps(std::int64_t run) const {
 }
 
 std::int64_t RunStore::role_event_count(std::int64_t run) const {
-  auto& q = impl_->count_events;
+  if (!impl_->statements) {
+    return {};
+  }
+  auto& q = impl_->statements->count_events;
   const ResetOnExit reset(q);
   q.bind(1, run);
   std::int64_t n = 0;

@@ -5,6 +5,7 @@
 // class; WAL journal; each run written in one transaction with statements prepared once.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -41,12 +42,25 @@ struct StoredExperiment {
   std::string results_json;  ///< empty until finished
 };
 
+struct RunStoreOptions {
+  /// Read only (`rapteam report`): the file must exist; nothing is created or written, not even
+  /// the journal mode; an empty file is an empty store; a folder we may not write to is fine.
+  bool read_only = false;
+  /// How long a write waits for another program that holds the store (SQLite's busy handler,
+  /// then the whole transaction tried again with back-off, 10 ms doubling up to 1 s), before it
+  /// throws StoreError. `rapteam run --db-wait`.
+  std::chrono::milliseconds lock_wait{60'000};
+};
+
 class RunStore {
  public:
   static constexpr int kSchemaVersion = 1;
 
-  /// Opens (creating if needed) the store at `file`. Throws StoreError.
-  explicit RunStore(const std::filesystem::path& file);
+  /// Opens the store at `file`: for writing (creating it and its schema if needed, in one
+  /// transaction that is safe when several processes open a new file at once), or read-only.
+  /// Before anything is written, a file with other tables and no schema version (another
+  /// program's database) or a newer version is refused. Throws StoreError.
+  explicit RunStore(const std::filesystem::path& file, RunStoreOptions options = {});
   ~RunStore();
   RunStore(const RunStore&) = delete;
   RunStore& operator=(const RunStore&) = delete;
@@ -58,6 +72,9 @@ class RunStore {
   std::int64_t begin_experiment(const std::string& parameters_json, const std::string& created);
   void finish_experiment(std::int64_t id, const std::string& results_json);
 
+  /// A file opened read-only that has no schema yet (it holds nothing).
+  bool empty() const;
+
   /// Every run, oldest first (texts left empty: see run()).
   std::vector<StoredRun> runs() const;
   std::optional<StoredRun> run(std::int64_t id) const;
@@ -68,6 +85,8 @@ class RunStore {
   std::int64_t role_event_count(std::int64_t run) const;
 
  private:
+  std::int64_t save_once(const TeamRun& run, const std::string& label, const std::string& created,
+                         std::optional<std::int64_t> experiment);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -5,6 +5,8 @@
 // <sqlite3.h>: callers speak only this interface.
 #pragma once
 
+#include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -17,12 +19,34 @@ struct sqlite3_stmt;
 
 namespace rapteam::sqlite {
 
-/// One open connection (read-write, created if missing, 5 s busy timeout). Neither copyable nor
-/// movable: statements and transactions refer to it.
+/// Another connection holds a lock the statement needs, and waiting the busy timeout did not get
+/// it (SQLITE_BUSY or SQLITE_LOCKED). A StoreError like any other; its own type so that a caller
+/// may try again later (retry_while_busy).
+class BusyError : public StoreError {
+ public:
+  using StoreError::StoreError;
+};
+
+enum class Access {
+  ReadWrite,  ///< created if missing
+  ReadOnly    ///< never created, never written, no journal or schema change
+};
+
+struct OpenOptions {
+  Access access = Access::ReadWrite;
+  /// How long a statement waits for another connection's lock, SQLite's busy handler backing off
+  /// from 1 ms to 100 ms between tries; then it throws BusyError.
+  std::chrono::milliseconds busy_timeout{5000};
+};
+
+/// One open connection. Neither copyable nor movable: statements and transactions refer to it.
 class Database {
  public:
-  /// Opens `file` (a path, or ":memory:"). Throws StoreError if it cannot.
-  explicit Database(std::string file);
+  /// Opens `file` (a path, or ":memory:"). Read-only: a missing file or a directory is a
+  /// StoreError (nothing is created); a store in a folder this process may not write to (where
+  /// SQLite cannot make its shared-memory file) is read as an immutable file when no other
+  /// program has it open for writing (no -wal file beside it). Throws StoreError if it cannot.
+  explicit Database(std::string file, OpenOptions options = {});
   ~Database();
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;
@@ -40,9 +64,13 @@ class Database {
   [[noreturn]] void fail(std::string_view what) const;
 
   [[nodiscard]] sqlite3* handle() const { return db_; }
+  [[nodiscard]] bool read_only() const { return options_.access == Access::ReadOnly; }
+  [[nodiscard]] const OpenOptions& options() const { return options_; }
 
  private:
+  void open(const std::string& name, int flags);
   std::string file_;
+  OpenOptions options_;
   sqlite3* db_ = nullptr;
 };
 
@@ -117,5 +145,45 @@ class Transaction {
   const Database& db_;
   bool done_ = false;
 };
+
+/// A store's schema, as the code that owns it creates it.
+struct Schema {
+  std::string_view kind;  ///< "rapteam rescue store": what a foreign file is said not to be
+  int version = 1;        ///< PRAGMA user_version of what `sql` creates
+  std::string_view sql;   ///< every table and index of an empty file
+};
+
+/// Checks that an opened file is a store of `schema` (or empty), before anything is written, and
+/// returns its version; 0 for an empty file, which a read-only connection leaves empty. A
+/// read-write connection then creates the schema in one BEGIN IMMEDIATE transaction that reads
+/// user_version and the tables again inside it (another process may have created it meanwhile:
+/// that is then used, not refused), and switches the file to WAL. Throws StoreError for a file
+/// with other tables and no version (another program's database) or a newer version.
+int open_schema(const Database& db, const Schema& schema);
+
+/// Sleeps (sqlite3_sleep): the one wait of the stores.
+void sleep_for(std::chrono::milliseconds ms);
+
+/// Calls `attempt` until it returns or throws anything but BusyError. After a BusyError it sleeps
+/// (10 ms, doubling up to 1 s) and tries again, while the sleeps add up to less than `patience`;
+/// then it throws the last BusyError. The wait is counted in sleeps, not read from a clock.
+template <class F>
+auto retry_while_busy(std::chrono::milliseconds patience, F&& attempt) -> decltype(attempt()) {
+  std::chrono::milliseconds slept{0};
+  std::chrono::milliseconds pause{10};
+  for (;;) {
+    try {
+      return attempt();
+    } catch (const BusyError&) {
+      if (slept >= patience) {
+        throw;
+      }
+    }
+    const auto now = std::min(pause, patience - slept);
+    sleep_for(now);
+    slept += now;
+    pause = std::min(pause * 2, std::chrono::milliseconds(1000));
+  }
+}
 
 }  // namespace rapteam::sqlite
