@@ -16,7 +16,8 @@ rapteam_add_library(rapteam_camera ALIAS rapteam::camera INSTALL SOURCES
   src/svg.cpp
   src/frame_store.cpp)
 target_link_libraries(rapteam_camera PUBLIC rapteam::core
-  PRIVATE Boost::headers fmt::fmt nlohmann_json::nlohmann_json rapteam::core_sqlite Threads::Threads)
+  PRIVATE Boost::headers fmt::fmt nlohmann_json::nlohmann_json rapteam::core_json rapteam::core_sqlite
+          Threads::Threads)
 
 add_library(rapteam_camera_cli STATIC cli/frame_command.cpp)
 target_include_directories(rapteam_camera_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)

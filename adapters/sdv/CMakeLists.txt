@@ -19,7 +19,7 @@ rapteam_add_library(rapteam_sdv ALIAS rapteam::sdv INSTALL SOURCES
   src/crowd.cpp
   src/store.cpp)
 target_link_libraries(rapteam_sdv PUBLIC rapteam::core
-  PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json rapteam::core_sqlite)
+  PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json rapteam::core_json rapteam::core_sqlite)
 
 add_library(rapteam_sdv_cli STATIC cli/sdv_command.cpp)
 target_include_directories(rapteam_sdv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)

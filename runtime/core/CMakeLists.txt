@@ -13,3 +13,6 @@ target_link_libraries(rapteam_core PUBLIC rapteam::interfaces PRIVATE fmt::fmt)
 if(RAPTEAM_WITH_SQLITE)
   add_subdirectory(sqlite)
 endif()
+
+# rapteam::core_json: the checked JSON reader of the components that take JSON input.
+add_subdirectory(json)

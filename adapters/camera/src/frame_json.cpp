@@ -10,6 +10,7 @@
 
 #include <rapteam/camera/frame_json.hpp>
 #include <rapteam/core/did_you_mean.hpp>
+#include <rapteam/core/json.hpp>
 
 namespace rapteam::camera {
 namespace {
@@ -201,9 +202,9 @@ std::string without_prefix(const std::string& what) {
 Checked<FrameQuery> parse_frame_query(std::string_view text) {
   json doc;
   try {
-    doc = json::parse(text.begin(), text.end());
-  } catch (const json::exception& e) {
-    return Checked<FrameQuery>::failure("invalid JSON: " + without_prefix(e.what()));
+    doc = rapteam::json::read(text);
+  } catch (const rapteam::json::ReadError& e) {
+    return Checked<FrameQuery>::failure(std::string("invalid JSON: ") + e.what());
   }
   try {
     return parse_query(doc);
@@ -234,7 +235,9 @@ std::string polygon_to_json(const Polygon& polygon) {
 
 Checked<Polygon> polygon_from_json(std::string_view text) {
   try {
-    return parse_polygon(json::parse(text.begin(), text.end()), "polygon");
+    return parse_polygon(rapteam::json::read(text), "polygon");
+  } catch (const rapteam::json::ReadError& e) {
+    return Checked<Polygon>::failure(std::string("invalid JSON: ") + e.what());
   } catch (const json::exception& e) {
     return Checked<Polygon>::failure("invalid JSON: " + without_prefix(e.what()));
   } catch (const BadField& e) {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <rapteam/core/did_you_mean.hpp>
+#include <rapteam/core/json.hpp>
 #include <rapteam/sdv/json_format.hpp>
 
 namespace rapteam::sdv {
@@ -166,23 +167,12 @@ constexpr std::array<std::string_view, 6> kVoteKeys = {"voter", "x",     "y",
 AnalysisRequest parse(std::string_view text) {
   Json root;
   try {
-    root = Json::parse(text.begin(), text.end());
-  } catch (const Json::parse_error& e) {
-    // nlohmann's message names the byte offset and what it expected; drop its "[json.exception…]".
+    root = rapteam::json::read(text);
+  } catch (const rapteam::json::ReadError& e) {
     std::string what = e.what();
-    if (const auto pos = what.find("] "); pos != std::string::npos) {
-      what = what.substr(pos + 2);
-    }
     if (text.find("NaN") != std::string_view::npos ||
         text.find("Infinity") != std::string_view::npos) {
       what += " (JSON has no NaN or Infinity: every number must be finite)";
-    }
-    throw InputError("malformed JSON: " + what);
-  } catch (const Json::exception& e) {
-    // A number beyond double's range ("1e999") is reported while parsing, as out_of_range.
-    std::string what = e.what();
-    if (const auto pos = what.find("] "); pos != std::string::npos) {
-      what = what.substr(pos + 2);
     }
     throw InputError("malformed JSON: " + what);
   }

@@ -7,3 +7,6 @@ rapteam_add_test(core_tests
 if(RAPTEAM_WITH_SQLITE)
   rapteam_add_test(core_sqlite_tests SOURCES sqlite_test.cpp LIBS rapteam::core_sqlite)
 endif()
+
+# The checked JSON reader (runtime/core/json/).
+rapteam_add_test(core_json_tests SOURCES json_test.cpp LIBS rapteam::core_json)
