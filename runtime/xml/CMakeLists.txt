@@ -2,6 +2,7 @@
 rapteam_add_library(rapteam_xml ALIAS rapteam::xml INSTALL SOURCES
   xerces_platform.cpp
   text_cursor.cpp
+  text_checks.cpp
   schema.cpp
   tree_builder.cpp
   explain.cpp

@@ -264,7 +264,61 @@ class Explainer {
                                          nodes_[child].name, node.name, expected));
   }
 
+  // An attribute value whose closing quote is missing runs on to the next quote, often on a later
+  // line, and Xerces complains only about what follows that quote ("whitespace expected").
+  // When the error comes right after a quote whose value runs over a line end or a '<', or ends
+  // in '=' (it swallowed the next attribute's name), the value that opened at the quote before
+  // is the likely mistake: it is reported where it opens.
+  bool unterminated_value(const RawError& e) {
+    const std::string_view text = built_.text();
+    const std::size_t at = e.at.offset;
+    if (!e.fatal || at == 0 || at > text.size()) {
+      return false;
+    }
+    const char quote = text[at - 1];
+    if (quote != '"' && quote != '\'') {
+      return false;
+    }
+    const std::size_t open = at >= 2 ? text.rfind(quote, at - 2) : std::string_view::npos;
+    if (open == std::string_view::npos) {
+      return false;
+    }
+    const std::string_view value = text.substr(open + 1, at - 1 - (open + 1));
+    const auto last = value.find_last_not_of(" \t\r\n");
+    const bool swallowed_name = last != std::string_view::npos && value[last] == '=';
+    if (value.find_first_of("\n\r<") == std::string_view::npos && !swallowed_name) {
+      return false;
+    }
+    // The attribute's name: the word before "=" before the opening quote.
+    std::size_t name_end = open;
+    while (name_end > 0 &&
+           (text[name_end - 1] == '=' || text[name_end - 1] == ' ' || text[name_end - 1] == '\t' ||
+            text[name_end - 1] == '\n' || text[name_end - 1] == '\r')) {
+      --name_end;
+    }
+    std::size_t name_start = name_end;
+    while (name_start > 0 && text[name_start - 1] != ' ' && text[name_start - 1] != '\t' &&
+           text[name_start - 1] != '\n' && text[name_start - 1] != '\r' &&
+           text[name_start - 1] != '<' && text[name_start - 1] != quote) {
+      --name_start;
+    }
+    TextCursor cursor(text);
+    cursor.advance_to_offset(open);
+    const TextPosition opened = cursor.position();
+    cursor.advance_to_offset(at - 1);
+    const std::string name(text.substr(name_start, name_end - name_start));
+    add(opened, fmt::format("the value of attribute '{}' opened here is not closed: its closing "
+                            "{} is missing, so the value runs on to the {} at line {}, column {} "
+                            "(and Xerces then reports: {})",
+                            name, quote == '"' ? "'\"'" : "\"'\"", quote == '"' ? "'\"'" : "\"'\"",
+                            cursor.position().line, cursor.position().column, e.message));
+    return true;
+  }
+
   void elsewhere(const RawError& e) {
+    if (unterminated_value(e)) {
+      return;
+    }
     const Node* open = e.node == kNoNode ? nullptr : &nodes_[e.node];
     if (e.fatal && e.after_root) {
       add(e.at,

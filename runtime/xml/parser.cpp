@@ -18,6 +18,7 @@
 
 #include "explain.hpp"
 #include "schema_rules.hpp"
+#include "text_checks.hpp"
 #include "tree_builder.hpp"
 #include "xerces_platform.hpp"
 
@@ -55,6 +56,16 @@ std::optional<Diagnostic> check_text(std::string_view text, std::string_view fil
     cursor.advance_to_offset(nul);
     return Diagnostic{{std::string(file), cursor.position().line, cursor.position().column},
                       "a NUL byte: this is not a UTF-8 text file, so not an XML document"};
+  }
+  auto problem = detail::check_encoding_declaration(text);
+  if (!problem) {
+    problem = detail::first_invalid_utf8(text);
+  }
+  if (problem) {
+    detail::TextCursor cursor(text);
+    cursor.advance_to_offset(problem->offset);
+    return Diagnostic{{std::string(file), cursor.position().line, cursor.position().column},
+                      std::move(problem->message)};
   }
   return std::nullopt;
 }

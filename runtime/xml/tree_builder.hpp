@@ -78,6 +78,8 @@ class TreeBuilder : public xercesc::DefaultHandler {
   std::vector<rapteam::Diagnostic> own_errors;
 
   rapteam::SourceLocation location(const TextPosition& p) const;
+  /// The document's text, as parsed.
+  std::string_view text() const { return text_; }
   /// The position where the parse stopped.
   const TextPosition& position() const { return cursor_.position(); }
 
