@@ -26,6 +26,7 @@ rapteam_add_test(rapteam_rescue_team_tests
     chief_test.cpp
     run_store_test.cpp
     run_store_faults_test.cpp
+    team_roster_test.cpp
   LIBS rapteam::rescue_team rapteam::core_sqlite Threads::Threads)
 
 # The scenario loader's fuzz target; in ordinary builds CTest replays its corpus.

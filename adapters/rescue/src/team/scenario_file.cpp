@@ -553,6 +553,7 @@ class ScenarioReader {
   void crowd(const Element& e, CrowdParams& c) {
     AttributeReader a(e, errors_);
     c.enabled = true;
+    c.where = e.where;
     c.every_steps =
         static_cast<int>(a.integer("Every", {.min = 1, .max = 100000}).value_or(c.every_steps));
     c.period_s =
@@ -573,6 +574,7 @@ class ScenarioReader {
   void camera(const Element& e, CameraParams& c) {
     AttributeReader a(e, errors_);
     c.enabled = true;
+    c.where = e.where;
     const xml::RealRange positive{.min = 0, .max = 1e6, .min_exclusive = true};
     c.zmin = a.real("ZMin", positive).value_or(c.zmin);
     c.zmax = a.real("ZMax", positive).value_or(c.zmax);

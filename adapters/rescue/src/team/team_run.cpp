@@ -19,11 +19,6 @@ namespace rapteam::rescue_team {
 
 namespace {
 
-std::shared_ptr<const top::Roster> load_roster_text(const std::string& xml) {
-  auto loaded = top::load_roster_from_text(xml, "generated-roster.xml");
-  return std::make_shared<const top::Roster>(std::move(loaded.get()));
-}
-
 // A team seed distinct from the city's, so that the chief's draws do not mirror the city's.
 std::uint64_t team_seed(const ScenarioFile& f) {
   return f.team.team_seed.value_or(f.scenario.seed * 0x9E3779B97F4A7C15ull + 17);
@@ -59,9 +54,12 @@ TeamRun::TeamRun(ScenarioFile file, TeamRunOptions options)
                             : 0.5;
     crowd_ = std::make_unique<CrowdPriority>(*sim_, file_.team.crowd, base, team_seed(file_) + 2);
   }
-  roster_xml_ = make_roster_xml(file_.scenario.team, file_.team,
-                                CityExtent{sim_->city().width_m(), sim_->city().height_m()});
-  auto roster = load_roster_text(roster_xml_);
+  // Built in code, never parsed: a team of any size the scenario allows, and mistakes located in
+  // the scenario; the XML text is only what the store keeps.
+  auto roster = std::make_shared<const top::Roster>(
+      make_roster(file_.scenario.team, file_.team,
+                  CityExtent{sim_->city().width_m(), sim_->city().height_m()}));
+  roster_xml_ = roster_to_xml(*roster);
   has_chief_ = roster->find_rap(kChiefId) != nullptr;
   if (file_.team.camera.enabled) {
     camera_ = std::make_unique<CityCamera>(*sim_, file_.team.camera, has_chief_);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <rapteam/core/xml_escape.hpp>
 #include <rapteam/rescue_team/names.hpp>
 #include <rapteam/rescue_team/team_setup.hpp>
 
@@ -60,49 +61,95 @@ std::shared_ptr<const top::PlanLibrary> load_rescue_plans(const TeamParameters& 
   return std::make_shared<const top::PlanLibrary>(std::move(templates));
 }
 
-std::string make_roster_xml(const rescue::TeamComposition& team, const TeamParameters& params,
-                            CityExtent city) {
-  const top::MaxAsked max_asked = params.max_asked.value_or(top::MaxAsked::percent(100));
-  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Roster>\n";
-  out += fmt::format(
-      "  <Team Name=\"{}\" MaxAsked=\"{}\" MaxMetaLevel=\"2\" RecirculationDelay=\"{}\">\n"
-      "    <Communication CostOfMessage=\"1\" CostOfMiscoordination=\"{}\" PUnknown=\"1\"/>\n"
-      "  </Team>\n",
-      kTeamName, max_asked.str(), params.recirculation_delay_s, params.cost_of_miscoordination);
-  auto rap = [&](std::string_view id, std::string_view kind, std::string_view adapter,
-                 std::vector<std::string_view> capabilities) {
-    out += fmt::format("  <Rap Id=\"{}\" Kind=\"{}\" Adapter=\"{}\" Capacity=\"1\">\n", id, kind,
-                       adapter);
-    out += fmt::format("    <Member Team=\"{}\"/>\n", kTeamName);
-    for (auto c : capabilities) {
-      out += fmt::format("    <Capability Name=\"{}\" Value=\"1\"/>\n", c);
-    }
-    out += "    <Autonomy Policy=\"autonomous\"/>\n  </Rap>\n";
-  };
+namespace {
+
+// A number as the roster loader reads it back: the shortest text that round-trips, without an
+// exponent (the roster's decimals are xs:decimal).
+std::string decimal(double v) {
+  std::string text = fmt::format("{}", v);
+  if (text.find_first_of("eE") == std::string::npos) {
+    return text;
+  }
+  text = fmt::format("{:.20f}", v);
+  text.erase(text.find_last_not_of('0') + 1);
+  if (!text.empty() && text.back() == '.') {
+    text.pop_back();
+  }
+  return text;
+}
+
+top::RapSpec member(std::string id, top::RapKind kind, std::string adapter, std::size_t capacity,
+                    std::vector<std::string_view> capabilities, const SourceLocation& where) {
+  top::RapSpec r;
+  r.id = std::move(id);
+  r.kind = kind;
+  r.adapter = std::move(adapter);
+  r.capacity = capacity;
+  r.teams = {std::string(kTeamName)};
+  for (auto c : capabilities) {
+    r.capabilities.emplace(std::string(c), 1.0);
+  }
+  r.autonomy.mode = top::AutonomyPolicy::Mode::Autonomous;
+  r.where = where;
+  return r;
+}
+
+// Adapter parameters of a RAP made from a scenario element: a mistake in any is reported there.
+void set(top::RapSpec& r, std::string name, std::string value) {
+  r.parameter_where.emplace(name, r.where);
+  r.parameters.emplace(std::move(name), std::move(value));
+}
+
+std::string_view mode_name(top::AutonomyPolicy::Mode m) {
+  switch (m) {
+    case top::AutonomyPolicy::Mode::Ask:
+      return "ask";
+    case top::AutonomyPolicy::Mode::AskThenDecide:
+      return "ask-then-decide";
+    case top::AutonomyPolicy::Mode::Autonomous:
+      break;
+  }
+  return "autonomous";
+}
+
+}  // namespace
+
+top::Roster make_roster(const rescue::TeamComposition& team, const TeamParameters& params,
+                        CityExtent city) {
+  top::TeamSpec t;
+  t.name = std::string(kTeamName);
+  t.max_asked = params.max_asked.value_or(top::MaxAsked::percent(100));
+  t.max_meta_level = 2;
+  t.recirculation_delay = rapteam::seconds(params.recirculation_delay_s);
+  t.communication = {.cost_of_message = 1.0,
+                     .cost_of_miscoordination = params.cost_of_miscoordination,
+                     .p_unknown = 1.0};
+  std::vector<top::RapSpec> raps;
+  raps.reserve(static_cast<std::size_t>(team.brigades) + static_cast<std::size_t>(team.robots) +
+               static_cast<std::size_t>(team.paramedics) + 4);
+  const SourceLocation none;
   for (int i = 1; i <= team.brigades; ++i) {
-    rap(fmt::format("brigade-{}", i), "agent", "rescue.brigade", {"FightFire"});
+    raps.push_back(member(fmt::format("brigade-{}", i), top::RapKind::Agent, "rescue.brigade", 1,
+                          {"FightFire"}, none));
   }
   for (int i = 1; i <= team.robots; ++i) {
-    rap(fmt::format("robot-{}", i), "robot", "rescue.robot", {"SearchBuilding", "AssistRescue"});
+    raps.push_back(member(fmt::format("robot-{}", i), top::RapKind::Robot, "rescue.robot", 1,
+                          {"SearchBuilding", "AssistRescue"}, none));
   }
   for (int i = 1; i <= team.paramedics; ++i) {
-    rap(fmt::format("paramedic-{}", i), "person", "rescue.paramedic", {"TreatCivilian"});
+    raps.push_back(member(fmt::format("paramedic-{}", i), top::RapKind::Person, "rescue.paramedic",
+                          1, {"TreatCivilian"}, none));
   }
   if (params.crowd.enabled) {
     // The public, voting on the city map (docs/sdv.md, "Determine priority"): one RAP of many
     // people, whose proxy takes the Determine Priority roles headquarters starts. Capacity 4:
     // rounds queue in the adapter rather than wait in allocation when one overruns a step.
-    out += fmt::format(
-        "  <Rap Id=\"{}\" Kind=\"person\" Adapter=\"sdv.crowd\" Capacity=\"4\">\n"
-        "    <Member Team=\"{}\"/>\n"
-        "    <Capability Name=\"{}\" Value=\"1\"/>\n"
-        "    <Autonomy Policy=\"autonomous\"/>\n"
-        "    <Parameter Name=\"crowd\" Value=\"city\"/>\n"
-        "    <Parameter Name=\"period\" Value=\"{}\"/>\n"
-        "    <Parameter Name=\"belief\" Value=\"PriorityDecision\"/>\n"
-        "    <Parameter Name=\"choice-field\" Value=\"fire\"/>\n"
-        "  </Rap>\n",
-        kCrowdId, kTeamName, capability::determine_priority, params.crowd.period_s);
+    auto& r = raps.emplace_back(member(std::string(kCrowdId), top::RapKind::Person, "sdv.crowd", 4,
+                                       {capability::determine_priority}, params.crowd.where));
+    set(r, "crowd", "city");
+    set(r, "period", fmt::format("{}", params.crowd.period_s));
+    set(r, "belief", "PriorityDecision");
+    set(r, "choice-field", "fire");
   }
   if (params.camera.enabled) {
     if (!(city.width_m > 0 && city.height_m > 0)) {
@@ -112,45 +159,86 @@ std::string make_roster_xml(const rescue::TeamComposition& team, const TeamParam
     // director watches every Watch Fire role (capacity: one per building it may watch at once);
     // the camera takes no roles (a plan may still point it: PointCamera).
     const auto& c = params.camera;
-    out += fmt::format(
-        "  <Rap Id=\"{}\" Kind=\"agent\" Adapter=\"camera.director\" Capacity=\"100000\">\n"
-        "    <Member Team=\"{}\"/>\n"
-        "    <Capability Name=\"{}\" Value=\"1\"/>\n"
-        "    <Parameter Name=\"camera\" Value=\"{}\"/>\n"
-        "    <Parameter Name=\"period\" Value=\"{}\"/>\n"
-        "    <Parameter Name=\"eps\" Value=\"{}\"/>\n"
-        "    <Parameter Name=\"threads\" Value=\"1\"/>\n"
-        "    <Parameter Name=\"request-width\" Value=\"{}\"/>\n"
-        "    <Parameter Name=\"request-height\" Value=\"{}\"/>\n"
-        "  </Rap>\n"
-        "  <Rap Id=\"{}\" Kind=\"robot\" Adapter=\"camera.ptz\" Capacity=\"1\">\n"
-        "    <Member Team=\"{}\"/>\n"
-        "    <Parameter Name=\"w\" Value=\"{}\"/>\n"
-        "    <Parameter Name=\"h\" Value=\"{}\"/>\n"
-        "    <Parameter Name=\"zmin\" Value=\"{}\"/>\n"
-        "    <Parameter Name=\"zmax\" Value=\"{}\"/>\n"
-        "    <Parameter Name=\"servo\" Value=\"{}\"/>\n"
-        "  </Rap>\n",
-        kDirectorId, kTeamName, capability::watch_fire, kCameraId, c.period_s, c.eps,
-        c.request_width_m, c.request_height_m, kCameraId, kTeamName, city.width_m, city.height_m,
-        c.zmin, c.zmax, c.servo_s);
+    auto& d =
+        raps.emplace_back(member(std::string(kDirectorId), top::RapKind::Agent, "camera.director",
+                                 100000, {capability::watch_fire}, c.where));
+    d.autonomy = {};
+    set(d, "camera", std::string(kCameraId));
+    set(d, "period", fmt::format("{}", c.period_s));
+    set(d, "eps", fmt::format("{}", c.eps));
+    set(d, "threads", "1");
+    set(d, "request-width", fmt::format("{}", c.request_width_m));
+    set(d, "request-height", fmt::format("{}", c.request_height_m));
+    auto& cam = raps.emplace_back(
+        member(std::string(kCameraId), top::RapKind::Robot, "camera.ptz", 1, {}, c.where));
+    cam.autonomy = {};
+    set(cam, "w", fmt::format("{}", city.width_m));
+    set(cam, "h", fmt::format("{}", city.height_m));
+    set(cam, "zmin", fmt::format("{}", c.zmin));
+    set(cam, "zmax", fmt::format("{}", c.zmax));
+    set(cam, "servo", fmt::format("{}", c.servo_s));
   }
   if (params.chief.mode != ChiefMode::None) {
     // His proxy takes every role-allocation role escalated to him (Policy="autonomous": a
     // coordination role takes no domain slot); who performs it is Perform: he does (ask), or
     // his proxy does (autonomous).
+    auto& r = raps.emplace_back(
+        member(std::string(kChiefId), top::RapKind::Person, "rescue.chief", 1, {}, none));
+    r.allocation_expert = true;
+    r.autonomy.perform = params.chief.mode == ChiefMode::Autonomous
+                             ? top::AutonomyPolicy::Mode::Autonomous
+                             : top::AutonomyPolicy::Mode::Ask;
+    r.parameters.emplace("chief", params.chief.str());
+  }
+  return top::Roster({std::move(t)}, std::move(raps));
+}
+
+std::string roster_to_xml(const top::Roster& roster) {
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Roster>\n";
+  for (const auto& t : roster.teams()) {
     out += fmt::format(
-        "  <Rap Id=\"{}\" Kind=\"person\" Adapter=\"rescue.chief\" Capacity=\"1\" "
-        "AllocationExpert=\"true\">\n"
-        "    <Member Team=\"{}\"/>\n"
-        "    <Autonomy Policy=\"autonomous\" Perform=\"{}\"/>\n"
-        "    <Parameter Name=\"chief\" Value=\"{}\"/>\n"
-        "  </Rap>\n",
-        kChiefId, kTeamName, params.chief.mode == ChiefMode::Autonomous ? "autonomous" : "ask",
-        params.chief.str());
+        "  <Team Name=\"{}\" MaxAsked=\"{}\" MaxMetaLevel=\"{}\" RecirculationDelay=\"{}\">\n"
+        "    <Communication CostOfMessage=\"{}\" CostOfMiscoordination=\"{}\" PUnknown=\"{}\"/>\n"
+        "  </Team>\n",
+        xml_escape(t.name), xml_escape(t.max_asked.str()), t.max_meta_level,
+        decimal(to_seconds(t.recirculation_delay)), decimal(t.communication.cost_of_message),
+        decimal(t.communication.cost_of_miscoordination), decimal(t.communication.p_unknown));
+  }
+  for (const auto& r : roster.raps()) {
+    out += fmt::format("  <Rap Id=\"{}\" Kind=\"{}\"", xml_escape(r.id), top::to_string(r.kind));
+    if (!r.adapter.empty()) {
+      out += fmt::format(" Adapter=\"{}\"", xml_escape(r.adapter));
+    }
+    out += fmt::format(" Capacity=\"{}\"", r.capacity);
+    if (r.allocation_expert) {
+      out += " AllocationExpert=\"true\"";
+    }
+    out += ">\n";
+    for (const auto& team : r.teams) {
+      out += fmt::format("    <Member Team=\"{}\"/>\n", xml_escape(team));
+    }
+    for (const auto& [name, value] : r.capabilities) {
+      out += fmt::format("    <Capability Name=\"{}\" Value=\"{}\"/>\n", xml_escape(name),
+                         decimal(value));
+    }
+    out += fmt::format("    <Autonomy Policy=\"{}\"", mode_name(r.autonomy.mode));
+    if (r.autonomy.perform != top::AutonomyPolicy::Mode::Autonomous) {
+      out += fmt::format(" Perform=\"{}\"", mode_name(r.autonomy.perform));
+    }
+    out += "/>\n";
+    for (const auto& [name, value] : r.parameters) {
+      out += fmt::format("    <Parameter Name=\"{}\" Value=\"{}\"/>\n", xml_escape(name),
+                         xml_escape(value));
+    }
+    out += "  </Rap>\n";
   }
   out += "</Roster>\n";
   return out;
+}
+
+std::string make_roster_xml(const rescue::TeamComposition& team, const TeamParameters& params,
+                            CityExtent city) {
+  return roster_to_xml(make_roster(team, params, city));
 }
 
 }  // namespace rapteam::rescue_team

@@ -82,6 +82,9 @@ struct CrowdParams {
   int leaders = 3;
   int followers = 12;
   int noise = 5;
+  /// The <Crowd> element that set these (empty when no file did): where a mistake in the crowd
+  /// RAP the roster gets from them is reported.
+  SourceLocation where;
 };
 
 /// A camera over the city (issue 5, docs/rescue.md "The camera over the city"): a simulated
@@ -108,6 +111,9 @@ struct CameraParams {
   /// zmin.
   double request_width_m = 40.0;
   double request_height_m = 30.0;
+  /// The <Camera> element that set these (empty when no file did): where a mistake in the camera
+  /// RAPs the roster gets from them is reported.
+  SourceLocation where;
 };
 
 struct TeamParameters {

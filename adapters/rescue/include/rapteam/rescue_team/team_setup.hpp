@@ -1,6 +1,7 @@
 // The rescue team's program: the plans of plans/rescue/ (compiled into the library) and a roster
-// generated for a team composition - brigades, robots, paramedics and a fire chief - as roster XML
-// (docs/roster.md), so that the roster a run used can be stored beside it and loaded again.
+// built for a team composition - brigades, robots, paramedics and a fire chief - in code (a team
+// of any size the scenario allows, with no XML text and its size limit in between), and written
+// as roster XML (docs/roster.md) so that the roster a run used can be stored beside it.
 #pragma once
 
 #include <memory>
@@ -38,7 +39,7 @@ const std::vector<PlanText>& rescue_plans(const TeamParameters& params);
 /// mistake).
 std::shared_ptr<const top::PlanLibrary> load_rescue_plans(const TeamParameters& params = {});
 
-/// Roster XML for a team: brigade-1..N (agents, FightFire, autonomous), robot-1..N
+/// The roster of a team: brigade-1..N (agents, FightFire, autonomous), robot-1..N
 /// (SearchBuilding, AssistRescue), paramedic-1..N (TreatCivilian), and the fire chief (a person,
 /// the allocation expert, who performs the allocation roles he takes: Perform="ask") unless
 /// params.chief.mode is None, and with params.crowd.enabled the crowd (kCrowdId: a crowd RAP,
@@ -50,6 +51,17 @@ struct CityExtent {
   double width_m = 0.0;
   double height_m = 0.0;
 };
+/// Built in code, so nothing is parsed and no document limit applies. The crowd's and the
+/// camera's RAPs are located at the scenario's <Crowd> and <Camera> (CrowdParams::where,
+/// CameraParams::where), so that a mistake an adapter finds in them names the user's file and
+/// line.
+top::Roster make_roster(const rescue::TeamComposition& team, const TeamParameters& params,
+                        CityExtent city = {});
+
+/// A roster as roster XML that load_roster reads back to the same teams and RAPs.
+std::string roster_to_xml(const top::Roster& roster);
+
+/// roster_to_xml(make_roster(...)): the text a run stores beside itself.
 std::string make_roster_xml(const rescue::TeamComposition& team, const TeamParameters& params,
                             CityExtent city = {});
 
