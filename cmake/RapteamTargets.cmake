@@ -85,6 +85,14 @@ function(rapteam_add_fuzz_target name)
   endif()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS})
   rapteam_set_compile_options(${name})
+  # Every fuzz target is listed for `make fuzz` (scripts/run-fuzz.sh): one file per target with
+  # its binary and its corpus, and one target, rapteam_fuzz_targets, that builds them all.
+  file(GENERATE OUTPUT "${CMAKE_BINARY_DIR}/fuzz-targets/${name}.txt"
+       CONTENT "$<TARGET_FILE:${name}>\n${ARG_CORPUS}\n")
+  if(NOT TARGET rapteam_fuzz_targets)
+    add_custom_target(rapteam_fuzz_targets)
+  endif()
+  add_dependencies(rapteam_fuzz_targets ${name})
 endfunction()
 
 # rapteam_embed_text(<target> FILE <file> FUNCTION <name> NAMESPACE <ns>): compiles the bytes of

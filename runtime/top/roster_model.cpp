@@ -1,9 +1,10 @@
-#include <rapteam/top/roster_model.hpp>
-
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
+
+#include <rapteam/top/roster_model.hpp>
 
 namespace rapteam::top {
 
@@ -48,7 +49,8 @@ std::optional<MaxAsked> MaxAsked::parse(std::string_view text) {
   if (percent) {
     return MaxAsked::percent(value);
   }
-  if (value != std::floor(value)) {
+  // A count is an int (a team has fewer RAPs than that); a larger one would not convert.
+  if (value != std::floor(value) || value > std::numeric_limits<int>::max()) {
     return std::nullopt;
   }
   return MaxAsked::count(static_cast<int>(value));

@@ -34,3 +34,9 @@ rapteam_add_fuzz_target(fuzz_scenario_loader
   SOURCES fuzz_scenario_loader.cpp
   LIBS rapteam::rescue_team
   CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/scenario)
+
+# The scenario loader's numbers: lines of (attribute, value) written into a well-formed scenario.
+rapteam_add_fuzz_target(fuzz_scenario_numbers
+  SOURCES fuzz_scenario_numbers.cpp
+  LIBS rapteam::rescue_team
+  CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/scenario-numbers)

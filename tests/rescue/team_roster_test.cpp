@@ -86,4 +86,24 @@ TEST(RescueRoster, ACameraMistakeAnAdapterFindsIsLocatedInTheScenarioFile) {
   }
 }
 
+// Found by fuzz_scenario_numbers: a value whose shortest text has an exponent was written so,
+// and the stored scenario did not load again (the reader takes xs:decimal).
+TEST(ScenarioWriter, LargeAndTinyNumbersAreWrittenWithoutExponentAndReadBack) {
+  const auto file = rt::load_scenario_from_text(R"(<?xml version="1.0"?>
+<Scenario Name="far" Steps="2">
+  <Units ExtinguishRange="1844674407370955161609551616" ViewRange="0.0000001"/>
+</Scenario>
+)",
+                                                "far.xml");
+  ASSERT_TRUE(file.ok()) << file.errors.front().str();
+  const std::string written = rt::to_scenario_xml(*file.value);
+  EXPECT_THAT(written, HasSubstr(R"(ExtinguishRange="1844674407370955200000000000")"));
+  EXPECT_THAT(written, HasSubstr(R"(ViewRange="0.0000001")"));
+  const auto again = rt::load_scenario_from_text(written, "written.xml");
+  ASSERT_TRUE(again.ok()) << again.errors.front().str();
+  EXPECT_EQ(again.value->scenario.units.extinguish_range_m,
+            file.value->scenario.units.extinguish_range_m);
+  EXPECT_EQ(again.value->scenario.units.view_range_m, file.value->scenario.units.view_range_m);
+}
+
 }  // namespace

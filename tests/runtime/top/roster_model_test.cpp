@@ -1,9 +1,15 @@
-#include <rapteam/top/roster_model.hpp>
-
 #include <gtest/gtest.h>
+
+#include <rapteam/top/roster_model.hpp>
 
 namespace rapteam::top {
 namespace {
+
+TEST(MaxAsked, ACountBeyondAnIntIsRefusedNotConverted) {
+  EXPECT_EQ(MaxAsked::parse("2147483647")->value, 2147483647.0);
+  EXPECT_FALSE(MaxAsked::parse("2147483648").has_value());
+  EXPECT_FALSE(MaxAsked::parse("1844674407370955161609551616").has_value());
+}
 
 TEST(MaxAsked, ParsesTheThreeFormsTheSeedUses) {
   EXPECT_EQ(MaxAsked::parse("0%")->kind, MaxAsked::Kind::Percent);

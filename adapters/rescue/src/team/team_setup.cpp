@@ -6,6 +6,8 @@
 #include <rapteam/rescue_team/names.hpp>
 #include <rapteam/rescue_team/team_setup.hpp>
 
+#include "decimal_text.hpp"
+
 namespace rapteam::rescue_team {
 
 namespace embedded {
@@ -63,19 +65,9 @@ std::shared_ptr<const top::PlanLibrary> load_rescue_plans(const TeamParameters& 
 
 namespace {
 
-// A number as the roster loader reads it back: the shortest text that round-trips, without an
-// exponent (the roster's decimals are xs:decimal).
+// A number as the roster loader reads it back (xs:decimal: no exponent).
 std::string decimal(double v) {
-  std::string text = fmt::format("{}", v);
-  if (text.find_first_of("eE") == std::string::npos) {
-    return text;
-  }
-  text = fmt::format("{:.20f}", v);
-  text.erase(text.find_last_not_of('0') + 1);
-  if (!text.empty() && text.back() == '.') {
-    text.pop_back();
-  }
-  return text;
+  return detail::decimal_text(v);
 }
 
 top::RapSpec member(std::string id, top::RapKind kind, std::string adapter, std::size_t capacity,
