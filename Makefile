@@ -1,6 +1,6 @@
 # The two commands a newcomer needs, and a few more. Every target installs missing Debian packages
 # first (idempotent), then configures and builds with the CMake presets in CMakePresets.json.
-.PHONY: run test deps build test-asan build-asan test-tsan build-tsan bench format tidy clean
+.PHONY: run test deps build test-asan build-asan test-tsan build-tsan bench fuzz format tidy clean
 
 JOBS ?= $(shell nproc)
 
@@ -35,6 +35,12 @@ test-tsan: build-tsan
 
 bench: build
 	./scripts/run-benchmarks.sh
+
+# Every fuzz target for FUZZ_SECONDS each (default 60): libFuzzer under ASan and UBSan when clang
+# has it, else the replay driver's random mutations; prints executions and crashes per target
+# (scripts/run-fuzz.sh, docs/fuzzing.md).
+fuzz: deps
+	FUZZ_SECONDS=$(or $(FUZZ_SECONDS),60) JOBS=$(JOBS) ./scripts/run-fuzz.sh
 
 # clang-tidy with the checks in .clang-tidy over our sources (needs the release build's
 # compile_commands.json).
