@@ -36,7 +36,8 @@ std::string read_file(const std::filesystem::path& file) {
 // The input being run, for the crash handler: the one piece of global state, in a test driver.
 const std::string* g_current = nullptr;
 
-// On a crash, the input that caused it goes to ./crash-input (write() only: a signal handler),
+// On a crash (or a SIGTERM from a timeout), the input that caused it goes to ./crash-input
+// (write() only: a signal handler),
 // then the signal does what it would have.
 void save_crash(int sig) {
   if (g_current != nullptr) {
@@ -139,7 +140,7 @@ int main(int argc, char** argv) {
   }
   std::printf("mutating with seed %llu for %g s\n", static_cast<unsigned long long>(seed), seconds);
   std::fflush(stdout);
-  for (int sig : {SIGILL, SIGSEGV, SIGABRT, SIGFPE, SIGBUS}) {
+  for (int sig : {SIGILL, SIGSEGV, SIGABRT, SIGFPE, SIGBUS, SIGTERM}) {
     std::signal(sig, save_crash);
   }
   std::mt19937_64 rng(seed);

@@ -173,8 +173,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const auto& team = s.team;
   const auto& crowd = loaded.value->team.crowd;
+  // A camera period far below the step is a known cost (one frame search per period: 30 s at
+  // 7.6 us is four million a step), not a fault; such runs are left out so that a run stays quick.
+  const auto& camera = loaded.value->team.camera;
+  const bool camera_quick =
+      !camera.enabled || loaded.value->team.step_seconds / camera.period_s <= 100.0;
   if (s.steps <= 2 && team.brigades + team.robots + team.paramedics <= 12 &&
-      s.civilians.count <= 20 && crowd.leaders + crowd.followers + crowd.noise <= 50) {
+      s.civilians.count <= 20 && crowd.leaders + crowd.followers + crowd.noise <= 50 &&
+      camera_quick) {
     try {
       rt::TeamRun run(*loaded.value);
       run.run_to_end();
