@@ -40,3 +40,10 @@ rapteam_add_fuzz_target(fuzz_scenario_numbers
   SOURCES fuzz_scenario_numbers.cpp
   LIBS rapteam::rescue_team
   CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/scenario-numbers)
+
+# `rapteam run` as a user runs it, with its store held by another program.
+rapteam_add_test(rapteam_run_command_tests
+  SOURCES run_command_store_test.cpp
+  LIBS rapteam::rescue_team rapteam::core_sqlite)
+target_compile_definitions(rapteam_run_command_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>")
+add_dependencies(rapteam_run_command_tests rapteam)
