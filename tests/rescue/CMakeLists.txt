@@ -26,7 +26,9 @@ rapteam_add_test(rapteam_rescue_team_tests
     chief_test.cpp
     run_store_test.cpp
     experiment_svg_test.cpp
-  LIBS rapteam::rescue_team)
+    run_store_faults_test.cpp
+    team_roster_test.cpp
+  LIBS rapteam::rescue_team rapteam::core_sqlite Threads::Threads)
 
 # The rescue commands as a user runs them: the built binary and what it prints.
 rapteam_add_test(rescue_command_tests SOURCES rescue_command_test.cpp)
@@ -38,3 +40,16 @@ rapteam_add_fuzz_target(fuzz_scenario_loader
   SOURCES fuzz_scenario_loader.cpp
   LIBS rapteam::rescue_team
   CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/scenario)
+
+# The scenario loader's numbers: lines of (attribute, value) written into a well-formed scenario.
+rapteam_add_fuzz_target(fuzz_scenario_numbers
+  SOURCES fuzz_scenario_numbers.cpp
+  LIBS rapteam::rescue_team
+  CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/scenario-numbers)
+
+# `rapteam run` as a user runs it, with its store held by another program.
+rapteam_add_test(rapteam_run_command_tests
+  SOURCES run_command_store_test.cpp
+  LIBS rapteam::rescue_team rapteam::core_sqlite)
+target_compile_definitions(rapteam_run_command_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>")
+add_dependencies(rapteam_run_command_tests rapteam)

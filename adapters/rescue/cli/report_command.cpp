@@ -123,7 +123,8 @@ void report_run(const rt::RunStore& store, const ReportArgs& args) {
 void report(const ReportArgs& args) {
   std::unique_ptr<rt::RunStore> store;
   try {
-    store = std::make_unique<rt::RunStore>(args.db);
+    // Reading never writes: a missing file is not created, an empty one not given a schema.
+    store = std::make_unique<rt::RunStore>(args.db, rt::RunStoreOptions{.read_only = true});
   } catch (const rt::StoreError& e) {
     fail("report", e.what());
   }
