@@ -6,6 +6,7 @@ rapteam_add_library(rapteam_core ALIAS rapteam::core INSTALL SOURCES
   diagnostic.cpp
   parameters.cpp
   did_you_mean.cpp
+  input_file.cpp
   xml_escape.cpp)
 target_link_libraries(rapteam_core PUBLIC rapteam::interfaces PRIVATE fmt::fmt)
 

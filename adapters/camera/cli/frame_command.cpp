@@ -3,17 +3,15 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <iostream>
-#include <iterator>
 #include <memory>
-#include <sstream>
 #include <string>
+#include <system_error>
 
 #include <rapteam/camera/frame_json.hpp>
 #include <rapteam/camera/frame_selection.hpp>
 #include <rapteam/camera/svg.hpp>
-
 #include <rapteam/camera_cli/commands.hpp>
+#include <rapteam/core/input_file.hpp>
 
 namespace rapteam::cli {
 namespace {
@@ -33,29 +31,13 @@ struct FrameArgs {
   throw CLI::RuntimeError(code);
 }
 
-std::string read_all(const std::string& input) {
-  if (input == "-") {
-    std::ostringstream text;
-    text << std::cin.rdbuf();
-    if (std::cin.bad()) {
-      fail(kIoError, "cannot read standard input");
-    }
-    return text.str();
-  }
-  std::ifstream in(input, std::ios::binary);
-  if (!in) {
-    fail(kIoError, "cannot open " + input);
-  }
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) {
-    fail(kIoError, "cannot read " + input);
-  }
-  return text;
-}
-
 void run_frame(const FrameArgs& args) {
   const std::string name = args.input == "-" ? "<stdin>" : args.input;
-  const std::string text = read_all(args.input);
+  InputFile input = read_input_file(args.input, camera::kMaxQueryBytes);
+  if (!input.ok()) {
+    fail(input.status == InputFile::Status::too_large ? kBadInput : kIoError, input.error);
+  }
+  const std::string text = std::move(input.text);
   auto query = camera::parse_frame_query(text);
   if (!query) {
     fail(kBadInput, name + ": " + query.error());
@@ -72,6 +54,10 @@ void run_frame(const FrameArgs& args) {
     elapsed = std::chrono::steady_clock::now() - start;
   } catch (const camera::InputError& e) {
     fail(kBadInput, name + ": " + e.what());
+  } catch (const std::system_error& e) {
+    // The pool has joined whatever threads it did start.
+    fail(kIoError, "cannot start " + std::to_string(options.threads) +
+                       " search threads: " + e.what() + "; use a smaller --threads");
   }
   const auto us = std::chrono::duration_cast<std::chrono::microseconds>(elapsed).count();
   std::printf("%s\n", camera::format_frame_answer(result, static_cast<std::uint64_t>(us)).c_str());
@@ -99,6 +85,7 @@ void add_frame_command(CLI::App& app) {
   cmd->add_option("--svg", args->svg,
                   "also draw the panorama, the requests and the chosen frame to this SVG file");
   cmd->add_option("--threads", args->threads, "threads to search with (0: one per core)")
+      ->check(CLI::Range(0U, camera::kMaxSearchThreads))
       ->capture_default_str();
   cmd->callback([args] { run_frame(*args); });
 }

@@ -199,6 +199,11 @@ std::string without_prefix(const std::string& what) {
 }  // namespace
 
 Checked<FrameQuery> parse_frame_query(std::string_view text) {
+  if (text.size() > kMaxQueryBytes) {
+    return Checked<FrameQuery>::failure(
+        fmt::format("the problem is {} bytes, more than the limit of {} MiB", text.size(),
+                    kMaxQueryBytes >> 20));
+  }
   json doc;
   try {
     doc = json::parse(text.begin(), text.end());

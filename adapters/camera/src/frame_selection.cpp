@@ -16,8 +16,12 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <numeric>
+#include <string>
 #include <thread>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include <rapteam/camera/frame_selection.hpp>
 
@@ -32,10 +36,14 @@ namespace rapteam::camera {
 namespace {
 
 unsigned thread_count(unsigned requested) {
+  if (requested > kMaxSearchThreads) {
+    throw InputError("threads: at most " + std::to_string(kMaxSearchThreads) + ", got " +
+                     std::to_string(requested));
+  }
   if (requested > 0) {
     return requested;
   }
-  return std::max(1U, std::thread::hardware_concurrency());
+  return std::clamp(std::thread::hardware_concurrency(), 1U, kMaxSearchThreads);
 }
 
 // An upper bound, with a wide margin, on the rounding error of one computed s(c). The raster sums
@@ -368,6 +376,28 @@ double raster_work(const Lattice& lattice, const detail::PreparedRequests& reque
   return (cells + crossings) * static_cast<double>(lattice.zs().size());
 }
 
+// The up-front bound on a search's work (LatticeLimits::max_raster_work): a request with a long
+// boundary on a fine lattice (a comb of many teeth) costs layers x boundary length however few
+// its vertices are. Names the request with the longest boundary, the usual culprit.
+void check_raster_work(const Lattice& lattice, const detail::PreparedRequests& requests,
+                       const LatticeLimits& limits) {
+  const double work = raster_work(lattice, requests);
+  if (work <= static_cast<double>(limits.max_raster_work)) {
+    return;
+  }
+  const auto longest = static_cast<std::size_t>(
+      std::max_element(requests.perimeter.begin(), requests.perimeter.end()) -
+      requests.perimeter.begin());
+  throw InputError(fmt::format(
+      "the search would take about {:.3g} cell visits (the requests' boundaries, {:.6g} long in "
+      "all, rasterized on each of {} zoom layers with cells of {:.6g}), more than the limit of "
+      "{}; requests[{}] has the longest boundary ({:.6g}). Use simpler or fewer polygons, a "
+      "larger epsilon or zmin, or a smaller zoom range",
+      work, std::accumulate(requests.perimeter.begin(), requests.perimeter.end(), 0.0),
+      lattice.zs().size(), lattice.nominal_d() / 2, limits.max_raster_work, longest,
+      requests.perimeter[longest]));
+}
+
 constexpr std::ptrdiff_t kStopped = std::numeric_limits<std::ptrdiff_t>::min();
 
 }  // namespace
@@ -405,6 +435,9 @@ SearchResult FrameSelector::select(const Problem& problem) {
   }
 
   const detail::PreparedRequests requests(problem.requests);
+  if (options_.evaluation == Evaluation::raster) {
+    check_raster_work(lattice, requests, options_.limits);
+  }
   double known = -std::numeric_limits<double>::infinity();
   Frame hint;
   if (options_.hint) {

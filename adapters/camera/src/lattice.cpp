@@ -27,6 +27,67 @@ std::vector<double> evenly_spaced(double from, double to, double steps) {
   return values;
 }
 
+struct Counts {
+  double per_layer, total;
+};
+
+Counts counts_for(const Camera& camera, double epsilon) {
+  const double dz = 0.5 * (epsilon / (1 - epsilon)) * camera.zmin;
+  const double d = std::min(camera.kx, camera.ky) * dz;
+  const double per_layer = (steps_for(camera.w, d) + 1) * (steps_for(camera.h, d) + 1);
+  return {per_layer, per_layer * (steps_for(camera.zmax - camera.zmin, dz) + 1)};
+}
+
+bool fits(const Counts& c, const LatticeLimits& limits) {
+  return c.per_layer <= static_cast<double>(limits.max_points_per_layer) &&
+         c.total <= static_cast<double>(limits.max_points);
+}
+
+// Epsilon above this is no useful advice: the guarantee of Theorem 1 is then close to nothing.
+constexpr double kLargestAdvisedEpsilon = 0.5;
+
+// Why the lattice is too large, and what would fix it: the smallest epsilon that fits when there
+// is a useful one, else the camera value that makes the steps so small (zmin, kx or ky) or the
+// ranges so long (w, h, zmax - zmin).
+std::string too_large_message(const Camera& camera, double epsilon, const LatticeLimits& limits,
+                              double per_layer, double total) {
+  const bool layer = !(per_layer <= static_cast<double>(limits.max_points_per_layer));
+  const double dz = 0.5 * (epsilon / (1 - epsilon)) * camera.zmin;
+  const double d = std::min(camera.kx, camera.ky) * dz;
+  std::string message =
+      layer ? fmt::format(
+                  "epsilon {} needs {:.0f} lattice points per zoom layer, more than the "
+                  "limit of {}: the pan step d = min(kx, ky) * dz = {:.6g} (dz = "
+                  "epsilon / (1 - epsilon) * zmin / 2 = {:.6g}) across w = {} and h = {}",
+                  epsilon, per_layer, limits.max_points_per_layer, d, dz, camera.w, camera.h)
+            : fmt::format(
+                  "epsilon {} needs {:.0f} lattice points, more than the limit of {}: "
+                  "{:.0f} per zoom layer, and zoom layers dz = {:.6g} apart from zmin "
+                  "= {} to zmax = {}",
+                  epsilon, total, limits.max_points, per_layer, dz, camera.zmin, camera.zmax);
+  // The counts fall as epsilon grows: bisect for the smallest epsilon that fits.
+  if (fits(counts_for(camera, kLargestAdvisedEpsilon), limits)) {
+    double lo = epsilon;
+    double hi = kLargestAdvisedEpsilon;
+    for (int i = 0; i < 60; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (fits(counts_for(camera, mid), limits) ? hi : lo) = mid;
+    }
+    return message + fmt::format("; use a larger epsilon (at least {:.3g}) or a larger zmin", hi);
+  }
+  if (layer) {
+    return message + fmt::format(
+                         "; no epsilon up to {} fits: the smallest frame is too small for these "
+                         "pan and tilt ranges (min(kx, ky) * zmin = {:g}); use a larger zmin, kx "
+                         "or ky, or smaller w and h",
+                         kLargestAdvisedEpsilon, std::min(camera.kx, camera.ky) * camera.zmin);
+  }
+  return message + fmt::format(
+                       "; no epsilon up to {} fits: the zoom range is too long for zmin = {:g} "
+                       "(use a larger zmin or a smaller zmax)",
+                       kLargestAdvisedEpsilon, camera.zmin);
+}
+
 }  // namespace
 
 Lattice Lattice::for_bound(const Camera& camera, double epsilon, const LatticeLimits& limits) {
@@ -47,16 +108,9 @@ Lattice Lattice::for_bound(const Camera& camera, double epsilon, const LatticeLi
   const double nz = steps_for(camera.zmax - camera.zmin, l.nominal_dz_);
   const double per_layer = (nx + 1) * (ny + 1);
   const double total = per_layer * (nz + 1);
-  if (!(per_layer <= static_cast<double>(limits.max_points_per_layer))) {
-    throw InputError(fmt::format(
-        "epsilon {} needs {:.0f} lattice points per zoom layer, more than the limit of {}; "
-        "use a larger epsilon",
-        epsilon, per_layer, limits.max_points_per_layer));
-  }
-  if (!(total <= static_cast<double>(limits.max_points))) {
-    throw InputError(fmt::format(
-        "epsilon {} needs {:.0f} lattice points, more than the limit of {}; use a larger epsilon",
-        epsilon, total, limits.max_points));
+  if (!(per_layer <= static_cast<double>(limits.max_points_per_layer)) ||
+      !(total <= static_cast<double>(limits.max_points))) {
+    throw InputError(too_large_message(camera, epsilon, limits, per_layer, total));
   }
   l.xs_ = evenly_spaced(0, camera.w, nx);
   l.ys_ = evenly_spaced(0, camera.h, ny);

@@ -18,12 +18,24 @@ void relax() {
 }  // namespace
 
 WorkerPool::WorkerPool(unsigned threads) {
-  for (unsigned i = 1; i < threads; ++i) {
-    helpers_.emplace_back([this, i] { helper_loop(i); });
+  try {
+    helpers_.reserve(threads > 0 ? threads - 1 : 0);
+    for (unsigned i = 1; i < threads; ++i) {
+      helpers_.emplace_back([this, i] { helper_loop(i); });
+    }
+  } catch (...) {
+    // The destructor does not run for a constructor that throws: stop and join the helpers that
+    // did start, or they would wait on wake_ for ever (and a joinable std::thread terminates).
+    stop_helpers();
+    throw;
   }
 }
 
 WorkerPool::~WorkerPool() {
+  stop_helpers();
+}
+
+void WorkerPool::stop_helpers() {
   {
     std::lock_guard lock(mutex_);
     stopping_.store(true);
@@ -32,6 +44,7 @@ WorkerPool::~WorkerPool() {
   for (std::thread& t : helpers_) {
     t.join();
   }
+  helpers_.clear();
 }
 
 void WorkerPool::run_tasks() {

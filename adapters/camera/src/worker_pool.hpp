@@ -21,7 +21,8 @@ namespace rapteam::camera::detail {
 
 class WorkerPool {
  public:
-  /// `threads` counts the caller: 1 means no helper threads.
+  /// `threads` counts the caller: 1 means no helper threads. Throws std::system_error (or
+  /// std::bad_alloc) when a helper cannot be started, after joining those that were.
   explicit WorkerPool(unsigned threads);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
@@ -39,6 +40,7 @@ class WorkerPool {
 
  private:
   void helper_loop(std::size_t index);
+  void stop_helpers();
   void run_tasks();
   void run_round(const std::function<void(std::size_t)>& fn, std::size_t count, bool pinned);
 

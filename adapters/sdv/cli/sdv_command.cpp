@@ -3,10 +3,9 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <iterator>
-#include <sstream>
 #include <string>
 
+#include <rapteam/core/input_file.hpp>
 #include <rapteam/sdv/json_format.hpp>
 #include <rapteam/sdv/svg.hpp>
 #include <rapteam/sdv_cli/commands.hpp>
@@ -21,28 +20,13 @@ struct SdvArguments {
   bool compact = false;
 };
 
-bool read_all(const std::string& path, std::string& out) {
-  if (path == "-") {
-    std::ostringstream buffer;
-    buffer << std::cin.rdbuf();
-    out = buffer.str();
-    return !std::cin.bad();
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return false;
-  }
-  out.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return !in.bad();
-}
-
 void run(const SdvArguments& args) {
-  std::string text;
-  if (!read_all(args.input, text)) {
-    std::fprintf(stderr, "rapteam sdv: cannot read %s\n",
-                 args.input == "-" ? "standard input" : args.input.c_str());
-    throw CLI::RuntimeError(2);
+  rapteam::InputFile input = rapteam::read_input_file(args.input, sdv::kMaxRequestBytes);
+  if (!input.ok()) {
+    std::fprintf(stderr, "rapteam sdv: %s\n", input.error.c_str());
+    throw CLI::RuntimeError(input.status == rapteam::InputFile::Status::too_large ? 1 : 2);
   }
+  const std::string text = std::move(input.text);
   sdv::ParsedRequest parsed = sdv::parse_analysis_request_as_read(text);
   if (!parsed) {
     std::fprintf(stderr, "rapteam sdv: %s: %s\n",

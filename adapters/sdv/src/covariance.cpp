@@ -4,6 +4,20 @@
 
 namespace rapteam::sdv {
 
+std::string sigma_problem(double sigma, double image_side) {
+  if (std::isnan(sigma) || sigma <= 0.0) {
+    return "sigma must be positive";
+  }
+  // Compared as quotients, so that neither the limit nor the sigma is ever squared.
+  if (!(sigma / image_side <= kMaxSigmaPerImageSide)) {
+    return "sigma is too large: at most 1e6 times the larger image side";
+  }
+  if (!(sigma / image_side >= kMinSigmaPerImageSide)) {
+    return "sigma is too small: at least 1e-50 times the larger image side";
+  }
+  return {};
+}
+
 std::string covariance_problem(const Covariance& c, double image_side) {
   if (!std::isfinite(c.xx) || !std::isfinite(c.xy) || !std::isfinite(c.yy)) {
     return "the covariance must be finite numbers";
@@ -16,13 +30,10 @@ std::string covariance_problem(const Covariance& c, double image_side) {
   if (!(std::abs(rho) < 1.0 - 1e-9)) {
     return "the covariance must be positive definite (|xy| < sqrt(xx * yy))";
   }
-  const double limit = kMaxSigmaPerImageSide * image_side;
-  if (std::sqrt(c.xx) > limit || std::sqrt(c.yy) > limit) {
-    return "sigma is too large: at most 1e6 times the larger image side";
-  }
-  // A standard deviation far below a cell is fine (all mass in one cell) unless it underflows.
-  if (!std::isnormal(std::sqrt(c.xx)) || !std::isnormal(std::sqrt(c.yy))) {
-    return "sigma is too small to represent";
+  for (const double sigma : {std::sqrt(c.xx), std::sqrt(c.yy)}) {
+    if (std::string problem = sigma_problem(sigma, image_side); !problem.empty()) {
+      return problem;
+    }
   }
   return {};
 }

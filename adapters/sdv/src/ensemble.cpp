@@ -51,9 +51,22 @@ KernelId Ensemble::kernel(const Covariance& covariance) {
       !problem.empty()) {
     throw std::invalid_argument(problem);
   }
+  if (by_covariance_.size() >= kMaxShapes) {
+    throw std::invalid_argument("more than " + std::to_string(kMaxShapes) +
+                                " distinct interest-function shapes (sigma or covariance values) "
+                                "at once; give voters fewer distinct shapes");
+  }
+  if (const std::size_t bytes = detail::kernel_table_bytes(grid_, covariance, options_);
+      bytes > kMaxShapeBytes - shape_bytes_) {
+    throw std::invalid_argument(
+        "the interest-function shapes' tables would take more than " +
+        std::to_string(kMaxShapeBytes >> 20) +
+        " MiB together; give voters fewer distinct shapes, or use a coarser grid or subcell");
+  }
   const auto id = static_cast<KernelId>(kernels_.size());
   kernels_.push_back(std::make_unique<detail::Kernel>(grid_, covariance, options_));
   by_covariance_.emplace(key, id);
+  shape_bytes_ += kernels_.back()->table_bytes();
   return id;
 }
 
@@ -76,6 +89,7 @@ void Ensemble::release_if_unused(KernelId id) {
   }
   const Covariance& c = kernels_[id]->covariance();
   by_covariance_.erase(std::make_tuple(c.xx, c.xy, c.yy));
+  shape_bytes_ -= kernels_[id]->table_bytes();
   kernels_[id].reset();
 }
 

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -6,16 +7,30 @@
 
 namespace rapteam::sdv {
 
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
 void validate(const ImageGrid& grid) {
-  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (!positive(grid.width)) {
-    throw std::invalid_argument("the image width must be a positive finite number, not " +
-                                std::to_string(grid.width));
-  }
-  if (!positive(grid.height)) {
-    throw std::invalid_argument("the image height must be a positive finite number, not " +
-                                std::to_string(grid.height));
-  }
+  // Checked in the sides' own terms, before anything is divided or squared.
+  const auto in_range = [](double v, const char* what) {
+    if (!std::isfinite(v) || v <= 0.0) {
+      throw std::invalid_argument(std::string(what) + ": must be a positive finite number, not " +
+                                  number_text(v));
+    }
+    if (v < kMinImageSide || v > kMaxImageSide) {
+      throw std::invalid_argument(std::string(what) + ": " + number_text(v) +
+                                  " is outside the supported image sides [1e-50, 1e50]");
+    }
+  };
+  in_range(grid.width, "width");
+  in_range(grid.height, "height");
   const auto side = [](int n, const char* what) {
     if (n < 1 || n > kMaxGridSide) {
       throw std::invalid_argument(std::string("the grid must have 1 to ") +
@@ -32,10 +47,6 @@ void validate(const ImageGrid& grid) {
   if (static_cast<long long>(grid.cols) * grid.rows * grid.subcell * grid.subcell > kMaxFineBins) {
     throw std::invalid_argument("the grid is too fine: cols * rows * subcell^2 must be at most " +
                                 std::to_string(kMaxFineBins));
-  }
-  // Cells must be representable: a subnormal cell size would turn positions into infinities.
-  if (!positive(grid.cell_width() / grid.subcell) || !positive(grid.cell_height() / grid.subcell)) {
-    throw std::invalid_argument("the image is too small for its grid");
   }
 }
 

@@ -5,13 +5,17 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
 #include <rapteam/core/did_you_mean.hpp>
 #include <rapteam/sdv/json_format.hpp>
+
+#include "kernel.hpp"
 
 namespace rapteam::sdv {
 
@@ -147,8 +151,8 @@ Covariance covariance_of(const Json& v, const std::string& name, double image_si
 
 Covariance sigma_of(const Json& v, const std::string& name, double image_side) {
   const double sigma = finite_number(v, name);
-  if (!(sigma > 0.0)) {
-    throw InputError(name + ": sigma must be positive, found " + number_text(sigma));
+  if (const std::string problem = sigma_problem(sigma, image_side); !problem.empty()) {
+    throw InputError(name + ": " + problem + ", found " + number_text(sigma));
   }
   const Covariance cov = Covariance::isotropic(sigma);
   if (const std::string problem = covariance_problem(cov, image_side); !problem.empty()) {
@@ -157,6 +161,43 @@ Covariance sigma_of(const Json& v, const std::string& name, double image_side) {
   return cov;
 }
 
+// The shapes the analysis will build kernels for, the default first, checked while parsing so
+// that their bounds (Ensemble's kMaxShapes and kMaxShapeBytes, a correlated kernel's patch size)
+// are reported at the vote that crosses them instead of failing the analysis later.
+class ShapeBudget {
+ public:
+  ShapeBudget(const ImageGrid& grid, const KernelOptions& options)
+      : grid_(grid), options_(options) {}
+
+  // Throws InputError naming `where` when `c` is a new shape beyond the bounds.
+  void add(const Covariance& c, const std::string& where) {
+    if (!seen_.emplace(c.xx, c.xy, c.yy).second) {
+      return;
+    }
+    if (seen_.size() > kMaxShapes) {
+      throw InputError(where + ": more than " + std::to_string(kMaxShapes) +
+                       " distinct interest-function shapes (sigma or covariance values, the "
+                       "default included) in one request; give voters fewer distinct shapes");
+    }
+    if (std::string problem = detail::kernel_problem(grid_, c, options_); !problem.empty()) {
+      throw InputError(where + ": " + problem);
+    }
+    bytes_ += detail::kernel_table_bytes(grid_, c, options_);
+    if (bytes_ > kMaxShapeBytes) {
+      throw InputError(where + ": the distinct interest-function shapes so far need " +
+                       std::to_string(bytes_ >> 20) + " MiB of tables, more than the limit of " +
+                       std::to_string(kMaxShapeBytes >> 20) +
+                       " MiB; give voters fewer distinct shapes, or use a coarser grid or subcell");
+    }
+  }
+
+ private:
+  const ImageGrid& grid_;
+  const KernelOptions& options_;
+  std::set<std::tuple<double, double, double>> seen_;
+  std::size_t bytes_ = 0;
+};
+
 constexpr std::array<std::string_view, 12> kTopLevelKeys = {
     "width",        "height", "grid",    "sigma",   "cut",       "ratio",
     "connectivity", "votes",  "subcell", "measure", "tolerance", "support_sigmas"};
@@ -164,6 +205,10 @@ constexpr std::array<std::string_view, 6> kVoteKeys = {"voter", "x",     "y",
                                                        "t",     "sigma", "covariance"};
 
 AnalysisRequest parse(std::string_view text) {
+  if (text.size() > kMaxRequestBytes) {
+    throw InputError("the request is " + std::to_string(text.size()) + " bytes, more than the " +
+                     "limit of " + std::to_string(kMaxRequestBytes >> 20) + " MiB");
+  }
   Json root;
   try {
     root = Json::parse(text.begin(), text.end());
@@ -259,7 +304,13 @@ AnalysisRequest parse(std::string_view text) {
   const bool has_sigma = root.contains("sigma");
   if (has_sigma) {
     request.covariance = sigma_of(root["sigma"], "sigma", side);
+  } else if (!sigma_problem(1.0, side).empty()) {
+    // No vote uses the default shape, but the ensemble builds it: on an image far from unit
+    // size, sigma 1 is out of range, so the default is as wide as the image instead.
+    request.covariance = Covariance::isotropic(side);
   }
+  ShapeBudget shapes(grid, request.kernel);
+  shapes.add(request.covariance, "sigma");
 
   const Json& votes = required(root, "votes", "");
   if (!votes.is_array()) {
@@ -284,6 +335,11 @@ AnalysisRequest parse(std::string_view text) {
       throw InputError(where + ".voter: expected a non-empty string, found " +
                        (voter.is_string() ? std::string("\"\"") : type_name(voter)));
     }
+    if (const std::size_t length = voter.get_ref<const std::string&>().size();
+        length > kMaxVoterNameBytes) {
+      throw InputError(where + ".voter: a name of " + std::to_string(length) + " bytes; at most " +
+                       std::to_string(kMaxVoterNameBytes));
+    }
     Votel votel;
     votel.voter = voter.get<std::string>();
     votel.at.x = finite_number(required(v, "x", where + ": "), where + ".x");
@@ -302,8 +358,10 @@ AnalysisRequest parse(std::string_view text) {
     }
     if (v.contains("sigma")) {
       votel.covariance = sigma_of(v["sigma"], where + ".sigma", side);
+      shapes.add(*votel.covariance, where + ".sigma");
     } else if (v.contains("covariance")) {
       votel.covariance = covariance_of(v["covariance"], where + ".covariance", side);
+      shapes.add(*votel.covariance, where + ".covariance");
     } else if (!has_sigma) {
       throw InputError(where +
                        ": missing field \"sigma\" (give a top-level \"sigma\", or one "

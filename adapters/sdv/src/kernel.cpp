@@ -56,7 +56,46 @@ void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weig
   }
 }
 
+// The support radii (cells along x and y) of a covariance's kernel: the constructor's formula.
+struct Radii {
+  int x, y;
+};
+
+Radii radii_of(const ImageGrid& grid, const Covariance& covariance, const KernelOptions& options) {
+  const double cw = grid.cell_width();
+  const double ch = grid.cell_height();
+  return {support_radius(std::sqrt(covariance.xx / (cw * cw)), options.support_sigmas, grid.cols),
+          support_radius(std::sqrt(covariance.yy / (ch * ch)), options.support_sigmas, grid.rows)};
+}
+
 }  // namespace
+
+std::size_t kernel_table_bytes(const ImageGrid& grid, const Covariance& covariance,
+                               const KernelOptions& options) {
+  const Radii r = radii_of(grid, covariance, options);
+  const auto s = static_cast<std::size_t>(grid.subcell);
+  const auto w = static_cast<std::size_t>(2 * r.x + 1);
+  const auto h = static_cast<std::size_t>(2 * r.y + 1);
+  if (covariance.separable()) {
+    return s * (w + h + (w + 1) + (h + 1)) * sizeof(double);
+  }
+  return s * s * (w * h + (w + 1) * (h + 1)) * sizeof(double);
+}
+
+std::string kernel_problem(const ImageGrid& grid, const Covariance& covariance,
+                           const KernelOptions& options) {
+  if (covariance.separable()) {
+    return {};
+  }
+  const Radii r = radii_of(grid, covariance, options);
+  if (static_cast<double>(grid.subcell) * grid.subcell * (2 * r.x + 1) * (2 * r.y + 1) >
+      static_cast<double>(kMaxCorrelatedPatchCells)) {
+    return "this correlated covariance spans too many cells of the grid (at most " +
+           std::to_string(kMaxCorrelatedPatchCells) +
+           " in its patches); use a coarser grid, a smaller subcell or a smaller covariance";
+  }
+  return {};
+}
 
 Kernel::Kernel(const ImageGrid& grid, const Covariance& covariance, const KernelOptions& options)
     : covariance_(covariance),
@@ -102,12 +141,8 @@ Kernel::Kernel(const ImageGrid& grid, const Covariance& covariance, const Kernel
 
   // Correlated: one patch per pair of phases. Its size is bounded so that a very wide correlated
   // shape on a fine grid is a clear error rather than gigabytes of erf evaluations.
-  if (static_cast<double>(s) * s * width() * height() >
-      static_cast<double>(kMaxCorrelatedPatchCells)) {
-    throw std::invalid_argument(
-        "this correlated covariance spans too many cells of the grid (at most " +
-        std::to_string(kMaxCorrelatedPatchCells) +
-        " in its patches); use a coarser grid, a smaller subcell or a smaller covariance");
+  if (const std::string problem = kernel_problem(grid, covariance, options); !problem.empty()) {
+    throw std::invalid_argument(problem);
   }
   // Integrate over y with composite Gauss-Legendre, x | y exactly with erf.
   const double cond_mean_slope = sxy / syy;  // E[x | y] = mx + slope (y - my)

@@ -3,7 +3,9 @@
 // recomputation bin the votes and convolve once instead of adding one array per voter.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <rapteam/sdv/covariance.hpp>
@@ -14,6 +16,16 @@ namespace rapteam::sdv::detail {
 
 /// Largest total size of a correlated kernel's patches (all sub-cell phases), in cells.
 inline constexpr long long kMaxCorrelatedPatchCells = 1LL << 20;
+
+/// The bytes of the tables a Kernel for `covariance` holds on `grid` (profiles and prefix sums,
+/// or patches and summed-area tables), computed without building it.
+[[nodiscard]] std::size_t kernel_table_bytes(const ImageGrid& grid, const Covariance& covariance,
+                                             const KernelOptions& options);
+/// Why no Kernel can be built for `covariance` on `grid` (a correlated shape whose patches
+/// exceed kMaxCorrelatedPatchCells), or an empty string. The covariance itself must be usable
+/// (covariance_problem() empty).
+[[nodiscard]] std::string kernel_problem(const ImageGrid& grid, const Covariance& covariance,
+                                         const KernelOptions& options);
 
 class Kernel {
  public:
@@ -45,6 +57,13 @@ class Kernel {
   /// Adds `scale` times the unnormalised voter interest function with its mean in fine bin
   /// (fine_col, fine_row) to the row-major grid `cells`, clipped to the image.
   void splat(double* cells, int fine_col, int fine_row, double scale) const;
+
+  /// kernel_table_bytes() of this kernel.
+  [[nodiscard]] std::size_t table_bytes() const {
+    return (gx_.size() + gy_.size() + prefix_x_.size() + prefix_y_.size() + g2_.size() +
+            sat_.size()) *
+           sizeof(double);
+  }
 
   /// Votes currently placed with this kernel; a kernel nobody uses is freed.
   std::uint64_t users = 0;

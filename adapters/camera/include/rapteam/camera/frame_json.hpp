@@ -7,6 +7,7 @@
 //         "elapsed_us": U}
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -17,6 +18,11 @@
 
 namespace rapteam::camera {
 
+/// Largest problem text parse_frame_query accepts (and `rapteam frame` reads): some 500,000
+/// polygon vertices, far beyond a camera's requests; the worst-case memory of an input this size
+/// is in docs/frame-selection.md, "Memory budget".
+inline constexpr std::size_t kMaxQueryBytes = std::size_t{16} << 20;
+
 struct FrameQuery {
   Problem problem;
   SearchOptions options;  // epsilon and algorithm from the file, the rest defaults
@@ -25,7 +31,8 @@ struct FrameQuery {
 /// Parses and checks a problem. kx, ky, eps and algorithm are optional (4, 3, 0.1, "bnb"); every
 /// other field is required, and unknown fields are errors (a misspelt "esp" must not silently
 /// become the default). The error names the field by its JSON path, e.g.
-/// "requests[2].polygon: polygon is self-intersecting: ...".
+/// "requests[2].polygon: polygon is self-intersecting: ...". A text longer than kMaxQueryBytes is
+/// refused before it is parsed.
 Checked<FrameQuery> parse_frame_query(std::string_view json);
 
 /// The answer line: frame, exact satisfaction, frames evaluated, lattice size, search time.

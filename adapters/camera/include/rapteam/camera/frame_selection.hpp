@@ -40,12 +40,18 @@ enum class Pruning {
   paper_lemma3_unsound,
 };
 
+/// Most threads a FrameSelector starts (SearchOptions::threads, `rapteam frame --threads`, a
+/// director's `threads`): more than a search can use, few enough that starting them all is
+/// possible on an ordinary machine.
+inline constexpr unsigned kMaxSearchThreads = 256;
+
 struct SearchOptions {
   double epsilon = 0.1;  // approximation bound; the seed's field deployments used 0.1
   Algorithm algorithm = Algorithm::branch_and_bound;
   Evaluation evaluation = Evaluation::raster;
   Pruning pruning = Pruning::containment_bounds;
-  unsigned threads = 0;  // threads to use, the caller's included; 0 = hardware concurrency
+  /// Threads to use, the caller's included; 0 = hardware concurrency. At most kMaxSearchThreads.
+  unsigned threads = 0;
   LatticeLimits limits;
   /// A frame expected to be good, such as the previous period's. Algorithm 2 starts with its
   /// exact s as the best known value (the paper starts from "an arbitrary feasible frame"), so
@@ -72,6 +78,9 @@ struct SearchResult {
 /// asks once per period). Not thread-safe: one search at a time per selector.
 class FrameSelector {
  public:
+  /// Starts the search threads. Throws InputError when options.threads exceeds
+  /// kMaxSearchThreads, and std::system_error when the system cannot start them (none is left
+  /// running).
   explicit FrameSelector(SearchOptions options = {});
   ~FrameSelector();
   FrameSelector(const FrameSelector&) = delete;

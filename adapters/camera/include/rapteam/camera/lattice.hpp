@@ -12,6 +12,11 @@ namespace rapteam::camera {
 struct LatticeLimits {
   std::uint64_t max_points = std::uint64_t{1} << 28;            // whole lattice
   std::uint64_t max_points_per_layer = std::uint64_t{1} << 20;  // one zoom layer
+  /// The raster search's estimated work, in cell visits: (4 x points per layer + the requests'
+  /// boundary length in cells) x layers. 2^32 is a few tens of seconds on one core and more than
+  /// the largest lattice alone needs (4 x 2^28); what exceeds it is a long boundary (a comb of
+  /// many teeth) on a fine lattice. Checked by FrameSelector::select before any work.
+  std::uint64_t max_raster_work = std::uint64_t{1} << 32;
 };
 
 /// The candidate frames of Algorithms I and II for a camera and an approximation bound epsilon.

@@ -40,6 +40,14 @@ struct Placement {
 /// assign() recomputes from scratch in O(n + m*K) for n votels, m cells and K cells of support;
 /// add(), remove() and move() update in O(K^2) without touching the other votels. Both give the
 /// same grid up to floating-point rounding.
+/// Most distinct voter interest-function shapes (covariances) an Ensemble holds at once, and the
+/// most memory their tables may take together. Each shape costs a pass over the grid and its own
+/// tables (up to 2 MB separable, 16 MB correlated), so that without these bounds 20,000 votes
+/// with 20,000 sigmas on a 2048 grid take gigabytes and half a minute (docs/sdv.md, "Memory
+/// budget"). A shape no votel uses any more is freed and no longer counts.
+inline constexpr std::size_t kMaxShapes = 256;
+inline constexpr std::size_t kMaxShapeBytes = std::size_t{256} << 20;
+
 class Ensemble {
  public:
   /// `default_covariance` is the shape behind kernel 0 (default_kernel). Throws
@@ -54,7 +62,8 @@ class Ensemble {
   static constexpr KernelId default_kernel = 0;
 
   /// The kernel for a covariance, building it on first use; the same covariance always gives the
-  /// same id while any votel uses it. Throws std::invalid_argument for an unusable covariance.
+  /// same id while any votel uses it. Throws std::invalid_argument for an unusable covariance,
+  /// and for a new one beyond kMaxShapes shapes or kMaxShapeBytes of tables.
   KernelId kernel(const Covariance& covariance);
   /// The covariance behind a kernel id.
   [[nodiscard]] const Covariance& covariance(KernelId kernel) const;
@@ -109,6 +118,7 @@ class Ensemble {
   KernelOptions options_;
   std::vector<std::unique_ptr<detail::Kernel>> kernels_;  // index = KernelId; null when freed
   std::map<std::tuple<double, double, double>, KernelId> by_covariance_;
+  std::size_t shape_bytes_ = 0;  // kernel tables held by the live kernels (by_covariance_.size())
   std::vector<double> mass_;
   std::vector<std::int32_t> counts_;
   std::size_t votes_ = 0;

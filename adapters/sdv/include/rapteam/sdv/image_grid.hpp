@@ -94,6 +94,11 @@ class CellLocator {
 
 /// Largest number of cells along one side that an ImageGrid may have (memory and time bound).
 inline constexpr int kMaxGridSide = 2048;
+/// Smallest and largest image side (width, height) in image units: within them every length,
+/// area and squared length the analysis computes (cell sizes, cell areas, variances in cells) is
+/// a normal double, so that no result turns into an infinity, a NaN or a zero.
+inline constexpr double kMinImageSide = 1e-50;
+inline constexpr double kMaxImageSide = 1e50;
 /// Largest sub-cell resolution.
 inline constexpr int kMaxSubcell = 16;
 /// Largest number of sub-cells, cols * rows * subcell^2 (bounds the working memory of a full
@@ -101,8 +106,8 @@ inline constexpr int kMaxSubcell = 16;
 inline constexpr long long kMaxFineBins = 1LL << 24;
 
 /// Throws std::invalid_argument naming the offending field when the image or grid is unusable:
-/// width and height must be positive and finite, cols and rows in [1, kMaxGridSide], subcell in
-/// [1, kMaxSubcell], at most kMaxFineBins sub-cells.
+/// width and height in [kMinImageSide, kMaxImageSide], cols and rows in [1, kMaxGridSide], subcell
+/// in [1, kMaxSubcell], at most kMaxFineBins sub-cells.
 void validate(const ImageGrid& grid);
 
 }  // namespace rapteam::sdv

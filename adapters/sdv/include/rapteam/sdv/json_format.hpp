@@ -15,6 +15,13 @@
 
 namespace rapteam::sdv {
 
+/// Largest request text parse_analysis_request accepts (and `rapteam sdv` reads): room for the
+/// 1,000,000-vote benchmark image with full-precision coordinates (73 MiB). Worst-case memory
+/// for an input at this size is in docs/sdv.md, "Memory budget".
+inline constexpr std::size_t kMaxRequestBytes = std::size_t{96} << 20;
+/// Longest voter name, in bytes (names are echoed in the output and kept per vote).
+inline constexpr std::size_t kMaxVoterNameBytes = 256;
+
 /// One voting image as the command reads it.
 struct AnalysisRequest {
   ImageGrid grid;
