@@ -21,10 +21,10 @@ void add_bench_command(CLI::App& app) {
   auto max_asked = std::make_shared<std::string>("infinite");
   auto quiet = std::make_shared<bool>(false);
   allocate->add_option("--proxies", workload->proxies, "N: proxies able to fight fires")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{10'000'000}))
+      ->check(CLI::Range(std::size_t{1}, testing::kMaxWorkloadProxies))
       ->capture_default_str();
   allocate->add_option("--roles", workload->roles, "R: Fire beliefs, one role each")
-      ->check(CLI::Range(std::size_t{0}, std::size_t{100'000'000}))
+      ->check(CLI::Range(std::size_t{0}, testing::kMaxWorkloadRoles))
       ->capture_default_str();
   allocate->add_option("--capacity", workload->capacity, "C: roles a proxy holds at most")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000}))

@@ -69,6 +69,11 @@ std::string AllocationResult::json() const {
       .dump();
 }
 
+std::size_t estimated_peak_bytes(const AllocationWorkload& w) {
+  return (w.proxies + 1) * (std::size_t{4} << 10) + w.roles * (std::size_t{8} << 10) +
+         (std::size_t{32} << 20);
+}
+
 AllocationResult run_allocation_workload(const AllocationWorkload& w,
                                          const std::function<void(std::size_t)>& progress) {
   proxy::SimulatedTeamOptions options;

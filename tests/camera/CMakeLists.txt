@@ -12,6 +12,7 @@ rapteam_add_test(camera_tests
     svg_test.cpp
     golden_frame_test.cpp
     search_threads_test.cpp
+    search_bounds_test.cpp
   LIBS rapteam::camera nlohmann_json::nlohmann_json SQLite::SQLite3)
 
 rapteam_add_test(camera_cli_tests

@@ -131,4 +131,29 @@ TEST_F(FrameCommand, TheInputOptionIsRequired) {
   EXPECT_THAT(err_, HasSubstr("--input"));
 }
 
+// Issue 10, item 19: a directory printed a raw libstdc++ exception.
+TEST_F(FrameCommand, ADirectoryAsInputIsAClearError) {
+  EXPECT_EQ(run({"--input", dir_.string()}), 2);
+  EXPECT_THAT(err_, HasSubstr("is a directory, not a file"));
+  EXPECT_EQ(out_, "");
+}
+
+// Issue 10, item 6: /dev/zero was read until memory ran out.
+TEST_F(FrameCommand, AnEndlessInputIsRefusedAtTheSizeLimit) {
+  EXPECT_EQ(run({"--input", "/dev/zero"}), 1);
+  EXPECT_THAT(err_, HasSubstr("rapteam frame: error: /dev/zero: larger than the input limit of "
+                              "16 MiB"));
+  EXPECT_EQ(out_, "");
+}
+
+// Issue 10, item 2: --threads 100000 started threads until the system refused, then hung.
+TEST_F(FrameCommand, MoreThreadsThanTheCapAreRefusedBeforeAnyStart) {
+  const std::string file = write("p.json", R"({"w": 500, "h": 500, "zmin": 40, "zmax": 80,
+      "requests": []})");
+  EXPECT_NE(run({"--input", file, "--threads", "100000"}), 0);
+  EXPECT_THAT(err_, HasSubstr("--threads"));
+  EXPECT_EQ(out_, "");
+  EXPECT_EQ(run({"--input", file, "--threads", "256"}), 0);
+}
+
 }  // namespace

@@ -172,6 +172,16 @@ TEST(ScenarioFile, ACrowdElementTurnsOnTheCrowdAndReadsBack) {
               HasSubstr("city.xml:2:1: error: <Crowd> has nobody to vote"));
 }
 
+// Issue 10, item 10: 100,000 leaders, followers and noise each were accepted (15 s a round).
+TEST(ScenarioFile, ACrowdLargerThanARunCanAffordIsALocatedError) {
+  EXPECT_THAT(first_error("<Scenario>\n<Crowd Leaders=\"10001\"/>\n</Scenario>"),
+              HasSubstr("city.xml:2:"));
+  EXPECT_THAT(first_error("<Scenario>\n<Crowd Leaders=\"4000\" Followers=\"4000\" "
+                          "Noise=\"4000\"/>\n</Scenario>"),
+              HasSubstr("city.xml:2:1: error: <Crowd> has 12000 people; Leaders + Followers + "
+                        "Noise must be at most 10000"));
+}
+
 TEST(ScenarioFile, AMisspelledAttributeIsNamedWithItsPlaceAndTheLikelyName) {
   EXPECT_THAT(first_error("<Scenario>\n  <City BlockX=\"8\"/>\n</Scenario>"),
               HasSubstr("city.xml:2:"));

@@ -13,6 +13,7 @@ rapteam_add_test(rapteam_sdv_tests
     svg_test.cpp
     crowd_abandon_test.cpp
     golden_analysis_test.cpp
+    request_bounds_test.cpp
   LIBS rapteam::sdv SQLite::SQLite3)
 
 rapteam_add_test(rapteam_sdv_command_tests

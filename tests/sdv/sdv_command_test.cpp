@@ -94,3 +94,27 @@ TEST(SdvCommand, InputIsRequired) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 10, item 19: a directory printed libstdc++'s "basic_filebuf::underflow error reading the
+// file: Is a directory".
+TEST(SdvCommand, ADirectoryAsInputIsAClearErrorNotALibraryException) {
+  const CommandRun r = run({"--input", std::filesystem::temp_directory_path().string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("is a directory, not a file"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("basic_filebuf"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
+// Issue 10, item 6: /dev/zero was read until 2 GB and bad_alloc.
+TEST(SdvCommand, AnEndlessInputIsRefusedAtTheSizeLimit) {
+  const CommandRun r = run({"--input", "/dev/zero"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("rapteam sdv: /dev/zero: larger than the input limit of 96 MiB"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
+}  // namespace

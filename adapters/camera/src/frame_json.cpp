@@ -90,6 +90,10 @@ Polygon parse_polygon(const json& v, const std::string& path) {
   if (!v.is_array()) {
     fail(path, "expected an array of points [[x, y], ...], got " + type_name(v));
   }
+  if (v.size() > kMaxPolygonVertices) {  // before reading them all
+    fail(path, fmt::format("polygon has {} vertices, more than the limit of {}", v.size(),
+                           kMaxPolygonVertices));
+  }
   std::vector<Point> points;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const std::string at = fmt::format("{}[{}]", path, i);

@@ -56,6 +56,11 @@ std::optional<std::string> find_crossing(const std::vector<Point>& v) {
 }  // namespace
 
 Checked<Polygon> Polygon::make(std::vector<Point> vertices) {
+  if (vertices.size() > kMaxPolygonVertices) {
+    return Checked<Polygon>::failure(
+        fmt::format("polygon has {} vertices, more than the limit of {}", vertices.size(),
+                    kMaxPolygonVertices));
+  }
   for (const Point& p : vertices) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
       return Checked<Polygon>::failure(

@@ -25,6 +25,9 @@ std::string_view scenario_xsd() {
 
 namespace {
 
+// Most people a <Crowd> may have, all kinds together (docs/rescue.md).
+constexpr int kMaxCrowdPeople = 10000;
+
 using rapteam::Diagnostic;
 using rescue::CityParams;
 using rescue::CivilianParams;
@@ -558,7 +561,10 @@ class ScenarioReader {
     c.period_s =
         a.real("Period", {.min = 0, .max = 86400, .min_exclusive = true}).value_or(c.period_s);
     c.priority = a.real("Priority", {.min = 0, .max = 1}).value_or(c.priority);
-    const xml::IntegerRange people{.min = 0, .max = 100000};
+    // Every person votes in every round, through the crowd RAP's simulated people: at 300,000
+    // people a round took some 15 s (issue 10), so a crowd is bounded to what a run of many
+    // rounds can afford.
+    const xml::IntegerRange people{.min = 0, .max = kMaxCrowdPeople};
     c.leaders = static_cast<int>(a.integer("Leaders", people).value_or(c.leaders));
     c.followers = static_cast<int>(a.integer("Followers", people).value_or(c.followers));
     c.noise = static_cast<int>(a.integer("Noise", people).value_or(c.noise));
@@ -566,6 +572,11 @@ class ScenarioReader {
     if (c.leaders + c.followers + c.noise == 0) {
       errors_.push_back(
           {e.where, "<Crowd> has nobody to vote: give it Leaders, Followers or Noise above 0"});
+    } else if (c.leaders + c.followers + c.noise > kMaxCrowdPeople) {
+      errors_.push_back({e.where, "<Crowd> has " +
+                                      std::to_string(c.leaders + c.followers + c.noise) +
+                                      " people; Leaders + Followers + Noise must be at most " +
+                                      std::to_string(kMaxCrowdPeople)});
     }
   }
 

@@ -3,6 +3,7 @@
 // right (pan) and y along tilt.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ struct Box {
 
 /// The largest coordinate magnitude polygons and cameras may use.
 inline constexpr double kMaxCoordinate = 1e15;
+/// Most vertices a polygon may have: validating one costs O(n log n) with a large constant, and
+/// a request is a region someone outlines, not a survey (docs/frame-selection.md, "Memory
+/// budget").
+inline constexpr std::size_t kMaxPolygonVertices = 65536;
 
 /// A simple polygon with positive area: at least three distinct vertices, finite coordinates, no
 /// two edges crossing or touching except neighbours at their shared vertex. Immutable once made;
@@ -47,7 +52,8 @@ class Polygon {
  public:
   /// Validates `vertices` (either orientation; a last vertex equal to the first is dropped, and so
   /// are repeated consecutive vertices) and stores them counter-clockwise (y up). Fails, with a
-  /// message that says what is wrong, for fewer than three distinct vertices, a non-finite
+  /// message that says what is wrong, for fewer than three distinct vertices or more than
+  /// kMaxPolygonVertices, a non-finite
   /// coordinate or one beyond kMaxCoordinate, an edge crossing another or folding back on its
   /// neighbour, or zero area (below 1e-12 of the square of the larger bounding-box side).
   static Checked<Polygon> make(std::vector<Point> vertices);

@@ -41,6 +41,17 @@ struct AllocationResult {
   std::string json() const;
 };
 
+/// The largest workload `rapteam bench allocate` runs, chosen so that its memory estimate stays
+/// within kMaxWorkloadBytes (docs/role-allocation.md, "Memory budget").
+inline constexpr std::size_t kMaxWorkloadProxies = 200'000;
+inline constexpr std::size_t kMaxWorkloadRoles = 400'000;
+inline constexpr std::size_t kMaxWorkloadBytes = std::size_t{4} << 30;
+
+/// An upper estimate of the workload's peak memory in bytes: measured at about 3 KB per proxy
+/// and 3.5 KB per role (5.5 KB with the observer, whose roles all travel), rounded up to 4 KiB
+/// and 8 KiB, plus 32 MiB for the program itself.
+[[nodiscard]] std::size_t estimated_peak_bytes(const AllocationWorkload& workload);
+
 /// Runs the workload; `progress`, if given, is called now and then with roles allocated so far.
 AllocationResult run_allocation_workload(const AllocationWorkload& workload,
                                          const std::function<void(std::size_t)>& progress = {});
