@@ -61,11 +61,11 @@ TEST(SdvRequestBounds, MoreDistinctShapesThanTheLimitAreRefusedAtTheVoteThatCros
 
 TEST(SdvRequestBounds, ShapeTablesBeyondTheMemoryLimitAreRefusedNamingTheVote) {
   // Correlated shapes of about 1000 x 1000 cells: 16 MB of tables each, so the 17th passes 256 MB.
-  std::string text = R"({"width": 640, "height": 480, "grid": 2048, "sigma": 10, "votes": [)";
+  std::string text = R"({"width": 480, "height": 480, "grid": 2048, "sigma": 10, "votes": [)";
   for (int i = 0; i < 20; ++i) {
     text += (i ? "," : "") + std::string(R"({"voter": "v)") + std::to_string(i) +
-            R"(", "x": 5, "y": 5, "t": 0, "covariance": [[)" + std::to_string(1500 + i) +
-            ", 100], [100, 1500]]}";
+            R"(", "x": 5, "y": 5, "t": 0, "covariance": [[)" + std::to_string(850 + i) +
+            ", 100], [100, 850]]}";
   }
   text += "]}";
   const std::string error = error_of(text);
