@@ -25,7 +25,9 @@ inline constexpr std::size_t kMaxVoterNameBytes = 256;
 /// One voting image as the command reads it.
 struct AnalysisRequest {
   ImageGrid grid;
-  /// The default voter interest function, from "sigma" (absent when every vote has its own).
+  /// The default voter interest function, from "sigma". When every vote has its own, sigma 1, or
+  /// sigma = the larger image side where 1 is outside sigma's range for the image (no vote uses
+  /// it then, but the ensemble builds it).
   Covariance covariance = Covariance::isotropic(1.0);
   KernelOptions kernel;
   ConsensusOptions consensus;
