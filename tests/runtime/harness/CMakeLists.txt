@@ -12,3 +12,8 @@ rapteam_add_fuzz_target(fuzz_plan_test_loader
   SOURCES fuzz_plan_test_loader.cpp
   LIBS rapteam::harness
   CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/plan-tests)
+
+# The role-allocation workload of `rapteam bench allocate`: its memory bounds.
+rapteam_add_test(allocation_workload_tests
+  SOURCES allocation_memory_test.cpp
+  LIBS rapteam::harness)

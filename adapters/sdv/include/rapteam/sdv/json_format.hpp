@@ -15,10 +15,19 @@
 
 namespace rapteam::sdv {
 
+/// Largest request text parse_analysis_request accepts (and `rapteam sdv` reads): room for the
+/// 1,000,000-vote benchmark image with full-precision coordinates (73 MiB). Worst-case memory
+/// for an input at this size is in docs/sdv.md, "Memory budget".
+inline constexpr std::size_t kMaxRequestBytes = std::size_t{96} << 20;
+/// Longest voter name, in bytes (names are echoed in the output and kept per vote).
+inline constexpr std::size_t kMaxVoterNameBytes = 256;
+
 /// One voting image as the command reads it.
 struct AnalysisRequest {
   ImageGrid grid;
-  /// The default voter interest function, from "sigma" (absent when every vote has its own).
+  /// The default voter interest function, from "sigma". When every vote has its own, sigma 1, or
+  /// sigma = the larger image side where 1 is outside sigma's range for the image (no vote uses
+  /// it then, but the ensemble builds it).
   Covariance covariance = Covariance::isotropic(1.0);
   KernelOptions kernel;
   ConsensusOptions consensus;
