@@ -194,9 +194,12 @@ void Semantics::send_role_accepted_as(const state::PlanInstance& plan, const msg
   }
 }
 
-// maxAsked = infinite (Algorithm 3 with no escalation): a new round, from the domain level, with
-// everyone (this RAP too) askable again.
+// A new round, from the domain level, with everyone (this RAP too) askable again: after the
+// recirculation delay under maxAsked = infinite (Algorithm 3 with no escalation), or when a held
+// role's proxy learned something that may change an answer. A RAP that declined is asked again
+// only if something changed for it (may_ask_again).
 void Semantics::new_round(AllocationTask& task) {
+  task.held = false;
   task.stage = Stage::Deciding;
   task.level = 1;
   task.asked.clear();

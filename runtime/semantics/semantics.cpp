@@ -106,6 +106,9 @@ void Semantics::dispatch(const Change& change) {
       if (const auto* record = s.state_.beliefs.find(c.cls, c.id)) {
         s.coordinate_belief(*record);
       }
+      if (c.cls == kPriorityClass) {
+        s.recirculate_held_roles();  // a role's priority may have changed: answers may too
+      }
     }
     void operator()(const PlanStarted& c) const {
       auto* plan = s.state_.plans.find(c.plan);
@@ -129,7 +132,10 @@ void Semantics::dispatch(const Change& change) {
       s.communicate_capability();
     }
     void operator()(const HolderKnown& c) const { s.start_together(c.role); }
-    void operator()(const OwnStateChanged&) const { s.communicate_capability(); }
+    void operator()(const OwnStateChanged&) const {
+      s.communicate_capability();
+      s.recirculate_held_roles();  // its load, capability or state changed: answers may too
+    }
   };
   std::visit(Visitor{*this}, change);
 }

@@ -122,7 +122,12 @@ bool Semantics::may_pass_on(const AllocationTask& task, const state::PlanInstanc
     // to experts at 0% it would escalate without end (docs/role-allocation.md).
     return asked_capable < capable;
   }
-  const top::MaxAsked limit = max_asked(team_of(plan));
+  top::MaxAsked limit = max_asked(team_of(plan));
+  if (task.round > 0 && limit.kind != top::MaxAsked::Kind::Infinite) {
+    // A later round: nobody at the top meta-level took the role in the last one, so this round
+    // offers it to every capable RAP once before going back up (docs/role-allocation.md).
+    limit = top::MaxAsked::percent(100.0);
+  }
   switch (limit.kind) {
     case top::MaxAsked::Kind::Infinite:
       return true;
@@ -188,18 +193,53 @@ void Semantics::escalate(AllocationTask& task) {
 }
 
 // Nobody is left to ask (maxAsked = infinite after a full round, or no expert takes it at the
-// highest meta-level): the proxy keeps the role-allocation role and starts a new round later.
+// highest meta-level): the proxy keeps the role-allocation role. Under maxAsked = infinite the
+// capable RAPs pass it among themselves "without ever giving up" (section 5.1): a new round
+// after the recirculation delay. Under a finite maxAsked the round is over and every answer is
+// in; asking the same RAPs again in the same circumstances would only repeat them, so the role
+// is held until this proxy learns something that may change an answer (recirculate_held_roles).
 void Semantics::wait_and_retry(AllocationTask& task) {
   auto [plan, index] = find_role(task.role);
-  const top::TeamSpec* team = team_of(*plan);
-  const Duration delay = team != nullptr ? team->recirculation_delay : std::chrono::seconds(1);
   task.stage = Stage::Waiting;
-  task.timer = effects_.schedule(delay, Timer{Timer::Kind::RetryAllocation, task.role, 0});
+  task.round_ended_at = effects_.now();
+  if (max_asked(team_of(*plan)).kind == top::MaxAsked::Kind::Infinite) {
+    task.held = false;
+    task.timer = effects_.schedule(recirculation_delay(*plan),
+                                   Timer{Timer::Kind::RetryAllocation, task.role, 0});
+    return;
+  }
+  task.held = true;
+  log(LogLevel::Info,
+      fmt::format("holds {}: nobody took it this round; it goes round again when something "
+                  "changes",
+                  task.role.str()));
 }
 
-// The expert's part (section 4.2): "the chief may assign it to anyone, hold it until someone is
-// free, or drop it". A person decides through the adapter; an autonomous expert proxy assigns the
-// most capable RAP with a free slot, or holds the role until one frees up.
+void Semantics::recirculate_held_roles() {
+  for (auto& [role, task] : state_.tasks) {
+    if (task.stage != Stage::Waiting || !task.held) {
+      continue;
+    }
+    auto [plan, index] = find_role(role);
+    if (plan == nullptr) {
+      continue;
+    }
+    task.held = false;
+    const TimePoint due = task.round_ended_at + recirculation_delay(*plan);
+    const Duration wait = due > effects_.now() ? due - effects_.now() : Duration::zero();
+    task.timer = effects_.schedule(wait, Timer{Timer::Kind::RetryAllocation, role, 0});
+  }
+}
+
+Duration Semantics::recirculation_delay(const state::PlanInstance& plan) const {
+  const top::TeamSpec* team = team_of(plan);
+  return team != nullptr ? team->recirculation_delay : std::chrono::seconds(1);
+}
+
+// The expert's part (section 4.2: the chief "performs its role by reassigning fire brigade A",
+// or will "hold" the role until a brigade becomes available; dropping it is our addition). A
+// person decides through the adapter; an autonomous expert proxy assigns the most capable RAP
+// with a free slot, or holds the role until one frees up.
 void Semantics::perform_allocation(AllocationTask& task) {
   auto [plan, index] = find_role(task.role);
   if (plan == nullptr || !plan->active() || plan->roles[index].status != Status::Open) {
@@ -296,6 +336,7 @@ void Semantics::expert_assign(AllocationTask& task, const RapId& rap) {
 }
 
 void Semantics::retry_performing_tasks() {
+  recirculate_held_roles();  // the same news may change a peer's answer too
   std::vector<RoleRef> waiting;
   for (const auto& [role, task] : state_.tasks) {
     if (task.stage == Stage::Performing && task.assigned_to.empty() && task.proxy_performs) {
@@ -475,28 +516,36 @@ std::optional<std::size_t> Semantics::select(const state::PlanInstance& plan, st
   const std::size_t rotation = stable_hash(plan.id, plan.label(role)) % team_size;
   // Distance from the rotation point in roster order: the tie-breaker among equal scores.
   auto distance = [&](std::size_t rap) { return (rap + team_size - rotation) % team_size; };
-  auto score = [&](std::size_t rap, double capability) {
-    const bool free = state_.team.estimated_load(rap) < raps[rap].capacity;
-    return capability * (free ? 1.0 : params_.busy_discount);
+  auto is_free = [&](std::size_t rap) {
+    return state_.team.estimated_load(rap) < raps[rap].capacity;
   };
 
+  // The most able RAP *available* (section 5.1): every RAP expected to have a free slot comes
+  // before every busy one, whatever their capabilities; a busy one is tried only when no free one
+  // is left (it may still swap roles). Among equals, the most capable, then the rotation.
   std::optional<std::size_t> best;
-  double best_score = 0.0;
-  auto consider = [&](std::size_t rap, double s) {
-    if (s <= 0.0) {
+  double best_capability = 0.0;
+  bool best_free = false;
+  auto consider = [&](std::size_t rap, double capability, bool free) {
+    if (capability <= 0.0) {
       return;
     }
-    if (!best || s > best_score || (s == best_score && distance(rap) < distance(*best))) {
+    const bool better =
+        !best || (free && !best_free) ||
+        (free == best_free && (capability > best_capability ||
+                               (capability == best_capability && distance(rap) < distance(*best))));
+    if (better) {
       best = rap;
-      best_score = s;
+      best_capability = capability;
+      best_free = free;
     }
   };
 
   if (!capabilities_.per_capability_only() || is_allocation_role(plan, role, level)) {
     for (const auto& candidate : candidates) {
       if (!is_excluded(candidate.rap)) {
-        consider(candidate.rap,
-                 score(candidate.rap, capability_of(candidate.rap, plan, role, level)));
+        consider(candidate.rap, capability_of(candidate.rap, plan, role, level),
+                 is_free(candidate.rap));
       }
     }
     return best;
@@ -506,7 +555,8 @@ std::optional<std::size_t> Semantics::select(const state::PlanInstance& plan, st
   // sorted by the roster's value: walk groups of equal value from the most capable; within a
   // group the best is the first plainly free RAP from the rotation point, found by jumping over
   // runs of busy ones (TeamKnowledge::not_free_positions), so a walk costs a few lookups even
-  // when thousands are busy. Only when a whole group is busy does it look for the best busy one.
+  // when thousands are busy. The first free one found is the answer (groups come most capable
+  // first); until then the first busy one of the most capable group is kept as the fallback.
   // RAPs that reported capabilities of their own are scored one by one afterwards.
   const std::string capability = capability_name(plan, role, level);
   const state::IntervalSet& not_free = state_.team.not_free_positions(candidates, capability);
@@ -525,7 +575,7 @@ std::optional<std::size_t> Semantics::select(const state::PlanInstance& plan, st
     while (end < candidates.size() && candidates[end].capability == group_value) {
       ++end;
     }
-    if (best && best_score >= group_value) {
+    if (best && best_free) {
       break;
     }
     // Within the group RAPs are in roster order; start at the first at or after the rotation.
@@ -539,8 +589,8 @@ std::optional<std::size_t> Semantics::select(const state::PlanInstance& plan, st
       found = first_free(begin, start);
     }
     if (found) {
-      consider(candidates[*found].rap, group_value);
-    } else {
+      consider(candidates[*found].rap, group_value, true);
+    } else if (!best) {
       for (std::size_t step = 0; step < end - begin; ++step) {
         const std::size_t rap = candidates[begin + (start - begin + step) % (end - begin)].rap;
         const state::KnownRap* known = state_.team.find(rap);
@@ -548,7 +598,7 @@ std::optional<std::size_t> Semantics::select(const state::PlanInstance& plan, st
             (known != nullptr && (!known->available || !known->capabilities.empty()))) {
           continue;
         }
-        consider(rap, score(rap, group_value));
+        consider(rap, group_value, is_free(rap));
         break;  // the first busy one from the rotation is as good as any other busy one
       }
     }
@@ -560,7 +610,7 @@ std::optional<std::size_t> Semantics::select(const state::PlanInstance& plan, st
         std::find(spec.teams.begin(), spec.teams.end(), plan.plan->team) != spec.teams.end() &&
         spec.capability(capability) > 0;
     if (candidate && !is_excluded(rap)) {
-      consider(rap, score(rap, capability_of(rap, plan, role, level)));
+      consider(rap, capability_of(rap, plan, role, level), is_free(rap));
     }
   }
   return best;

@@ -25,6 +25,13 @@ Semantics::Decision Semantics::offer_to_rap(AllocationTask& task, state::PlanIns
   const top::AutonomyPolicy& policy = state_.me.spec->autonomy;
   // Line 4: shouldRAPbeAsked?
   if (policy.mode != Mode::Autonomous) {
+    // Asking a person is expensive: one who said no is not asked again until something that
+    // may change the answer changed, and a RAP at capacity only about a role worth a swap
+    // (Capacity holds whoever decides). Otherwise its proxy says no for it.
+    std::optional<RoleRef> displace;
+    if (!may_ask_again(task, plan, role) || !has_room_for(plan, role, task.level, &displace)) {
+      return Decision::Rejected;
+    }
     const OfferId offer = state_.next_offer++;
     const RoleKind kind = task.level >= 2                   ? RoleKind::Allocation
                           : role >= plan.plan->roles.size() ? RoleKind::MetaReasoning
@@ -62,9 +69,17 @@ bool Semantics::accept_autonomously(const state::PlanInstance& plan, std::size_t
                                     std::uint32_t level, std::optional<RoleRef>* displace) {
   const top::AutonomyPolicy& policy = state_.me.spec->autonomy;
   const double capability = capability_of(state_.me.index, plan, role, level);
+  // Inclusive: a capability of exactly MinCapability is enough (docs/role-allocation.md).
   if (capability <= 0.0 || capability < policy.min_capability) {
     return false;
   }
+  return has_room_for(plan, role, level, displace);
+}
+
+bool Semantics::has_room_for(const state::PlanInstance& plan, std::size_t role, std::uint32_t level,
+                             std::optional<RoleRef>* displace) {
+  const top::AutonomyPolicy& policy = state_.me.spec->autonomy;
+  const double capability = capability_of(state_.me.index, plan, role, level);
   if (is_allocation_role(plan, role, level)) {
     return true;  // coordination roles do not take a domain slot
   }
@@ -102,7 +117,65 @@ void Semantics::on_rap_answer(OfferId offer, bool accept) {
   if (task == state_.tasks.end() || task->second.offer != offer) {
     return;
   }
+  auto [plan, index] = find_role(pending.role);
+  if (accept && plan != nullptr && plan->active()) {
+    // The RAP may have taken another role since it was asked (two offers open at once):
+    // Capacity holds whoever decides, so a yes beyond it counts only as a swap worth making.
+    std::optional<RoleRef> displace;
+    if (!has_room_for(*plan, index, pending.level, &displace)) {
+      log(LogLevel::Info, fmt::format("{} accepted {} but is at capacity; declined for it", my_id(),
+                                      pending.role.str()));
+      accept = false;
+    } else if (displace) {
+      if (auto [other, other_index] = find_role(*displace); other != nullptr) {
+        release_own_role(*other, other_index, RevokeReason::Reassigned);
+        reallocate_on_failure(*displace, "displaced by a role its RAP chose over it");
+      }
+    }
+  }
+  if (!accept) {
+    note_refusal(pending.role, pending.level);
+  }
   conclude(pending.role, accept);
+}
+
+bool Semantics::may_ask_again(const AllocationTask& task, const state::PlanInstance& plan,
+                              std::size_t role) const {
+  auto it = state_.refusals.find({task.role, task.level});
+  if (it == state_.refusals.end()) {
+    return true;
+  }
+  const Refusal& refusal = it->second;
+  if (effects_.now() - refusal.at < recirculation_delay(plan)) {
+    return false;
+  }
+  return own_load(task.level) < refusal.load ||
+         capability_of(state_.me.index, plan, role, task.level) != refusal.capability ||
+         priority_of(plan, role) != refusal.priority;
+}
+
+void Semantics::note_refusal(const RoleRef& role, std::uint32_t level) {
+  // Refusals of roles whose plans ended can never matter again.
+  std::erase_if(state_.refusals, [&](const auto& entry) {
+    const state::PlanInstance* plan = state_.plans.find(entry.first.first.plan);
+    return plan == nullptr || !plan->active();
+  });
+  auto [plan, index] = find_role(role);
+  if (plan == nullptr || !plan->active()) {
+    return;
+  }
+  state_.refusals[{role, level}] =
+      Refusal{effects_.now(), own_load(level), capability_of(state_.me.index, *plan, index, level),
+              priority_of(*plan, index)};
+}
+
+std::size_t Semantics::own_load(std::uint32_t level) const {
+  if (level <= 1) {
+    return state_.me.roles.size();
+  }
+  return static_cast<std::size_t>(std::count_if(
+      state_.tasks.begin(), state_.tasks.end(),
+      [](const auto& entry) { return entry.second.stage == AllocationTask::Stage::Performing; }));
 }
 
 // Transfer of control: the RAP was asked and did not answer in time, so the proxy decides as if
@@ -134,6 +207,9 @@ void Semantics::take_back_control(OfferId offer) {
       release_own_role(*other, other_index, RevokeReason::Reassigned);
       reallocate_on_failure(*displace, "displaced by a more valuable role");
     }
+  }
+  if (!accept) {
+    note_refusal(pending.role, pending.level);  // it was asked; the proxy said no for it
   }
   conclude(pending.role, accept);
 }

@@ -4,6 +4,7 @@ rapteam_add_test(plan_semantics_tests
     instantiation_test.cpp
     termination_test.cpp
     allocation_test.cpp
+    allocation_offers_test.cpp
     autonomy_test.cpp
     constraints_test.cpp
     determinism_test.cpp

@@ -118,7 +118,7 @@ TEST_F(Allocation, MaxAskedInfiniteNeverEscalatesAndKeepsCirculating) {
 
 TEST_F(Allocation, EscalationStopsAtMaxMetaLevel) {
   // MaxMetaLevel 1: a role-allocation role may not escalate to r'' (level 2), so with maxAsked
-  // 0% it never reaches the chief; the proxy keeps it at level 1 and tries again each round.
+  // 0% it never reaches the chief; the proxy keeps it at level 1 until something changes.
   load(rescue_roster("0%\" MaxMetaLevel=\"1"), kFightFire, traced());
   sense("brigade-1", fire("b1"));
   settle();
@@ -134,7 +134,12 @@ TEST_F(Allocation, EscalationStopsAtMaxMetaLevel) {
   ASSERT_EQ(tasks.size(), 1u);
   EXPECT_EQ(tasks.front().role, (RoleRef{"Fight Fire[location=b9]", "Primary"}));
   EXPECT_EQ(tasks.front().level, 1u);
-  EXPECT_GE(tasks.front().round, 2u) << "retried every RecirculationDelay (1 s)";
+  EXPECT_EQ(tasks.front().stage, proxy::TaskStage::Waiting);
+  EXPECT_EQ(tasks.front().round, 0u) << "nothing changed: no new round";
+  // brigade-1's first fire is out: its load fell, so the held role goes round again.
+  sense("brigade-1", fire("b1", true));
+  advance(seconds(2));
+  EXPECT_EQ(holder("brigade-1", "Fight Fire", at("b9"), "Primary"), "brigade-1");
 }
 
 TEST_F(Allocation, EscalationGoesUpToMaxMetaLevel) {

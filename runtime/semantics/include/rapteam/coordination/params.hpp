@@ -20,10 +20,6 @@ struct Params {
   /// Overrides every team's maxAsked (the experiment's --max-asked).
   std::optional<top::MaxAsked> max_asked;
 
-  /// select(): a teammate believed to be at capacity scores its capability times this, so free
-  /// RAPs come first but a busy one is still tried before giving up (it may swap roles).
-  double busy_discount = 0.25;
-
   /// A role-allocation role passed to a teammate counts towards its expected load until its
   /// holder is known, or for this long.
   Duration pass_memory = std::chrono::seconds(30);

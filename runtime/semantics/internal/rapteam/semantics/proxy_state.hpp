@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include <rapteam/core/time.hpp>
 #include <rapteam/interfaces/executor.hpp>
 #include <rapteam/interfaces/message.hpp>
 #include <rapteam/interfaces/rap_adapter.hpp>
@@ -39,6 +40,20 @@ struct AllocationTask {
   bool told_rap = false;        ///< Performing: the expert RAP was told it has the task
   bool proxy_performs = false;  ///< Performing: the proxy decides (autonomous, or took control)
   bool holding = false;         ///< Performing: held because nobody capable is free
+  /// Waiting: a finite maxAsked round ended with nobody taking the role; the next round waits
+  /// for news that may change an answer (docs/role-allocation.md, "When nobody takes a role").
+  bool held = false;
+  TimePoint round_ended_at{};  ///< Waiting: when the last round ended
+};
+
+/// An offer this proxy's RAP was asked about and declined (it said no, or its proxy said no for
+/// it after the timeout): what could change the answer. The RAP is not asked about that role
+/// again until one of these changed, and never sooner than the recirculation delay after `at`.
+struct Refusal {
+  TimePoint at{};
+  std::size_t load = 0;     ///< roles it held (allocation tasks it performed, for level >= 2)
+  double capability = 0.0;  ///< its capability for the role then
+  double priority = 0.0;    ///< the role's priority then
 };
 
 /// An offer waiting for the RAP's answer.
@@ -67,6 +82,8 @@ struct ProxyState {
   OwnRap me;
   std::map<RoleRef, AllocationTask> tasks;  ///< at most one per role
   std::map<OfferId, PendingOffer> offers;
+  /// The offers its RAP declined, by role and level (level 1: the domain role).
+  std::map<std::pair<RoleRef, std::uint32_t>, Refusal> refusals;
   OfferId next_offer = 1;
   ProxyCounters counters;
 };

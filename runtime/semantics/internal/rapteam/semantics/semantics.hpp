@@ -64,11 +64,16 @@
 //                            most MaxMetaLevel levels up
 //                            Allocation.MaxAskedZeroEscalatesToTheChiefWithoutOfferingPeers,
 //                            Allocation.EscalationStopsAtMaxMetaLevel
-//     wait_and_retry         nobody left to ask: keep the role and try again later
-//                            Allocation.EscalationStopsAtMaxMetaLevel
-//     new_round              maxAsked = infinite: after a full round of the capable RAPs, a new
-//                            round from the domain level with everyone askable again
-//                            Allocation.MaxAskedInfiniteNeverEscalatesAndKeepsCirculating
+//     wait_and_retry         nobody left to ask: keep the role; maxAsked = infinite tries again
+//                            after the recirculation delay, a finite maxAsked holds it until
+//                            something changes (recirculate_held_roles)
+//                            Allocation.EscalationStopsAtMaxMetaLevel,
+//                            AllocationOffers.AtHundredPercentARoundThatEndsWithEveryExpert...
+//     new_round              a new round from the domain level with everyone askable again
+//                            Allocation.MaxAskedInfiniteNeverEscalatesAndKeepsCirculating,
+//                            AllocationOffers.WhenEveryExpertDeclinesTheyAreNotAskedAgainAnd...
+//     select                 the most capable free RAP not yet asked; busy ones after every free
+//                            one. AllocationOffers.SelectOffersTheRoleToEveryFreeRapBeforeABusyOne
 //     perform_allocation     an expert's RAP (or proxy) assigns, holds or drops the role (4.2)
 //                            Allocation.APersonChiefAssignsHoldsAndDrops,
 //                            Allocation.TheChiefHoldsARoleUntilABrigadeIsFree
@@ -90,7 +95,13 @@
 //     offer_to_rap           a role offer: ask the RAP or decide (shouldRAPbeAsked?, lines 2-9)
 //                            Autonomy.APersonIsAskedAndAccepts,
 //                            Autonomy.WithAlwaysAskThePersonIsWaitedFor
-//     accept_autonomously    "accept autonomously?": capability, priority (4.1.2), load
+//     may_ask_again          a RAP that declined is not asked again until something changed
+//                            AllocationOffers.ARapThatRejectedIsNotOfferedTheSameRoleAgainUntil...
+//     has_room_for           Capacity holds whoever decides
+//                            AllocationOffers.CapacityHoldsForARapWhoIsAsked
+//     accept_autonomously    "accept autonomously?": capability (at least MinCapability),
+//                            priority (4.1.2), load
+//                            AllocationOffers.AProxyAcceptsARoleWhoseCapabilityIsExactlyMin...
 //                            Autonomy.AnAgentAtCapacitySwapsForAClearlyMoreImportantRole,
 //                            Priority.APriorityBeliefAboutThePlansBindingOverridesTheRolePriority
 //     take_back_control      transfer of control: the RAP did not answer in time
@@ -245,6 +256,10 @@ class Semantics {
   void pass_on(AllocationTask& task);
   void escalate(AllocationTask& task);
   void wait_and_retry(AllocationTask& task);
+  /// Held rounds (finite maxAsked, nobody took the role) start again, no sooner than the
+  /// recirculation delay after they ended: this proxy learned something that may change an
+  /// answer (a load fell, a capability or a priority changed).
+  void recirculate_held_roles();
   void perform_allocation(AllocationTask& task);
   void perform_allocation_autonomously(AllocationTask& task);
   void expert_assign(AllocationTask& task, const RapId& rap);
@@ -279,6 +294,19 @@ class Semantics {
   Decision offer_to_rap(AllocationTask& task, state::PlanInstance& plan, std::size_t role);
   bool accept_autonomously(const state::PlanInstance& plan, std::size_t role, std::uint32_t level,
                            std::optional<RoleRef>* displace);
+  /// Capacity, whoever decides: true when the RAP has a free slot for the role, or the role is
+  /// worth a swap (then `displace` names the held role to give up).
+  bool has_room_for(const state::PlanInstance& plan, std::size_t role, std::uint32_t level,
+                    std::optional<RoleRef>* displace);
+  /// Whether the RAP may be asked about the role (again): never declined it, or something that
+  /// may change its answer changed since, and at least the recirculation delay passed.
+  bool may_ask_again(const AllocationTask& task, const state::PlanInstance& plan,
+                     std::size_t role) const;
+  void note_refusal(const RoleRef& role, std::uint32_t level);
+  /// What counts as the RAP's load for an offer at `level`: domain roles held at level 1,
+  /// allocation tasks performed above.
+  std::size_t own_load(std::uint32_t level) const;
+  Duration recirculation_delay(const state::PlanInstance& plan) const;
   void take_back_control(OfferId offer);
   void tell_rap(const RoleRef& role);
   /// The AND start: the holder of `role` is now known, so roles of this RAP under an AND
