@@ -25,6 +25,24 @@
     <ExpectTold Rap="alice" Plan="Fight Fire[location=b3]" Role="Primary" Told="false"/>
   </Test>
 
+  <Test Name="a person who rejects is not asked again while nothing changes, even as the role circulates">
+    <Setup MaxAsked="infinite"/>
+    <Rap Id="alice" Answers="reject"/>
+    <Sense Rap="brigade-1" Class="Fire" Id="f1">
+      <Field Name="location" Value="f1"/><Field Name="extinguished" Value="false"/>
+    </Sense>
+    <Sense Rap="brigade-2" Class="Fire" Id="f2">
+      <Field Name="location" Value="f2"/><Field Name="extinguished" Value="false"/>
+    </Sense>
+    <Settle/>
+    <Sense Rap="observer" Class="Fire" Id="b3">
+      <Field Name="location" Value="b3"/><Field Name="extinguished" Value="false"/>
+    </Sense>
+    <Advance Seconds="70"/>
+    <ExpectOffers Rap="alice" Count="1"/>
+    <ExpectHolder Proxy="observer" Plan="Fight Fire[location=b3]" Role="Primary" Rap=""/>
+  </Test>
+
   <Test Name="a person who does not answer in time: her proxy decides for her">
     <Rap Id="alice" Answers="silent"/>
     <Sense Rap="observer" Class="Fire" Id="b3">
