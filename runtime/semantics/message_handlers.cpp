@@ -200,6 +200,7 @@ void Semantics::send_role_accepted_as(const state::PlanInstance& plan, const msg
 // only if something changed for it (may_ask_again).
 void Semantics::new_round(AllocationTask& task) {
   task.held = false;
+  task.own_rap_skipped = false;
   task.stage = Stage::Deciding;
   task.level = 1;
   task.asked.clear();

@@ -197,12 +197,13 @@ void Semantics::escalate(AllocationTask& task) {
 // capable RAPs pass it among themselves "without ever giving up" (section 5.1): a new round
 // after the recirculation delay. Under a finite maxAsked the round is over and every answer is
 // in; asking the same RAPs again in the same circumstances would only repeat them, so the role
-// is held until this proxy learns something that may change an answer (recirculate_held_roles).
+// is held until this proxy learns something that may change an answer (recirculate_held_roles),
+// unless its own RAP was never asked this round (it had just given the role up).
 void Semantics::wait_and_retry(AllocationTask& task) {
   auto [plan, index] = find_role(task.role);
   task.stage = Stage::Waiting;
   task.round_ended_at = effects_.now();
-  if (max_asked(team_of(*plan)).kind == top::MaxAsked::Kind::Infinite) {
+  if (max_asked(team_of(*plan)).kind == top::MaxAsked::Kind::Infinite || task.own_rap_skipped) {
     task.held = false;
     task.timer = effects_.schedule(recirculation_delay(*plan),
                                    Timer{Timer::Kind::RetryAllocation, task.role, 0});
@@ -369,6 +370,7 @@ void Semantics::reallocate_on_failure(const RoleRef& role, const std::string& re
   task.role = role;
   task.level = 1;
   task.asked.push_back(my_id());
+  task.own_rap_skipped = true;
   state_.tasks.insert_or_assign(role, std::move(task));
   push(TaskReady{role});
 }
@@ -568,16 +570,23 @@ std::optional<std::size_t> Semantics::select(const state::PlanInstance& plan, st
     }
     return std::nullopt;
   };
+  auto group_of = [&](std::size_t position) {
+    // Candidates come most capable first, so a group of equal value is one contiguous run.
+    const double value = candidates[position].capability;
+    const auto first = candidates.begin();
+    const auto b =
+        std::partition_point(first, first + static_cast<std::ptrdiff_t>(position),
+                             [&](const state::CapableRap& c) { return c.capability > value; });
+    const auto e =
+        std::partition_point(first + static_cast<std::ptrdiff_t>(position), candidates.end(),
+                             [&](const state::CapableRap& c) { return c.capability == value; });
+    return std::pair<std::size_t, std::size_t>(static_cast<std::size_t>(b - first),
+                                               static_cast<std::size_t>(e - first));
+  };
   std::size_t begin = 0;
   while (begin < candidates.size()) {
     const double group_value = candidates[begin].capability;
-    std::size_t end = begin;
-    while (end < candidates.size() && candidates[end].capability == group_value) {
-      ++end;
-    }
-    if (best && best_free) {
-      break;
-    }
+    const std::size_t end = group_of(begin).second;
     // Within the group RAPs are in roster order; start at the first at or after the rotation.
     const auto start = static_cast<std::size_t>(
         std::lower_bound(candidates.begin() + static_cast<std::ptrdiff_t>(begin),
@@ -590,7 +599,9 @@ std::optional<std::size_t> Semantics::select(const state::PlanInstance& plan, st
     }
     if (found) {
       consider(candidates[*found].rap, group_value, true);
-    } else if (!best) {
+      break;  // the most capable group with a free RAP: nobody later can beat it
+    }
+    if (!best) {
       for (std::size_t step = 0; step < end - begin; ++step) {
         const std::size_t rap = candidates[begin + (start - begin + step) % (end - begin)].rap;
         const state::KnownRap* known = state_.team.find(rap);
@@ -602,7 +613,16 @@ std::optional<std::size_t> Semantics::select(const state::PlanInstance& plan, st
         break;  // the first busy one from the rotation is as good as any other busy one
       }
     }
-    begin = end;
+    if (!best) {
+      begin = end;  // no fallback yet: the next group may have one
+      continue;
+    }
+    // Only a free RAP can beat the fallback now: jump to the group of the next free one.
+    const auto next_free = first_free(end, candidates.size());
+    if (!next_free) {
+      break;
+    }
+    begin = group_of(*next_free).first;
   }
   for (std::size_t rap : state_.team.rescored()) {
     const top::RapSpec& spec = raps[rap];

@@ -43,6 +43,9 @@ struct AllocationTask {
   /// Waiting: a finite maxAsked round ended with nobody taking the role; the next round waits
   /// for news that may change an answer (docs/role-allocation.md, "When nobody takes a role").
   bool held = false;
+  /// This round began without asking this proxy's RAP (it had just given the role up, failed
+  /// or been displaced): its end is not every answer, so one more round follows after the delay.
+  bool own_rap_skipped = false;
   TimePoint round_ended_at{};  ///< Waiting: when the last round ended
 };
 
