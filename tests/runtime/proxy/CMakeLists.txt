@@ -5,6 +5,7 @@ rapteam_add_test(plan_semantics_tests
     subplan_test.cpp
     termination_test.cpp
     allocation_test.cpp
+    allocation_offers_test.cpp
     autonomy_test.cpp
     constraints_test.cpp
     determinism_test.cpp
