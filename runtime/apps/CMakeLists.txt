@@ -2,6 +2,8 @@
 # test, bench) and those of every component this build has; no library depends on this folder.
 add_executable(rapteam
   main.cpp
+  exit_status.cpp
+  run_team_command.cpp
   validate_command.cpp
   adapters_command.cpp
   test_command.cpp

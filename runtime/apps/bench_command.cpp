@@ -33,16 +33,19 @@ void add_bench_command(CLI::App& app) {
                      "one more proxy, unable to fight fires, senses every fire");
   allocate->add_option("--max-asked", *max_asked, "maxAsked: a count, a percentage, or infinite")
       ->capture_default_str();
-  allocate->add_option("--seed", workload->seed, "the network's seed")->capture_default_str();
+  allocate->add_option("--seed", workload->seed, "the network's seed")
+      ->check(command::seed_check())
+      ->capture_default_str();
   allocate->add_flag("--quiet", *quiet, "no progress line on stderr");
   allocate->callback([workload, max_asked, quiet] {
+    // The range `rapteam run` allows: a share of the team above 100 % means nothing.
     auto parsed = top::MaxAsked::parse(*max_asked);
-    if (!parsed) {
+    if (!parsed || (parsed->kind == top::MaxAsked::Kind::Percent && parsed->value > 100.0)) {
       std::fprintf(stderr,
-                   "rapteam bench allocate: --max-asked '%s' is not a count, a percentage "
-                   "or 'infinite'\n",
+                   "rapteam bench allocate: --max-asked must be a count (3), a percentage from "
+                   "0%% to 100%% (50%%) or infinite; found '%s'\n",
                    max_asked->c_str());
-      throw CLI::RuntimeError(2);
+      throw CLI::RuntimeError(command::kExitUsage);
     }
     workload->max_asked = *parsed;
     const auto total = workload->roles;
@@ -57,7 +60,7 @@ void add_bench_command(CLI::App& app) {
     }
     std::cout << result.json() << '\n';
     if (result.allocated != result.roles || result.duplicates != 0) {
-      throw CLI::RuntimeError(1);
+      throw CLI::RuntimeError(command::kExitFailed);
     }
   });
 }

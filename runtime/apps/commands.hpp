@@ -3,7 +3,10 @@
 // rapteam/rescue_cli/); main.cpp gathers all of them.
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <rapteam/command/command.hpp>
@@ -19,5 +22,41 @@ void add_validate_command(CLI::App& app, std::vector<command::DocumentType> more
 void add_adapters_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegistry> registry);
 void add_test_command(CLI::App& app);   // test_command.cpp
 void add_bench_command(CLI::App& app);  // bench_command.cpp
+
+/// The options of `rapteam run` for a team of one's own (--roster, --plans, --script;
+/// run_team_command.cpp), on the run subcommand of whichever component owns it (the rescue
+/// scenario run) or on one of their own (add_team_run_command).
+struct TeamRunOptions {
+  std::optional<std::string> roster;
+  std::vector<std::string> plans;
+  std::optional<std::string> script;
+
+  /// Adds --roster, --plans, --script, and --json and --seed unless `run` has them already (then
+  /// they mean the same here).
+  void add_to(CLI::App& run);
+  /// Runs the team when --roster, --plans or --script was given and returns true (throws
+  /// CLI::RuntimeError with the exit status on failure); false to leave the run to its owner.
+  bool run_if_asked() const;
+
+ private:
+  CLI::App* run_ = nullptr;
+  // --json and --seed when `run` has none of its own (read through run_ either way).
+  bool json_ = false;
+  std::uint64_t seed_ = 0;
+};
+
+/// <TeamScript> files, for `rapteam validate` (run_team_command.cpp).
+command::DocumentType team_script_document_type();
+
+/// `rapteam run` in a build without the rescue component: a team of one's own only.
+CLI::App* add_team_run_command(CLI::App& app, const std::shared_ptr<TeamRunOptions>& team);
+
+/// Appends command::kExitStatusHelp to the footer of `cmd` and its subcommands, unless it has
+/// one (exit_status.cpp).
+void add_exit_status_help(CLI::App& cmd);
+/// What `rapteam` exits with for a parse error, after printing it: help and version 0, a
+/// command's own failure (CLI::RuntimeError) its status, and every other parse error of CLI11
+/// (whose own codes are 105 to 114) command::kExitUsage.
+int exit_status(CLI::App& app, const CLI::ParseError& error);
 
 }  // namespace rapteam::cli

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <rapteam/proxy/adapter_registry.hpp>
@@ -51,12 +52,20 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "rapteam " RAPTEAM_VERSION);
 
   std::vector<rapteam::command::DocumentType> documents;
+  // `rapteam run`: a team of one's own (--roster, --plans, --script) in every build, and the
+  // rescue scenario when this build has the rescue component.
+  auto team_run = std::make_shared<rapteam::cli::TeamRunOptions>();
 #if RAPTEAM_WITH_RESCUE
-  rapteam::cli::add_run_command(app);
+  CLI::App* run =
+      rapteam::cli::add_run_command(app, [team_run] { return team_run->run_if_asked(); });
+  team_run->add_to(*run);
   rapteam::cli::add_experiment_command(app);
   rapteam::cli::add_report_command(app);
   documents.push_back(rapteam::cli::scenario_document_type());
+#else
+  rapteam::cli::add_team_run_command(app, team_run);
 #endif
+  documents.push_back(rapteam::cli::team_script_document_type());
   const auto adapters = adapters_of_this_build();
   rapteam::cli::add_validate_command(app, std::move(documents), adapters);
   rapteam::cli::add_adapters_command(app, adapters);
@@ -69,10 +78,19 @@ int main(int argc, char** argv) {
   rapteam::cli::add_frame_command(app);
 #endif
 
+  // One exit-status convention for every command, said in every --help.
+  app.footer(rapteam::command::kExitStatusHelp);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    rapteam::cli::add_exit_status_help(*sub);
+  }
+  app.failure_message([](const CLI::App* /*app*/, const CLI::Error& e) {
+    return std::string("rapteam: error: ") + e.what() + "\nRun with --help for more information.\n";
+  });
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return rapteam::cli::exit_status(app, e);
   } catch (const std::exception& e) {
     // Commands handle their own expected failures; this is the last line against a crash.
     std::fprintf(stderr, "rapteam: error: %s\n", e.what());

@@ -13,8 +13,13 @@ namespace rapteam::cli {
 void add_test_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("test", "Run declarative plan tests (<PlanTests> files)");
   auto files = std::make_shared<std::vector<std::string>>();
-  cmd->add_option("files", *files, "plan test files")->required()->check(CLI::ExistingFile);
+  // Not CLI::ExistingFile: a missing file is reported as `rapteam validate` reports it.
+  cmd->add_option("files", *files, "plan test files")->required();
+  cmd->footer(
+      "Exit status: 0 if every test passed, 1 if a test failed or a file did not load, 2 for bad "
+      "usage (an unknown option, no file, a file that does not exist).");
   cmd->callback([files] {
+    command::require_readable_files(*files);
     std::size_t passed = 0;
     std::size_t failed = 0;
     for (const auto& file : *files) {
@@ -39,7 +44,7 @@ void add_test_command(CLI::App& app) {
     }
     std::printf("%zu passed, %zu failed\n", passed, failed);
     if (failed > 0) {
-      throw CLI::RuntimeError(1);
+      throw CLI::RuntimeError(command::kExitFailed);
     }
   });
 }

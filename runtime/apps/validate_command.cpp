@@ -35,6 +35,7 @@ using top::DocumentKind;
 /// What the checks of one run share: the errors, what loaded, and a summary line per kind.
 struct Session {
   std::vector<Diagnostic> errors;
+  std::vector<Diagnostic> warnings;  // printed, but the files are valid
   std::vector<std::string> summary;
   std::optional<top::PlanLibrary> plans;
   std::vector<std::pair<fs::path, top::Roster>> rosters;
@@ -191,6 +192,8 @@ void check_together(Session& session) {
       }
     }
     session.add(std::move(errors));
+    auto warnings = top::check_capabilities_used(*session.plans, roster);
+    session.warnings.insert(session.warnings.end(), warnings.begin(), warnings.end());
   }
   session.summary.push_back("checked together");
 }
@@ -211,6 +214,10 @@ void run_validate(const std::vector<std::string>& names,
     }
   }
   check_together(session);
+  sort_diagnostics(session.warnings, names);
+  for (const auto& w : session.warnings) {
+    std::fprintf(stderr, "%s\n", w.str().c_str());
+  }
   if (!session.errors.empty()) {
     sort_diagnostics(session.errors, names);  // in the order the files were named
     for (const auto& e : session.errors) {
@@ -254,11 +261,13 @@ void add_validate_command(CLI::App& app, std::vector<command::DocumentType> more
                               component_kinds(more, " and ", true)))
       ->required();
   cmd->footer(
-      "Exit status: 0 if every file is valid, 1 if any error was found.\n"
+      "Exit status: 0 if every file is valid (warnings do not count), 1 if any error was found, "
+      "2 for bad usage (an unknown option, no file, a file that does not exist).\n"
       "A roster's adapter names and parameters are checked against the adapters this build "
       "registers (rapteam adapters lists them).\n"
       "All plan files are loaded as one library; each is rejected whole if it has an error.");
   cmd->callback([files, more = std::move(more), adapters = std::move(adapters)] {
+    command::require_readable_files(*files);
     run_validate(*files, more, adapters);
   });
 }

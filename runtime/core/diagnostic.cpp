@@ -10,7 +10,8 @@
 namespace rapteam {
 
 std::string Diagnostic::str() const {
-  return fmt::format("{}: error: {}", where.str(), message);
+  return fmt::format("{}: {}: {}", where.str(), severity == Severity::Warning ? "warning" : "error",
+                     message);
 }
 
 namespace {

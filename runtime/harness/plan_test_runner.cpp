@@ -417,8 +417,26 @@ LoadedTests load_tests(const std::filesystem::path& file) {
   }
   const auto base = file.parent_path();
   auto resolve = [&](const Element& e) { return base / e.attribute("File")->value; };
+  // A file the test names that is not there is reported where the test names it, not at 1:1 of
+  // a file that does not exist.
+  auto missing = [&](const Element& e) {
+    std::error_code ec;
+    const auto path = resolve(e);
+    if (std::filesystem::is_regular_file(path, ec)) {
+      return false;
+    }
+    out.errors.push_back({e.attribute("File")->value_where,
+                          fmt::format("<{}> names '{}', which {}", e.name, path.string(),
+                                      std::filesystem::exists(path, ec)
+                                          ? "is not a file"
+                                          : "does not exist (relative to the test file)")});
+    return true;
+  };
   std::vector<std::filesystem::path> plan_files;
   for (const Element& child : root.children) {
+    if ((child.name == "Roster" || child.name == "Plans") && missing(child)) {
+      continue;
+    }
     if (child.name == "Roster") {
       auto loaded = top::load_roster(resolve(child));
       if (!loaded.ok()) {
@@ -429,6 +447,9 @@ LoadedTests load_tests(const std::filesystem::path& file) {
     } else if (child.name == "Plans") {
       plan_files.push_back(resolve(child));
     }
+  }
+  if (!out.errors.empty()) {
+    return out;
   }
   auto plans = top::load_plans(plan_files);
   if (!plans.ok()) {

@@ -2,12 +2,40 @@
 // allocated among the capable RAPs of the plan's team, so a role none of them can fill would wait
 // forever).
 #include <algorithm>
+#include <limits>
+#include <set>
 
 #include <fmt/format.h>
 
 #include <rapteam/top/loader.hpp>
 
 namespace rapteam::top {
+
+namespace {
+
+/// "; did you mean 'x'?" when `word` is a likely typo of one of `candidates`; otherwise the nearest
+/// of them by edit distance ("; the nearest ... is 'x'"), so that the message always names what
+/// there is; empty when there are no candidates.
+std::string nearest(std::string_view word, const std::vector<std::string>& candidates,
+                    std::string_view what) {
+  if (candidates.empty()) {
+    return {};
+  }
+  if (const auto best = did_you_mean(word, candidates)) {
+    return fmt::format("; did you mean '{}'?", *best);
+  }
+  const std::string* closest = nullptr;
+  std::size_t distance = std::numeric_limits<std::size_t>::max();
+  for (const auto& c : candidates) {
+    if (const auto d = edit_distance(word, c); d < distance) {
+      distance = d;
+      closest = &c;
+    }
+  }
+  return fmt::format("; the nearest {} is '{}'", what, *closest);
+}
+
+}  // namespace
 
 std::vector<Diagnostic> check_plans_against_roster(const PlanLibrary& plans, const Roster& roster) {
   std::vector<Diagnostic> errors;
@@ -36,13 +64,52 @@ std::vector<Diagnostic> check_plans_against_roster(const PlanLibrary& plans, con
       if (!fillable) {
         const std::string which =
             role.label == role.name ? std::string() : fmt::format(" ({})", role.label);
-        errors.push_back({role.where, fmt::format("role '{}'{} needs capability '{}', which no "
-                                                  "RAP of team '{}' has",
-                                                  role.name, which, role.capability, plan.team)});
+        // What the team's RAPs can do, for the hint: a misspelt capability is the common cause.
+        std::set<std::string> offered;
+        for (const std::size_t i : members) {
+          for (const auto& [name, value] : roster.raps()[i].capabilities) {
+            if (value > 0.0) {
+              offered.insert(name);
+            }
+          }
+        }
+        errors.push_back(
+            {role.where,
+             fmt::format("role '{}'{} needs capability '{}', which no RAP of team '{}' has{}",
+                         role.name, which, role.capability, plan.team,
+                         nearest(role.capability, {offered.begin(), offered.end()},
+                                 fmt::format("capability team '{}' has", plan.team)))});
       }
     }
   }
   return errors;
+}
+
+std::vector<Diagnostic> check_capabilities_used(const PlanLibrary& plans, const Roster& roster) {
+  std::set<std::string, std::less<>> needed;
+  for (const auto& plan : plans.templates()) {
+    for (const auto& role : plan.roles) {
+      needed.insert(role.capability);
+    }
+  }
+  const std::vector<std::string> candidates(needed.begin(), needed.end());
+  std::vector<Diagnostic> warnings;
+  std::set<std::string, std::less<>> reported;  // once per capability, at its first listing
+  for (const auto& rap : roster.raps()) {
+    for (const auto& [name, value] : rap.capabilities) {
+      if (needed.contains(name) || !reported.insert(name).second) {
+        continue;
+      }
+      const auto at = rap.capability_where.find(name);
+      warnings.push_back(
+          {at != rap.capability_where.end() ? at->second : rap.where,
+           fmt::format("RAP '{}' lists capability '{}', which no plan needs{}", rap.id, name,
+                       candidates.empty() ? std::string("; the plans need no capability")
+                                          : nearest(name, candidates, "capability the plans need")),
+           Diagnostic::Severity::Warning});
+    }
+  }
+  return warnings;
 }
 
 }  // namespace rapteam::top

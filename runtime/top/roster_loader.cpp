@@ -146,6 +146,7 @@ class RosterReader {
           continue;
         }
         r.capabilities.emplace(*name, *value);
+        r.capability_where.emplace(*name, c.where);
       } else if (c.name == "Autonomy") {
         if (autonomy != nullptr) {
           errors_.push_back({c.where, fmt::format("RAP '{}' has a second <Autonomy> (the first "

@@ -35,6 +35,9 @@ struct ExperimentArgs {
 };
 
 void experiment(const ExperimentArgs& args) {
+  if (args.scenario) {
+    command::require_readable_files({*args.scenario});
+  }
   rt::ExperimentOptions options = rt::default_experiment();
   options.base = read_scenario("experiment", args.scenario);
   options.seeds = args.seeds;
@@ -110,7 +113,9 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("--seeds", args->seeds, "Seeds per configuration and chief")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  cmd->add_option("--first-seed", args->first_seed, "The first seed")->capture_default_str();
+  cmd->add_option("--first-seed", args->first_seed, "The first seed")
+      ->check(command::seed_check())
+      ->capture_default_str();
   cmd->add_option("--steps", args->steps, "Steps per run")
       ->check(CLI::Range(1, rapteam::rescue::ScenarioLimits::kMaxSteps))
       ->capture_default_str();

@@ -48,6 +48,9 @@ std::string svg_name(const std::string& prefix, const std::string& what) {
 }
 
 void run(const RunArgs& args) {
+  if (args.scenario) {
+    command::require_readable_files({*args.scenario});
+  }
   rt::ScenarioFile file = read_scenario("run", args.scenario);
   auto& s = file.scenario;
   if (args.seed) {
@@ -177,16 +180,17 @@ void run(const RunArgs& args) {
 
 }  // namespace
 
-void add_run_command(CLI::App& app) {
+CLI::App* add_run_command(CLI::App& app, std::function<bool()> first) {
   auto args = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand(
       "run",
       "Run the rescue team (fire brigades, robots, paramedics, a fire chief) on a simulated city "
-      "to the end and print a summary; without SCENARIO the embedded default scenario");
+      "to the end and print a summary; without SCENARIO the embedded default scenario. With "
+      "--roster, --plans and --script: a team of your own instead");
   cmd->add_option("scenario", args->scenario,
                   "Scenario file (<Scenario>, plans/rescue/scenario.xsd)");
-  cmd->add_option("--seed", args->seed,
-                  "The city's seed (and the team's, unless the file sets it)");
+  cmd->add_option("--seed", args->seed, "The city's seed (and the team's, unless the file sets it)")
+      ->check(command::seed_check());
   cmd->add_option("--steps", args->steps, "Steps to run (30 simulated seconds each)")
       ->check(CLI::Range(1, rapteam::rescue::ScenarioLimits::kMaxSteps));
   cmd->add_option("--brigades", args->brigades, "Number of fire brigades")
@@ -208,9 +212,16 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--map-step", args->map_steps,
                   "Steps to draw the city at (default with --svg: start, middle, end)");
   cmd->footer(
-      "Exit status: 0 on success, 1 if the scenario or the store has an error, 2 for bad "
-      "options.\nSee docs/rescue.md.");
-  cmd->callback([args] { run(*args); });
+      "Exit status: 0 on success, 1 if the scenario (or the team's files) or the store has an "
+      "error, 2 for bad usage (an unknown option, a value out of range, a missing file).\nSee "
+      "docs/rescue.md; for a team of your own, docs/testing-plans.md.");
+  cmd->callback([args, first = std::move(first)] {
+    if (first && first()) {
+      return;
+    }
+    run(*args);
+  });
+  return cmd;
 }
 
 }  // namespace rapteam::cli

@@ -14,10 +14,15 @@
 namespace rapteam {
 
 struct Diagnostic {
+  /// An error rejects the file; a warning (a roster capability no plan uses) is printed and
+  /// changes nothing.
+  enum class Severity { Error, Warning };
+
   SourceLocation where;
   std::string message;
+  Severity severity = Severity::Error;
 
-  /// "FILE:LINE:COL: error: MESSAGE", the one format every tool prints.
+  /// "FILE:LINE:COL: error: MESSAGE" (or "warning:"), the one format every tool prints.
   std::string str() const;
 };
 

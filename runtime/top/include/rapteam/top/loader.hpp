@@ -32,6 +32,12 @@ Loaded<Roster> load_roster_from_text(std::string_view xml, std::string_view name
 /// can be filled by at least one RAP of that team. Diagnostics point into the plan files.
 std::vector<Diagnostic> check_plans_against_roster(const PlanLibrary& plans, const Roster& roster);
 
+/// Warnings (Diagnostic::Severity::Warning), never errors: each capability a RAP of the roster
+/// lists that no role of any plan needs, once per capability at its first <Capability>, with a
+/// did-you-mean against the capabilities the plans do need (a misspelling on either side leaves
+/// a role nobody can fill).
+std::vector<Diagnostic> check_capabilities_used(const PlanLibrary& plans, const Roster& roster);
+
 /// What kind of document a file holds, from its root element, without validating it (nor reading
 /// more than the start of a large file): <TeamPlanTemplate> or <TeamPlans> are Plans, <Roster> a
 /// Roster, <PlanTests> PlanTests; a file that starts like XML with any other root element is

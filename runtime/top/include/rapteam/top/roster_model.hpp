@@ -87,6 +87,8 @@ struct RapSpec {
   std::map<std::string, std::string, std::less<>> parameters;  ///< adapter settings, as written
   /// Where each <Parameter> is written (absent for a RapSpec made in code).
   std::map<std::string, SourceLocation, std::less<>> parameter_where;
+  /// Where each <Capability> is written (absent for a RapSpec made in code).
+  std::map<std::string, SourceLocation, std::less<>> capability_where;
   SourceLocation where;
 
   /// c_i for a capability name, from the roster alone (0 when absent).
