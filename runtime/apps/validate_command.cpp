@@ -214,18 +214,23 @@ void run_validate(const std::vector<std::string>& names,
     }
   }
   check_together(session);
-  sort_diagnostics(session.warnings, names);
-  for (const auto& w : session.warnings) {
-    std::fprintf(stderr, "%s\n", w.str().c_str());
+  // Errors and warnings together, in the order the files were named.
+  std::vector<Diagnostic> printed = session.errors;
+  printed.insert(printed.end(), session.warnings.begin(), session.warnings.end());
+  sort_diagnostics(printed, names);
+  for (const auto& d : printed) {
+    std::fprintf(stderr, "%s\n", d.str().c_str());
   }
   if (!session.errors.empty()) {
-    sort_diagnostics(session.errors, names);  // in the order the files were named
-    for (const auto& e : session.errors) {
-      std::fprintf(stderr, "%s\n", e.str().c_str());
-    }
     std::fprintf(stderr, "rapteam validate: %s\n",
                  count(session.errors.size(), "error", "errors").c_str());
-    throw CLI::RuntimeError(command::kExitFailed);
+    // Every file is checked and every mistake reported; a file named here that is not there
+    // makes it bad usage rather than a failed check.
+    const bool missing = std::any_of(names.begin(), names.end(), [](const std::string& name) {
+      std::error_code ec;
+      return !fs::exists(name, ec) || fs::is_directory(name, ec);
+    });
+    throw CLI::RuntimeError(missing ? command::kExitUsage : command::kExitFailed);
   }
   std::printf("ok: %s\n", fmt::format("{}", fmt::join(session.summary, ", ")).c_str());
 }
@@ -267,7 +272,6 @@ void add_validate_command(CLI::App& app, std::vector<command::DocumentType> more
       "registers (rapteam adapters lists them).\n"
       "All plan files are loaded as one library; each is rejected whole if it has an error.");
   cmd->callback([files, more = std::move(more), adapters = std::move(adapters)] {
-    command::require_readable_files(*files);
     run_validate(*files, more, adapters);
   });
 }

@@ -73,12 +73,23 @@ std::vector<Diagnostic> check_plans_against_roster(const PlanLibrary& plans, con
             }
           }
         }
+        // A RAP outside the team that has it: the membership is what is missing, not the name.
+        std::string outside;
+        for (const auto& rap : roster.raps()) {
+          if (rap.capability(role.capability) > 0.0) {
+            outside = fmt::format("; RAP '{}' has it, but is not a member of team '{}'", rap.id,
+                                  plan.team);
+            break;
+          }
+        }
         errors.push_back(
             {role.where,
              fmt::format("role '{}'{} needs capability '{}', which no RAP of team '{}' has{}",
                          role.name, which, role.capability, plan.team,
-                         nearest(role.capability, {offered.begin(), offered.end()},
-                                 fmt::format("capability team '{}' has", plan.team)))});
+                         !outside.empty()
+                             ? outside
+                             : nearest(role.capability, {offered.begin(), offered.end()},
+                                       fmt::format("capability team '{}' has", plan.team)))});
       }
     }
   }

@@ -67,7 +67,8 @@ TEST(PlansAgainstRoster, ARoleNoMemberCanFill) {
 </TeamPlanTemplate>)"),
       // A medic can heal, but is not in the Response Team.
       ElementsAre("p.xml:5:3: error: role 'Heal' needs capability 'Heal', which no RAP of team "
-                  "'Response Team' has"));
+                  "'Response Team' has; RAP 'medic-1' has it, but is not a member of team "
+                  "'Response Team'"));
   // A capability of 0 is no capability.
   EXPECT_THAT(check(R"(<TeamPlanTemplate Name="Search">
   <Team><Id Name="Medics"/></Team>
@@ -75,7 +76,56 @@ TEST(PlansAgainstRoster, ARoleNoMemberCanFill) {
   <Role Name="FightFire" Label="Primary" Capability="Search"/>
 </TeamPlanTemplate>)"),
               ElementsAre("p.xml:4:3: error: role 'FightFire' (Primary) needs capability "
-                          "'Search', which no RAP of team 'Medics' has"));
+                          "'Search', which no RAP of team 'Medics' has; the nearest capability "
+                          "team 'Medics' has is 'Heal'"));
+}
+
+TEST(PlansAgainstRoster, ACapabilityNobodyHasNamesTheNearestOneTheTeamHas) {
+  EXPECT_THAT(check(R"(<TeamPlanTemplate Name="Fight Fire">
+  <Team><Id Name="Response Team"/></Team>
+  <Precondition><Key Name="x" Type="Input"/></Precondition>
+  <Role Name="FightFires" Label="Primary"/>
+</TeamPlanTemplate>)"),
+              ElementsAre("p.xml:4:3: error: role 'FightFires' (Primary) needs capability "
+                          "'FightFires', which no RAP of team 'Response Team' has; did you mean "
+                          "'FightFire'?"));
+}
+
+std::vector<std::string> unused(std::string_view roster, std::string_view plans) {
+  auto library = load_plans_from_text(plans, "p.xml");
+  auto loaded = load_roster_from_text(roster, "r.xml");
+  EXPECT_TRUE(library.ok() && loaded.ok());
+  std::vector<std::string> out;
+  for (const auto& d : check_capabilities_used(library.get(), loaded.get())) {
+    EXPECT_EQ(d.severity, Diagnostic::Severity::Warning);
+    out.push_back(d.str());
+  }
+  return out;
+}
+
+TEST(CapabilitiesUsed, ACapabilityNoPlanNeedsIsAWarningWithDidYouMean) {
+  const char* plans = R"(<TeamPlanTemplate Name="Fight Fire">
+  <Team><Id Name="T"/></Team>
+  <Precondition><Key Name="x" Type="Input"/></Precondition>
+  <Role Name="FightFire" Label="Primary"/>
+</TeamPlanTemplate>)";
+  EXPECT_THAT(unused(R"(<Roster>
+  <Team Name="T"/>
+  <Rap Id="a" Kind="agent"><Member Team="T"/>
+    <Capability Name="FightFire" Value="0.9"/><Capability Name="FightFier" Value="0.5"/></Rap>
+  <Rap Id="b" Kind="agent"><Member Team="T"/>
+    <Capability Name="FightFier" Value="0.5"/><Capability Name="Swim" Value="1"/></Rap>
+</Roster>)",
+                     plans),
+              // Once per capability, at its first listing; the nearest needed one when no typo.
+              ElementsAre("r.xml:4:47: warning: RAP 'a' lists capability 'FightFier', which no "
+                          "plan needs; did you mean 'FightFire'?",
+                          "r.xml:6:47: warning: RAP 'b' lists capability 'Swim', which no plan "
+                          "needs; the nearest capability the plans need is 'FightFire'"));
+  EXPECT_THAT(unused(R"(<Roster><Team Name="T"/><Rap Id="a" Kind="agent"><Member Team="T"/>
+    <Capability Name="FightFire" Value="0.9"/></Rap></Roster>)",
+                     plans),
+              IsEmpty());
 }
 
 }  // namespace

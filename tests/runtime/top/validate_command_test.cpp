@@ -115,7 +115,11 @@ TEST(ValidateCommand, ChecksPlansAgainstTheRoster) {
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err, plan +
                        ":4:3: error: role 'Heal' needs capability 'Heal', which no RAP of "
-                       "team 'Response Team' has\n"
+                       "team 'Response Team' has; the nearest capability team 'Response Team' "
+                       "has is 'FightFire'\n" +
+                       kRescue +
+                       "roster.xml:11:5: warning: RAP 'brigade-1' lists capability 'FightFire', "
+                       "which no plan needs; the nearest capability the plans need is 'Heal'\n"
                        "rapteam validate: 1 error\n");
 }
 
@@ -135,14 +139,14 @@ TEST(ValidateCommand, MissingBinaryAndUnknownFiles) {
                                                                  9));
   const std::string other = temp_file("other.xml", "<Rostr/>");
   const Result r = validate({"/nonexistent/plans.xml", binary, other});
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);  // every file checked, but a missing one is bad usage
   EXPECT_THAT(r.err, HasSubstr("/nonexistent/plans.xml:1:1: error: cannot read the file"));
   EXPECT_THAT(r.err, HasSubstr(binary + ":1:8: error: a NUL byte"));
   // The kinds the runtime loads, then those of the components this build has.
 #if RAPTEAM_WITH_RESCUE
-  const std::string kinds = "Roster, PlanTests or Scenario";
+  const std::string kinds = "Roster, PlanTests, Scenario or TeamScript";
 #else
-  const std::string kinds = "Roster or PlanTests";
+  const std::string kinds = "Roster, PlanTests or TeamScript";
 #endif
   EXPECT_THAT(r.err, HasSubstr(other +
                                ":1:1: error: unknown document: root element <Rostr> is "
@@ -164,7 +168,8 @@ TEST(ValidateCommand, ChecksPlanTestFilesAndWhatTheyName) {
 </PlanTests>)");
   const Result bad = validate({broken});
   EXPECT_EQ(bad.status, 1);
-  EXPECT_THAT(bad.err, HasSubstr("no-such-roster.xml:1:1: error: cannot read the file"));
+  // At the line of the test file that names it, not at 1:1 of a file that is not there.
+  EXPECT_THAT(bad.err, HasSubstr(broken + ":2:17: error: <Roster> names '"));
 }
 
 #if RAPTEAM_WITH_RESCUE

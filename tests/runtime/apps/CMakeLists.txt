@@ -1,0 +1,8 @@
+# The `rapteam` program as a user runs it: exit statuses, option ranges, and `rapteam run` with a
+# team of one's own (examples/team-run).
+rapteam_add_test(cli_tests
+  SOURCES exit_status_test.cpp team_run_test.cpp
+  LIBS rapteam::runtime nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>"
+                           RAPTEAM_WITH_RESCUE=$<BOOL:${RAPTEAM_WITH_RESCUE}>)
+add_dependencies(cli_tests rapteam)
