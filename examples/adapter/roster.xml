@@ -14,8 +14,10 @@
     <Capability Name="Pack" Value="0.8"/>
     <Autonomy Policy="autonomous"/>
   </Rap>
+  <!-- Perform="ask": the supervisor's adapter, not its proxy, performs the role-allocation
+       roles it takes (Robot::expert). -->
   <Rap Id="supervisor" Kind="agent" Adapter="warehouse.robot" Capacity="1" AllocationExpert="true">
     <Member Team="Warehouse"/>
-    <Autonomy Policy="autonomous"/>
+    <Autonomy Policy="autonomous" Perform="ask"/>
   </Rap>
 </Roster>
