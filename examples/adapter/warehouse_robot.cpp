@@ -87,15 +87,19 @@ void Robot::expert(const RoleInfo& allocation) {
 }
 
 void register_adapters(proxy::AdapterRegistry& registry) {
-  AdapterManifest manifest{.name = kAdapterName,
-                           .doc = "a warehouse robot (examples/adapter)",
-                           .parameters = {{.name = "work_seconds",
-                                           .type = ParameterType::Number,
-                                           .low = 0,
-                                           .low_open = true,
-                                           .high = 3600,
-                                           .default_value = "10",
-                                           .doc = "how long one role takes it, in seconds"}}};
+  // Field by field rather than designated initializers: -Wextra warns about the ones left out.
+  ParameterSpec work;
+  work.name = "work_seconds";
+  work.type = ParameterType::Number;
+  work.low = 0;
+  work.low_open = true;  // more than 0 seconds
+  work.high = 3600;
+  work.default_value = "10";
+  work.doc = "how long one role takes it, in seconds";
+  AdapterManifest manifest;
+  manifest.name = kAdapterName;
+  manifest.doc = "a warehouse robot (examples/adapter)";
+  manifest.parameters = {work};
   registry.add(manifest, [manifest](const top::RapSpec& spec,
                                     const std::shared_ptr<const top::Roster>&) {
     // The reader checks every parameter against the manifest (a typo is a located error).
