@@ -35,6 +35,7 @@ using top::DocumentKind;
 /// What the checks of one run share: the errors, what loaded, and a summary line per kind.
 struct Session {
   std::vector<Diagnostic> errors;
+  std::vector<Diagnostic> warnings;  // printed, but the files are valid
   std::vector<std::string> summary;
   std::optional<top::PlanLibrary> plans;
   std::vector<std::pair<fs::path, top::Roster>> rosters;
@@ -191,6 +192,8 @@ void check_together(Session& session) {
       }
     }
     session.add(std::move(errors));
+    auto warnings = top::check_capabilities_used(*session.plans, roster);
+    session.warnings.insert(session.warnings.end(), warnings.begin(), warnings.end());
   }
   session.summary.push_back("checked together");
 }
@@ -211,14 +214,23 @@ void run_validate(const std::vector<std::string>& names,
     }
   }
   check_together(session);
+  // Errors and warnings together, in the order the files were named.
+  std::vector<Diagnostic> printed = session.errors;
+  printed.insert(printed.end(), session.warnings.begin(), session.warnings.end());
+  sort_diagnostics(printed, names);
+  for (const auto& d : printed) {
+    std::fprintf(stderr, "%s\n", d.str().c_str());
+  }
   if (!session.errors.empty()) {
-    sort_diagnostics(session.errors, names);  // in the order the files were named
-    for (const auto& e : session.errors) {
-      std::fprintf(stderr, "%s\n", e.str().c_str());
-    }
     std::fprintf(stderr, "rapteam validate: %s\n",
                  count(session.errors.size(), "error", "errors").c_str());
-    throw CLI::RuntimeError(command::kExitFailed);
+    // Every file is checked and every mistake reported; a file named here that is not there
+    // makes it bad usage rather than a failed check.
+    const bool missing = std::any_of(names.begin(), names.end(), [](const std::string& name) {
+      std::error_code ec;
+      return !fs::exists(name, ec) || fs::is_directory(name, ec);
+    });
+    throw CLI::RuntimeError(missing ? command::kExitUsage : command::kExitFailed);
   }
   std::printf("ok: %s\n", fmt::format("{}", fmt::join(session.summary, ", ")).c_str());
 }
@@ -254,7 +266,8 @@ void add_validate_command(CLI::App& app, std::vector<command::DocumentType> more
                               component_kinds(more, " and ", true)))
       ->required();
   cmd->footer(
-      "Exit status: 0 if every file is valid, 1 if any error was found.\n"
+      "Exit status: 0 if every file is valid (warnings do not count), 1 if any error was found, "
+      "2 for bad usage (an unknown option, no file, a file that does not exist).\n"
       "A roster's adapter names and parameters are checked against the adapters this build "
       "registers (rapteam adapters lists them).\n"
       "All plan files are loaded as one library; each is rejected whole if it has an error.");

@@ -8,9 +8,12 @@ rapteam_add_library(rapteam_harness ALIAS rapteam::harness INSTALL SOURCES
   plan_test_model.cpp
   plan_test_loader.cpp
   plan_test_checker.cpp
-  plan_test_runner.cpp)
+  plan_test_runner.cpp
+  team_script.cpp)
 target_link_libraries(rapteam_harness PUBLIC rapteam::runtime
                                       PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 
 rapteam_embed_text(rapteam_harness FILE ${PROJECT_SOURCE_DIR}/plans/schema/plan-tests.xsd
                    FUNCTION plan_tests_xsd NAMESPACE rapteam::testing::embedded)
+rapteam_embed_text(rapteam_harness FILE ${PROJECT_SOURCE_DIR}/plans/schema/team-script.xsd
+                   FUNCTION team_script_xsd NAMESPACE rapteam::testing::embedded)

@@ -23,13 +23,21 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK_DIR}/build" RESULT_VARI
 if(result)
   message(FATAL_ERROR "building the consumer failed")
 endif()
-execute_process(COMMAND "${WORK_DIR}/build/consumer" RESULT_VARIABLE result)
-if(result)
-  message(FATAL_ERROR "the consumer ran but failed: ${result}")
+# PROGRAMS: what the consumer project built and must run successfully (default: consumer).
+if(NOT PROGRAMS)
+  set(PROGRAMS consumer)
 endif()
+string(REPLACE "," ";" PROGRAMS "${PROGRAMS}")
+foreach(program IN LISTS PROGRAMS)
+  execute_process(COMMAND "${WORK_DIR}/build/${program}" RESULT_VARIABLE result)
+  if(result)
+    message(FATAL_ERROR "${program} ran but failed: ${result}")
+  endif()
+endforeach()
 # Every installed header directory comes with its library: the rescue team's headers (installed
-# with rescue_sim's, which share include/) need rapteam::rescue_team, which the consumer links.
-if(EXISTS "${WORK_DIR}/prefix/include/rapteam/rescue_team")
+# with rescue_sim's, which share include/) need rapteam::rescue_team, which the consumer project
+# (tests/install/consumer, the default PROGRAMS) links.
+if(PROGRAMS STREQUAL "consumer" AND EXISTS "${WORK_DIR}/prefix/include/rapteam/rescue_team")
   if(NOT EXISTS "${WORK_DIR}/build/rescue_consumer")
     message(FATAL_ERROR "rapteam/rescue_team headers are installed, but the package gives no "
                         "rapteam::rescue_team to build against them")
