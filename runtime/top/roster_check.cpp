@@ -35,6 +35,12 @@ std::string nearest(std::string_view word, const std::vector<std::string>& candi
   return fmt::format("; the nearest {} is '{}'", what, *closest);
 }
 
+/// "; did you mean 'x'?" when `word` is a likely typo of one of `candidates`, else empty.
+std::string did_you_mean_hint(std::string_view word, const std::vector<std::string>& candidates) {
+  const auto best = did_you_mean(word, candidates);
+  return best ? fmt::format("; did you mean '{}'?", *best) : std::string();
+}
+
 }  // namespace
 
 std::vector<Diagnostic> check_plans_against_roster(const PlanLibrary& plans, const Roster& roster) {
@@ -114,9 +120,10 @@ std::vector<Diagnostic> check_capabilities_used(const PlanLibrary& plans, const 
       const auto at = rap.capability_where.find(name);
       warnings.push_back(
           {at != rap.capability_where.end() ? at->second : rap.where,
+           // A likely typo gets its did-you-mean; a capability only other plans use (a roster
+           // validated with some of its plans) gets no hint, since no name is nearer the truth.
            fmt::format("RAP '{}' lists capability '{}', which no plan needs{}", rap.id, name,
-                       candidates.empty() ? std::string("; the plans need no capability")
-                                          : nearest(name, candidates, "capability the plans need")),
+                       did_you_mean_hint(name, candidates)),
            Diagnostic::Severity::Warning});
     }
   }

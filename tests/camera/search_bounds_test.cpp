@@ -94,6 +94,10 @@ TEST(SearchBounds, ALatticeLimitCausedByTheAspectOrZminDoesNotAdviseEpsilon) {
 }
 
 TEST(FrameMemoryBudget, AProblemAtTheInputLimitStaysWithinTheDocumentedBudget) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP()
+      << "a sanitizer's shadow memory is not the program's: the budget is for release builds";
+#endif
   // The input limit filled with the smallest requests (the most JSON values per byte), parsed
   // and searched in a child (docs/frame-selection.md, "Memory budget": at most 1 GiB).
   const pid_t child = fork();

@@ -146,6 +146,10 @@ long long child_peak_bytes(Work work) {
 }
 
 TEST(SdvMemoryBudget, ARequestAtTheInputLimitStaysWithinTheDocumentedBudget) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP()
+      << "a sanitizer's shadow memory is not the program's: the budget is for release builds";
+#endif
   // The densest request the format allows: the input limit filled with the shortest votes, each
   // by its own voter, on the finest grid (docs/sdv.md, "Memory budget": at most 2.5 GiB).
   const long long peak = child_peak_bytes([] {

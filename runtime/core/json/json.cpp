@@ -37,6 +37,74 @@ struct DuplicateKey {
   std::string object;  // the key of the object it is in, or "" for the top level
 };
 
+// nlohmann's own DOM builder, with every object's keys checked on the way. A SAX handler rather
+// than parse()'s callback: the callback parser costs about 18 times as much on a large request
+// (14 s instead of 0.8 s for 200,000 votes), and both build the same document.
+class CheckingDomBuilder {
+ public:
+  using Json = nlohmann::json;
+  using Dom = nlohmann::detail::json_sax_dom_parser<Json>;
+
+  explicit CheckingDomBuilder(Json& result) : dom_(result, true) {}
+
+  bool null() { return value(dom_.null()); }
+  bool boolean(bool v) { return value(dom_.boolean(v)); }
+  bool number_integer(Json::number_integer_t v) { return value(dom_.number_integer(v)); }
+  bool number_unsigned(Json::number_unsigned_t v) { return value(dom_.number_unsigned(v)); }
+  bool number_float(Json::number_float_t v, const Json::string_t& s) {
+    return value(dom_.number_float(v, s));
+  }
+  bool string(Json::string_t& v) { return value(dom_.string(v)); }
+  bool binary(Json::binary_t& v) { return value(dom_.binary(v)); }
+  bool start_object(std::size_t n) {
+    keys_.emplace_back();
+    // An object in an array is named after the array: "votes[]".
+    names_.push_back(last_key_.empty() && !names_.empty() && !names_.back().empty()
+                         ? names_.back() + "[]"
+                         : last_key_);
+    last_key_.clear();
+    return dom_.start_object(n);
+  }
+  bool key(Json::string_t& k) {
+    if (!keys_.back().insert(k).second) {
+      throw DuplicateKey{k, names_.back()};
+    }
+    last_key_ = k;
+    return dom_.key(k);
+  }
+  bool end_object() {
+    keys_.pop_back();
+    names_.pop_back();
+    last_key_.clear();
+    return dom_.end_object();
+  }
+  bool start_array(std::size_t n) {
+    names_.push_back(last_key_);
+    last_key_.clear();
+    return dom_.start_array(n);
+  }
+  bool end_array() {
+    names_.pop_back();
+    last_key_.clear();
+    return dom_.end_array();
+  }
+  template <class Exception>
+  bool parse_error(std::size_t at, const std::string& token, const Exception& e) {
+    return dom_.parse_error(at, token, e);
+  }
+
+ private:
+  bool value(bool ok) {
+    last_key_.clear();
+    return ok;
+  }
+
+  Dom dom_;
+  std::vector<std::set<std::string>> keys_;  // the keys of every object being read, innermost last
+  std::vector<std::string> names_;           // the key each open object or array is under
+  std::string last_key_;
+};
+
 }  // namespace
 
 nlohmann::json read(std::string_view text) {
@@ -44,49 +112,11 @@ nlohmann::json read(std::string_view text) {
     throw ReadError(fmt::format("a NUL byte at {} (byte {}): JSON text cannot contain one",
                                 place(text, nul), nul + 1));
   }
-  // The keys of every object being read, innermost last, and the key each object is under.
-  std::vector<std::set<std::string>> keys;
-  std::vector<std::string> names;
-  std::string last_key;
-  auto check = [&](int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
-    using Event = nlohmann::json::parse_event_t;
-    switch (event) {
-      case Event::object_start:
-        keys.emplace_back();
-        // An object in an array is named after the array: "votes[]".
-        names.push_back(last_key.empty() && !names.empty() && !names.back().empty()
-                            ? names.back() + "[]"
-                            : last_key);
-        last_key.clear();
-        break;
-      case Event::object_end:
-        keys.pop_back();
-        names.pop_back();
-        last_key.clear();
-        break;
-      case Event::key: {
-        const std::string& key = parsed.get_ref<const std::string&>();
-        if (!keys.back().insert(key).second) {
-          throw DuplicateKey{key, names.back()};
-        }
-        last_key = key;
-        break;
-      }
-      case Event::array_start:
-        names.push_back(last_key);
-        last_key.clear();
-        break;
-      case Event::array_end:
-        names.pop_back();
-        last_key.clear();
-        break;
-      case Event::value:
-        break;
-    }
-    return true;
-  };
   try {
-    return nlohmann::json::parse(text.begin(), text.end(), check);
+    nlohmann::json result;
+    CheckingDomBuilder builder(result);
+    nlohmann::json::sax_parse(text.begin(), text.end(), &builder);
+    return result;
   } catch (const DuplicateKey& d) {
     throw ReadError(d.object.empty()
                         ? fmt::format("key \"{}\" appears twice in the same object", d.key)

@@ -187,18 +187,25 @@ TEST_F(AllocationExperts, ADroppedRoleGoesBackToTheTeamAfterTheRecirculationDela
   EXPECT_EQ(rap("supervisor").told().size(), 1u) << "the supervisor was not bothered again";
 }
 
-TEST_F(AllocationExperts, ADroppedRoleNobodyTakesComesBackToTheExpertAfterARound) {
+TEST_F(AllocationExperts, ADroppedRoleNobodyTakesIsHeldInAllocationUntilATeammateIsFree) {
   load(warehouse_roster("ask"), kPackOrder);
   packer_busy_and_o2_held();
   rap("supervisor").drop(packing("o2"));
   advance(std::chrono::milliseconds(500));
   EXPECT_TRUE(rap("supervisor").holding(RoleKind::Allocation).empty());
   advance(std::chrono::seconds(1));
-  // Passed to the packer again (still busy), then escalated: an unfilled role stays in
-  // allocation (Algorithm 3, lines 1-4) and the expert has it again, once.
-  EXPECT_EQ(rap("supervisor").holding(RoleKind::Allocation).size(), 1u);
-  EXPECT_EQ(rap("supervisor").told().size(), 2u);
+  // Passed to the packer again (still busy), who declines; the expert who dropped it counts as
+  // asked in that round, so the round ends and the role is held in allocation (Algorithm 3,
+  // lines 1-4; "When nobody takes a role"): not orphaned, and the expert is not asked again
+  // while nothing changed.
+  EXPECT_TRUE(rap("supervisor").holding(RoleKind::Allocation).empty());
+  EXPECT_EQ(rap("supervisor").told().size(), 1u);
   EXPECT_TRUE(plan("desk", "Pack Order", of("o2"))->active());
+  EXPECT_FALSE(holder("desk", "Pack Order", of("o2"), "Packer"));
+  // News that may change an answer (the packer is free) starts the next round: it takes it.
+  rap("packer").done(packing("o1"));
+  advance(std::chrono::seconds(2));
+  EXPECT_EQ(holder("desk", "Pack Order", of("o2"), "Packer"), "packer");
 }
 
 // --- Assignments stay inside the plan's team (item 9) -------------------------------------------

@@ -117,11 +117,11 @@ TEST(CapabilitiesUsed, ACapabilityNoPlanNeedsIsAWarningWithDidYouMean) {
     <Capability Name="FightFier" Value="0.5"/><Capability Name="Swim" Value="1"/></Rap>
 </Roster>)",
                      plans),
-              // Once per capability, at its first listing; the nearest needed one when no typo.
+              // Once per capability, at its first listing; a hint only for a likely typo.
               ElementsAre("r.xml:4:47: warning: RAP 'a' lists capability 'FightFier', which no "
                           "plan needs; did you mean 'FightFire'?",
                           "r.xml:6:47: warning: RAP 'b' lists capability 'Swim', which no plan "
-                          "needs; the nearest capability the plans need is 'FightFire'"));
+                          "needs"));
   EXPECT_THAT(unused(R"(<Roster><Team Name="T"/><Rap Id="a" Kind="agent"><Member Team="T"/>
     <Capability Name="FightFire" Value="0.9"/></Rap></Roster>)",
                      plans),

@@ -13,6 +13,7 @@
 
 namespace {
 
+using ::testing::EndsWith;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
@@ -67,10 +68,18 @@ TEST(ValidateCommand, AcceptsTheShippedPlanAndRoster) {
 #if !RAPTEAM_WITH_RESCUE
   GTEST_SKIP() << "the shipped roster names the rescue component's adapters, not in this build";
 #endif
-  const Result r = validate({kRescue + "fight-fire.xml", kRescue + "roster.xml"});
+  // Every shipped plan with the shipped roster: no error, and no capability unused.
+  const Result r = validate({kRescue + "determine-priority.xml", kRescue + "fight-fire.xml",
+                             kRescue + "rescue-civilian.xml", kRescue + "search-building.xml",
+                             kRescue + "watch-fire.xml", kRescue + "roster.xml"});
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out, "ok: 1 plan file (1 plan), 1 roster (1 team, 9 RAPs), checked together\n");
   EXPECT_EQ(r.err, "");
+  // With only some of its plans, the capabilities the others need are warnings, exit status 0.
+  const Result some = validate({kRescue + "fight-fire.xml", kRescue + "roster.xml"});
+  EXPECT_EQ(some.status, 0) << some.err;
+  EXPECT_EQ(some.out, "ok: 1 plan file (1 plan), 1 roster (1 team, 9 RAPs), checked together\n");
+  EXPECT_THAT(some.err, HasSubstr("roster.xml:32:5: warning: RAP 'robot-1' lists capability "
+                                  "'SearchBuilding', which no plan needs\n"));
 }
 
 TEST(ValidateCommand, AcceptsFilesInAnyOrderAndAlone) {
@@ -113,14 +122,14 @@ TEST(ValidateCommand, ChecksPlansAgainstTheRoster) {
 </TeamPlanTemplate>)");
   const Result r = validate({plan, kRescue + "roster.xml"});
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err, plan +
-                       ":4:3: error: role 'Heal' needs capability 'Heal', which no RAP of "
-                       "team 'Response Team' has; the nearest capability team 'Response Team' "
-                       "has is 'FightFire'\n" +
-                       kRescue +
-                       "roster.xml:11:5: warning: RAP 'brigade-1' lists capability 'FightFire', "
-                       "which no plan needs; the nearest capability the plans need is 'Heal'\n"
-                       "rapteam validate: 1 error\n");
+  EXPECT_THAT(r.err,
+              StartsWith(plan + ":4:3: error: role 'Heal' needs capability 'Heal', which no RAP "
+                                "of team 'Response Team' has; the nearest capability team "
+                                "'Response Team' has is 'FightFire'\n"));
+  EXPECT_THAT(r.err,
+              HasSubstr(kRescue + "roster.xml:16:5: warning: RAP 'brigade-1' lists capability "
+                                  "'FightFire', which no plan needs\n"));
+  EXPECT_THAT(r.err, EndsWith("rapteam validate: 1 error\n"));
 }
 
 TEST(ValidateCommand, ReportsDuplicatesAcrossFiles) {
