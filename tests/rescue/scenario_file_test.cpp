@@ -182,6 +182,18 @@ TEST(ScenarioFile, ACrowdLargerThanARunCanAffordIsALocatedError) {
                         "Noise must be at most 10000"));
 }
 
+// Issue 10, item 19: a camera whose search lattice the frame selector refuses passed validate and
+// failed in run, unlocated; it is an error at the <Camera>, naming what to change.
+TEST(ScenarioFile, ACameraWhoseSearchLatticeIsTooLargeIsAnErrorAtTheCamera) {
+  const std::string error =
+      first_error("<Scenario>\n  <Camera ZMin=\"0.01\" ZMax=\"100\" Eps=\"0.1\"/>\n</Scenario>");
+  EXPECT_THAT(error, HasSubstr("city.xml:2:3: error: <Camera> over this 2500 x 1000 m city: "));
+  EXPECT_THAT(error, HasSubstr("lattice"));
+  const auto good = load_scenario_from_text(
+      "<Scenario>\n  <Camera ZMin=\"25\" ZMax=\"100\" Eps=\"0.1\"/>\n</Scenario>", "city.xml");
+  EXPECT_TRUE(good.ok()) << good.errors.front().str();
+}
+
 TEST(ScenarioFile, AMisspelledAttributeIsNamedWithItsPlaceAndTheLikelyName) {
   EXPECT_THAT(first_error("<Scenario>\n  <City BlockX=\"8\"/>\n</Scenario>"),
               HasSubstr("city.xml:2:"));

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <rapteam/camera/lattice.hpp>
 #include <rapteam/rescue_team/scenario_file.hpp>
 #include <rapteam/xml/attributes.hpp>
 #include <rapteam/xml/parser.hpp>
@@ -185,6 +186,10 @@ class ScenarioReader {
     for (const std::string& problem : rescue::validate(s)) {
       errors_.push_back({locate(problem), problem});
     }
+    if (!errors_.empty()) {
+      return std::nullopt;
+    }
+    camera_lattice(f.team.camera, s.city);
     if (!errors_.empty()) {
       return std::nullopt;
     }
@@ -599,6 +604,24 @@ class ScenarioReader {
     a.reject_unread();
     if (c.zmin > c.zmax) {
       errors_.push_back({e.where, "<Camera> ZMin must not be above ZMax"});
+    }
+  }
+
+  // The camera's search lattice over this city (seed 002, eq. 19) must fit the frame selector's
+  // limits; checked here, where the <Camera> is, rather than found by the director at run time.
+  void camera_lattice(const CameraParams& c, const rescue::CityParams& city) {
+    if (!c.enabled) {
+      return;
+    }
+    const camera::Camera cam{.w = city.blocks_x * city.block_pitch_m,
+                             .h = city.blocks_y * city.block_pitch_m,
+                             .zmin = c.zmin,
+                             .zmax = c.zmax};
+    try {
+      (void)camera::Lattice::for_bound(cam, c.eps);
+    } catch (const rapteam::InputError& e) {
+      errors_.push_back(
+          {c.where, fmt::format("<Camera> over this {} x {} m city: {}", cam.w, cam.h, e.what())});
     }
   }
 
