@@ -1,6 +1,9 @@
 // The SQLite store of sessions, requests and frames.
 #include <filesystem>
+#include <latch>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -132,7 +135,36 @@ TEST_F(Store, RefusesANewerSchema) {
     FrameStore store(path_);
     FAIL() << "opened a newer schema";
   } catch (const StoreError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("newer than this rapteam reads"));
+    EXPECT_THAT(e.what(), HasSubstr("newer than this rapteam"));
+  }
+}
+
+// Issue 10, item 12: programs opening one new store at once all get it (the schema is created
+// in one immediate transaction that looks again), none is refused as "not a camera store".
+TEST_F(Store, FourProgramsOpeningANewStoreAtOnceAllGetTheStore) {
+  constexpr int kRounds = 20;
+  constexpr int kOpeners = 4;
+  for (int round = 0; round < kRounds; ++round) {
+    remove_files();
+    std::latch start(kOpeners);
+    std::vector<std::string> errors(kOpeners);
+    std::vector<std::thread> openers;
+    for (int i = 0; i < kOpeners; ++i) {
+      openers.emplace_back([&, i] {
+        start.arrive_and_wait();
+        try {
+          FrameStore store(path_);
+        } catch (const std::exception& e) {
+          errors[static_cast<std::size_t>(i)] = e.what();
+        }
+      });
+    }
+    for (auto& t : openers) {
+      t.join();
+    }
+    for (const auto& e : errors) {
+      ASSERT_EQ(e, "") << "round " << round;
+    }
   }
 }
 

@@ -1,8 +1,11 @@
 // SQLite persistence: a restarted process keeps every score; votels and results are stored; the
 // schema is versioned.
 #include <filesystem>
+#include <latch>
 #include <random>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -10,6 +13,8 @@
 
 #include <rapteam/sdv/crowd.hpp>
 #include <rapteam/sdv/store.hpp>
+
+#include "temp_store.hpp"
 
 namespace {
 
@@ -59,6 +64,58 @@ void run_image(Crowd& crowd, int k) {
   }
   crowd.cast("follower2", {cx - 1, 99}, t0 + 25);  // moves within the cluster
   crowd.close(t0 + 30);
+}
+
+// Issue 10, item 12: programs opening one new store at once all get it (the schema is created
+// in one immediate transaction that looks again); and another program's database is refused
+// before anything is written to it.
+TEST(SdvStore, FourProgramsOpeningANewStoreAtOnceAllGetTheStore) {
+  constexpr int kRounds = 20;
+  constexpr int kOpeners = 4;
+  for (int round = 0; round < kRounds; ++round) {
+    const auto file = rapteam::sdv_test::temp_store("sdv_concurrent_open");
+    std::latch start(kOpeners);
+    std::vector<std::string> errors(kOpeners);
+    std::vector<std::thread> openers;
+    for (int i = 0; i < kOpeners; ++i) {
+      openers.emplace_back([&, i] {
+        start.arrive_and_wait();
+        try {
+          SdvStore store(file);
+        } catch (const std::exception& e) {
+          errors[static_cast<std::size_t>(i)] = e.what();
+        }
+      });
+    }
+    for (auto& t : openers) {
+      t.join();
+    }
+    rapteam::sdv_test::remove_store(file);
+    for (const auto& e : errors) {
+      ASSERT_EQ(e, "") << "round " << round;
+    }
+  }
+}
+
+TEST(SdvStore, AForeignDatabaseIsRefusedBeforeItsJournalModeIsChanged) {
+  const auto file = rapteam::sdv_test::temp_store("sdv_foreign");
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(file.string().c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, "CREATE TABLE mine (x INTEGER)", nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(db);
+  }
+  EXPECT_THROW(SdvStore store(file), std::exception);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.string().c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* mode = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(db, "PRAGMA journal_mode", -1, &mode, nullptr), SQLITE_OK);
+  ASSERT_EQ(sqlite3_step(mode), SQLITE_ROW);
+  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(mode, 0)), "delete");
+  sqlite3_finalize(mode);
+  sqlite3_close(db);
+  rapteam::sdv_test::remove_store(file);
 }
 
 TEST(SdvStore, ARestartedProcessKeepsEveryScore) {

@@ -65,30 +65,18 @@ RequestSource source_from(const std::string& text) {
   return RequestSource::person;
 }
 
-// Checks the schema of an opened file, or creates it in a new one; returns the version.
+// Checks the schema of an opened file, or creates it in a new one, before anything is written
+// (sqlite::open_schema: several programs may open the same new store at once); returns the
+// version. WAL: readers (a report, a viewer) do not block the camera director writing each
+// period; an in-memory database has no WAL and keeps its "memory" journal.
 int check_schema(const Database& db) {
   db.exec("PRAGMA foreign_keys = ON");
-  const int version = pragma_int(db, "PRAGMA user_version");
-  if (version == 0) {
-    if (pragma_int(db, "SELECT count(*) FROM sqlite_master") != 0) {
-      throw StoreError(
-          fmt::format("{} is a SQLite file but not a rapteam camera store", db.file()));
-    }
-    Transaction create(db);
-    db.exec(kSchema);
-    db.exec(fmt::format("PRAGMA application_id = {}", kApplicationId));
-    db.exec(fmt::format("PRAGMA user_version = {}", FrameStore::kSchemaVersion));
-    create.commit();
-  } else if (pragma_int(db, "PRAGMA application_id") != kApplicationId) {
+  const std::string sql = fmt::format("{}\nPRAGMA application_id = {};", kSchema, kApplicationId);
+  const int version = sqlite::open_schema(
+      db, {.kind = "rapteam camera store", .version = FrameStore::kSchemaVersion, .sql = sql});
+  if (pragma_int(db, "PRAGMA application_id") != kApplicationId) {
     throw StoreError(fmt::format("{} is a SQLite file but not a rapteam camera store", db.file()));
-  } else if (version > FrameStore::kSchemaVersion) {
-    throw StoreError(fmt::format(
-        "{} has camera store schema {}, newer than this rapteam reads ({}); upgrade rapteam",
-        db.file(), version, FrameStore::kSchemaVersion));
   }
-  // WAL: readers (a report, a viewer) do not block the camera director writing each period.
-  // An in-memory database has no WAL and keeps its "memory" journal.
-  db.exec("PRAGMA journal_mode = WAL");
   db.exec("PRAGMA synchronous = NORMAL");
   return version;
 }

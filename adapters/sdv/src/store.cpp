@@ -83,38 +83,21 @@ std::string options_json(const SessionOptions& o) {
   return j.dump();
 }
 
-// Creates the schema in a new file, accepts the current version, refuses a newer one.
-int ensure_schema(const Database& db, const std::filesystem::path& file) {
-  db.exec("PRAGMA journal_mode = WAL");
-  db.exec("PRAGMA synchronous = NORMAL");  // survives a process crash; fast in WAL mode
+// Creates the schema in a new file, accepts the current version, refuses a newer one and another
+// program's database, before anything is written (sqlite::open_schema: several programs may open
+// the same new store at once).
+int ensure_schema(const Database& db) {
   db.exec("PRAGMA foreign_keys = ON");
-  int version = 0;
-  {
-    Statement v(db, "PRAGMA user_version");
-    if (v.step()) {
-      version = static_cast<int>(v.column_int(0));
-    }
-    v.reset();
-  }
-  if (version > SdvStore::kSchemaVersion) {
-    throw StoreError(file.string() + " has SDV schema version " + std::to_string(version) +
-                     "; this build knows version " + std::to_string(SdvStore::kSchemaVersion) +
-                     " and will not touch a newer one");
-  }
-  if (version == 0) {
-    Transaction tx(db);
-    db.exec(kSchema);
-    db.exec("PRAGMA user_version = 1");
-    tx.commit();
-  }
+  static_cast<void>(sqlite::open_schema(
+      db, {.kind = "rapteam SDV store", .version = SdvStore::kSchemaVersion, .sql = kSchema}));
+  db.exec("PRAGMA synchronous = NORMAL");  // survives a process crash; fast in WAL mode
   return SdvStore::kSchemaVersion;
 }
 
 }  // namespace
 
 struct SdvStore::Impl {
-  explicit Impl(const std::filesystem::path& file)
-      : db(file.string()), schema(ensure_schema(db, file)) {}
+  explicit Impl(const std::filesystem::path& file) : db(file.string()), schema(ensure_schema(db)) {}
 
   // Declaration order matters: the schema must exist before the statements are prepared.
   Database db;
