@@ -57,4 +57,43 @@ TEST(RunCommandStore, ARunTheLockedStoreCannotTakeIsPrintedAndKeptInASideStore) 
   std::filesystem::remove_all(dir);
 }
 
+// Issue 10, item 11, for `rapteam experiment`: a run the store refuses (here a trigger stands for
+// a full disk) went down with the whole experiment, and every run after it was never computed.
+// Each such run goes to a side store, the experiment goes on, its tables are printed, exit 1.
+TEST(ExperimentCommandStore, RunsTheStoreRefusesAreKeptInASideStoreAndTheTablesArePrinted) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("rapteam-experiment-store-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto db = dir / "runs.db";
+  { rapteam::rescue_team::RunStore create(db); }
+  {
+    rapteam::sqlite::Database store(db.string());
+    store.exec(
+        "CREATE TRIGGER no_room BEFORE INSERT ON runs BEGIN SELECT RAISE(FAIL, 'no room left "
+        "(a test)'); END");
+  }
+  const std::string command =
+      std::string("'") + RAPTEAM_CLI + "' experiment --seeds 1 --steps 2 --brigades 3 --db '" +
+      db.string() + "' >'" + (dir / "out").string() + "' 2>'" + (dir / "err").string() + "'";
+  const int status = std::system(command.c_str());
+  const std::string out = slurp(dir / "out");
+  const std::string err = slurp(dir / "err");
+  EXPECT_NE(status, 0) << "runs are not where they were asked to be";
+  EXPECT_THAT(out, HasSubstr("Table 1:")) << "the tables are printed";
+  EXPECT_THAT(err, HasSubstr("no room left (a test)"));
+  EXPECT_THAT(err, HasSubstr("run(s) are not in"));
+  std::size_t aside = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().filename().string().rfind("runs.db.unsaved-", 0) == 0 &&
+        entry.path().extension() == ".db") {
+      aside += rapteam::rescue_team::RunStore(entry.path(), {.read_only = true}).runs().size();
+    }
+  }
+  // Every run of the experiment: 3 maxAsked settings x the chiefs, one seed, all set aside.
+  EXPECT_GE(aside, 3u) << err;
+  EXPECT_EQ(rapteam::rescue_team::RunStore(db, {.read_only = true}).runs().size(), 0u);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace

@@ -1,5 +1,7 @@
 // `rapteam experiment`: seed 003's experiment (section 5, Tables 1-3) on the simulated city, each
 // run stored; prints the tables (or --json), writes a chart with --svg.
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -14,6 +16,7 @@
 #include <rapteam/rescue_team/run_store.hpp>
 
 #include "cli_support.hpp"
+#include "store_run.hpp"
 
 namespace rapteam::cli {
 
@@ -30,6 +33,7 @@ struct ExperimentArgs {
   std::vector<int> brigades = {3, 10};
   std::string db = std::string(kDefaultDb);
   bool no_db = false;
+  double db_wait_s = 60.0;
   bool json = false;
   std::optional<std::string> svg;
 };
@@ -49,7 +53,10 @@ void experiment(const ExperimentArgs& args) {
   std::optional<std::int64_t> experiment_id;
   if (!args.no_db) {
     try {
-      store = std::make_unique<rt::RunStore>(args.db);
+      store = std::make_unique<rt::RunStore>(
+          args.db, rt::RunStoreOptions{.read_only = false,
+                                       .lock_wait = std::chrono::milliseconds(
+                                           std::llround(args.db_wait_s * 1000.0))});
       const nlohmann::json parameters = {{"seeds", args.seeds},
                                          {"first_seed", args.first_seed},
                                          {"steps", args.steps},
@@ -62,14 +69,21 @@ void experiment(const ExperimentArgs& args) {
   }
   Progress progress("experiment");
   rt::ExperimentResult result;
+  std::size_t runs_not_in_store = 0;
   try {
     result = rt::run_experiment(options, [&](std::size_t i, std::size_t n,
                                              const rt::ExperimentRun& r, const rt::TeamRun& run) {
       const std::string label =
           fmt::format("experiment {}: {} brigades, maxAsked {}, seed {}, chief {}",
                       experiment_id.value_or(0), r.brigades, r.max_asked, r.seed, r.chief);
+      // A run the store cannot take goes to a side store, and the experiment goes on: a
+      // computed run is never lost (issue 10, item 11).
       if (store) {
-        store->save_run(run, label, now_stamp(), experiment_id);
+        const SavedRun saved = save_run_or_set_aside("experiment", *store, args.db, run, label,
+                                                     now_stamp(), experiment_id);
+        if (!saved.id || saved.set_aside) {
+          ++runs_not_in_store;
+        }
       }
       progress.update(
           i, n,
@@ -83,20 +97,35 @@ void experiment(const ExperimentArgs& args) {
   }
   progress.finish();
   const std::string json = rt::experiment_json(result);
+  bool finished = true;
   if (store) {
-    store->finish_experiment(*experiment_id, json);
+    try {
+      store->finish_experiment(*experiment_id, json);
+    } catch (const rt::StoreError& e) {
+      // The tables are printed below all the same; `rapteam report` recomputes them from the runs.
+      std::fprintf(stderr, "rapteam experiment: could not store the tables in %s: %s\n",
+                   args.db.c_str(), e.what());
+      finished = false;
+    }
   }
   if (args.svg) {
     write_file("experiment", *args.svg, rt::experiment_svg(result));
   }
   if (args.json) {
     std::printf("%s\n", json.c_str());
-    return;
+  } else {
+    std::printf("%s", rt::format_tables(result).c_str());
+    if (experiment_id) {
+      std::printf("\nstored as experiment %lld in %s (rapteam report %s)\n",
+                  static_cast<long long>(*experiment_id), args.db.c_str(), args.db.c_str());
+    }
   }
-  std::printf("%s", rt::format_tables(result).c_str());
-  if (experiment_id) {
-    std::printf("\nstored as experiment %lld in %s (rapteam report %s)\n",
-                static_cast<long long>(*experiment_id), args.db.c_str(), args.db.c_str());
+  if (runs_not_in_store > 0 || !finished) {
+    if (runs_not_in_store > 0) {
+      std::fprintf(stderr, "rapteam experiment: %zu run(s) are not in %s (see above)\n",
+                   runs_not_in_store, args.db.c_str());
+    }
+    throw CLI::RuntimeError(command::kExitFailed);
   }
 }
 
@@ -124,6 +153,11 @@ void add_experiment_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--db", args->db, "SQLite file the runs are stored in")->capture_default_str();
   cmd->add_flag("--no-db", args->no_db, "Do not store the runs");
+  cmd->add_option("--db-wait", args->db_wait_s,
+                  "Seconds each save waits for another program that holds --db before the run "
+                  "is stored in a side file (DB.unsaved-STAMP.db) instead")
+      ->check(CLI::Range(0.0, 86400.0))
+      ->capture_default_str();
   cmd->add_flag("--json", args->json, "Print every run and the tables as JSON");
   cmd->add_option("--svg", args->svg, "Write a chart of Tables 1 and 2 to this file");
   cmd->callback([args] { experiment(*args); });

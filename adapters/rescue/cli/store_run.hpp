@@ -23,11 +23,14 @@ struct SavedRun {
 /// "<db>.unsaved-<stamp>.db": the side store of a run --db did not take.
 std::string side_store_name(const std::string& db, const std::string& stamp);
 
-/// Saves `run` in `store` (the file `db`). If that throws, says so on stderr ("rapteam CMD:
-/// could not store the run in DB: ...; it is stored in SIDE instead") and saves it in a new side
-/// store; if that fails too, says that the run is not stored (its summary has been printed).
+/// Saves `run` in `store` (the file `db`), as a run of `experiment` if given. If that throws,
+/// says so on stderr ("rapteam CMD: could not store the run in DB: ...; it is stored in SIDE
+/// instead") and saves it in a side store (a run alone there, its label naming the experiment;
+/// the runs of one experiment set aside in the same second share one side store); if that fails
+/// too, says that the run is not stored (its summary has been printed).
 SavedRun save_run_or_set_aside(std::string_view command, rescue_team::RunStore& store,
                                const std::string& db, const rescue_team::TeamRun& run,
-                               const std::string& label, const std::string& created);
+                               const std::string& label, const std::string& created,
+                               std::optional<std::int64_t> experiment = std::nullopt);
 
 }  // namespace rapteam::cli::rescue
