@@ -1,10 +1,12 @@
 // The bounds of an SDV request (issue 10, items 4, 6, 18 and 19): its size, its voter names, its
 // distinct interest-function shapes, and sigma and the image sides checked in their own terms,
 // each with a message that names the field; and the memory a request at the input limit takes.
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -106,16 +108,149 @@ TEST(SdvSigma, AHugeSigmaIsTooLargeAndASubnormalOneTooSmallNotNonFiniteOrNonPosi
             "sigma: sigma must be positive, found 0");
 }
 
-TEST(SdvSigma, ImageSidesOutsideTheSupportedRangeAreRefusedNamingTheSide) {
-  // Before: a 1e308 x 1e-308 image was accepted and answered "majority: null" beside its votel.
-  EXPECT_EQ(error_of(one_vote(R"("width": 1e308, "height": 1e-308, "sigma": 1)")),
-            "width: 1e+308 is outside the supported image sides [1e-50, 1e50]");
-  EXPECT_EQ(error_of(one_vote(R"("width": 10, "height": 1e-308, "sigma": 1)")),
-            "height: 1e-308 is outside the supported image sides [1e-50, 1e50]");
+TEST(SdvSigma, ImageAreasThatNoDoubleHoldsAreRefusedNamingTheArea) {
+  // Before: the sides themselves were limited to [1e-50, 1e50], refusing a valid 1e308-wide image.
+  EXPECT_EQ(error_of(one_vote(R"("width": 1e308, "height": 1e308, "sigma": 1)")),
+            "width x height: the image area 1e+308 x 1e+308 is larger than the largest double "
+            "(1.7976931348623157e308)");
+  EXPECT_EQ(error_of(one_vote(R"("width": 1e-300, "height": 1e-300, "sigma": 1e-301)")),
+            "width x height: the image area 1e-300 x 1e-300 is smaller than 2^-1000 (9.33e-302), "
+            "where densities per unit area overflow");
+  EXPECT_EQ(error_of(one_vote(R"("width": 0, "height": 1, "sigma": 1)")),
+            "width: must be positive, found 0");
+}
+
+// Runs a request and reads back its output.
+nlohmann::json output_of(const std::string& json) {
+  const ParsedRequest parsed = parse_analysis_request(json);
+  EXPECT_TRUE(parsed) << parsed.error();
+  if (!parsed) {
+    return {};
+  }
+  const ImageAnalysis analysis = analyze_request(parsed.value());
+  return nlohmann::json::parse(format_analysis(parsed.value(), analysis, 0.0, -1));
+}
+
+std::string number(double v) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+// A request for a w x h image with votes at fractions of the sides, sigma `sigma`; with
+// `covariance` (a, b, c), every vote has [[a, b], [b, c]] instead.
+std::string scaled_request(double w, double h, double sigma, const double* covariance = nullptr) {
+  const std::string shape = covariance == nullptr
+                                ? std::string()
+                                : R"(, "covariance": [[)" + number(covariance[0]) + ", " +
+                                      number(covariance[1]) + "], [" + number(covariance[1]) +
+                                      ", " + number(covariance[2]) + "]]";
+  const double at[][2] = {{0.2, 0.5}, {0.25, 0.5}, {0.3, 0.5}, {0.75, 0.25}, {0.8, 0.3}};
+  std::string votes;
+  int i = 0;
+  for (const auto& p : at) {
+    votes += std::string(votes.empty() ? "" : ", ") + R"({"voter": "v)" + std::to_string(i++) +
+             R"(", "x": )" + number(p[0] * w) + R"(, "y": )" + number(p[1] * h) + R"(, "t": 0)" +
+             shape + "}";
+  }
+  return R"({"width": )" + number(w) + R"(, "height": )" + number(h) +
+         R"(, "grid": 16, "sigma": )" + number(sigma) + R"(, "votes": [)" + votes + "]}";
+}
+
+// `a` is `b` with lengths times 2^ex along x and 2^ey along y: the same regions, votes and
+// majority, and areas, bounding boxes and the threshold scaled exactly.
+void expect_scaled(const nlohmann::json& a, const nlohmann::json& b, int ex, int ey) {
+  ASSERT_FALSE(a.is_null());
+  ASSERT_FALSE(b.is_null());
+  EXPECT_EQ(a["majority"], b["majority"]);
+  EXPECT_EQ(a["voters"], b["voters"]);
+  EXPECT_EQ(a["collaboration"], b["collaboration"]);
+  EXPECT_EQ(std::ldexp(a["threshold"].get<double>(), ex + ey), b["threshold"].get<double>());
+  ASSERT_EQ(a["regions"].size(), b["regions"].size());
+  for (std::size_t i = 0; i < a["regions"].size(); ++i) {
+    const nlohmann::json& ra = a["regions"][i];
+    const nlohmann::json& rb = b["regions"][i];
+    EXPECT_EQ(ra["cells"], rb["cells"]);
+    EXPECT_EQ(ra["votes"], rb["votes"]);
+    EXPECT_EQ(ra["density_ratio"], rb["density_ratio"]);
+    EXPECT_EQ(std::ldexp(ra["area"].get<double>(), -(ex + ey)), rb["area"].get<double>());
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(std::ldexp(ra["bbox"][k].get<double>(), k % 2 == 0 ? -ex : -ey),
+                rb["bbox"][k].get<double>());
+    }
+  }
+}
+
+TEST(SdvScale, ALargeImageGivesTheAnswerOfTheUnitImageScaledBackExactly) {
+  // 2^200 x 2^190 against the unscaled 1 x 2^-10 image: the rescaled analysis is the unchanged one.
+  const nlohmann::json unit = output_of(scaled_request(1.0, 0x1p-10, 0.05));
+  expect_scaled(output_of(scaled_request(0x1p200, 0x1p190, 0x1p200 * 0.05)), unit, 200, 200);
+  EXPECT_FALSE(unit["majority"].is_null());
+}
+
+TEST(SdvScale, ACorrelatedCovarianceOnALargeImageIsRescaledExactly) {
+  const double unit_shape[] = {0.0025, 0.0003, 0.0016};
+  const double k2 = 0x1p400;  // (2^200)^2
+  const double large_shape[] = {unit_shape[0] * k2, unit_shape[1] * k2, unit_shape[2] * k2};
+  const nlohmann::json unit = output_of(scaled_request(1.0, 0x1p-10, 0.05, unit_shape));
+  expect_scaled(output_of(scaled_request(0x1p200, 0x1p190, 0x1p200 * 0.05, large_shape)), unit, 200,
+                200);
+  EXPECT_FALSE(unit["majority"].is_null());
+}
+
+TEST(SdvScale, ATinyImageGivesTheAnswerOfTheUnitImageScaledBackExactly) {
+  const nlohmann::json unit = output_of(scaled_request(1.0, 0x1p-10, 0.05));
+  expect_scaled(output_of(scaled_request(0x1p-200, 0x1p-210, 0x1p-200 * 0.05)), unit, -200, -200);
+}
+
+TEST(SdvScale, A1e308WideImageGivesTheAnswerOfTheSameImageScaledDownExactly) {
+  // 2^1023 (about 9e307) x 2^-23 against 2^23 x 2^-1023 (the same image times 2^-1000): only an
+  // image this thin has an area a double holds.
+  const nlohmann::json wide = output_of(scaled_request(0x1p1023, 0x1p-23, 0x1p1020));
+  const nlohmann::json narrow = output_of(scaled_request(0x1p23, 0x1p-1023, 0x1p20));
+  expect_scaled(wide, narrow, 1000, 1000);
+  ASSERT_FALSE(wide["majority"].is_null());
+  EXPECT_TRUE(wide["voters"][0]["in_majority"].get<bool>());
+  const nlohmann::json exact = output_of(scaled_request(1e308, 1e-8, 1e307));
+  EXPECT_FALSE(exact["majority"].is_null());
+  EXPECT_GT(exact["threshold"].get<double>(), 0.0);
+}
+
+// The majority region exists, holds votes, and exactly its votes are reported in_majority.
+void expect_majority_holding_votes(const nlohmann::json& out) {
+  ASSERT_FALSE(out.is_null());
+  ASSERT_FALSE(out["majority"].is_null());
+  const nlohmann::json& region = out["regions"][out["majority"].get<int>() - 1];
+  EXPECT_GT(region["votes"].get<int>(), 0);
+  int in_majority = 0;
+  for (const nlohmann::json& voter : out["voters"]) {
+    in_majority += voter["in_majority"].get<bool>() ? 1 : 0;
+  }
+  EXPECT_EQ(in_majority, region["votes"].get<int>());
+  EXPECT_GT(out["threshold"].get<double>(), 0.0);
+  EXPECT_TRUE(std::isfinite(out["threshold"].get<double>()));
+  EXPECT_GT(region["area"].get<double>(), 0.0);
+  EXPECT_TRUE(std::isfinite(region["area"].get<double>()));
+}
+
+TEST(SdvScale, A1e308By1eMinus308ImageHasAMajorityHoldingItsVotes) {
+  // Before: answered "majority: null" beside its votel; then refused as outside [1e-50, 1e50].
+  for (const double sigma : {1e307, 1e300, 1e260}) {
+    SCOPED_TRACE(sigma);
+    expect_majority_holding_votes(output_of(scaled_request(1e308, 1e-308, sigma)));
+  }
+}
+
+TEST(SdvScale, ATinyImageHasAMajorityHoldingItsVotes) {
+  for (const double sigma : {0.05, 1e-30}) {
+    SCOPED_TRACE(sigma);
+    expect_majority_holding_votes(output_of(scaled_request(1e-300, 1.0, sigma)));
+    expect_majority_holding_votes(output_of(scaled_request(1e-300, 0.1, sigma * 0.1)));
+  }
 }
 
 TEST(SdvSigma, ImagesAtTheEndsOfTheSupportedRangeGiveAMajorityHoldingTheVote) {
-  for (const char* side : {"1e50", "1e-50", "1e-9"}) {
+  for (const char* side : {"1e50", "1e-50", "1e-9", "1e150", "1e-150"}) {
     const std::string s = side;
     // Every vote has its own sigma (no default) a tenth of the side.
     const ParsedRequest parsed = parse_analysis_request(

@@ -128,7 +128,50 @@ const Json& required(const Json& object, const char* key, const std::string& whe
   return *it;
 }
 
-Covariance covariance_of(const Json& v, const std::string& name, double image_side) {
+// How the request's lengths map into the frame the analysis runs in (AnalysisRequest::scale_x,
+// scale_y): multiplication by a power of two, exact while the result is a normal double (a
+// subnormal side, scaled up, is exact too).
+struct Frame {
+  int ex = 0;
+  int ey = 0;
+  const ImageGrid* grid = nullptr;  // the grid in the frame
+
+  [[nodiscard]] bool scaled() const { return ex != 0 || ey != 0; }
+  // A variance along an axis of frame side `side`, capped where the normal is flat over that side
+  // to within rounding (kMaxSigmaPerImageSide): a side much shorter than the other can be far
+  // below sigma, whose bound is relative to the larger side.
+  [[nodiscard]] static double capped(double variance, double side) {
+    const double cap = kMaxSigmaPerImageSide * side;
+    return variance <= cap * cap ? variance : cap * cap;
+  }
+  // `c` (input units, already checked) in the frame.
+  [[nodiscard]] Covariance of(const Covariance& c) const {
+    if (!scaled()) {
+      return c;
+    }
+    const double xx = capped(std::ldexp(c.xx, -2 * ex), grid->width);
+    const double yy = capped(std::ldexp(c.yy, -2 * ey), grid->height);
+    const double xy =
+        c.xy == 0.0 ? 0.0
+                    : c.xy / (std::sqrt(c.xx) * std::sqrt(c.yy)) * (std::sqrt(xx) * std::sqrt(yy));
+    const double exact_xy = std::ldexp(c.xy, -(ex + ey));
+    const bool exact = xx == std::ldexp(c.xx, -2 * ex) && yy == std::ldexp(c.yy, -2 * ey);
+    return {xx, exact ? exact_xy : xy, yy};
+  }
+  // The isotropic N(v, sigma^2 I) (input units, checked) in the frame: sigma is scaled per axis
+  // before it is squared, so that a sigma near the largest double never overflows.
+  [[nodiscard]] Covariance isotropic(double sigma) const {
+    if (!scaled()) {
+      return Covariance::isotropic(sigma);
+    }
+    const double sx = std::ldexp(sigma, -ex);
+    const double sy = std::ldexp(sigma, -ey);
+    return {capped(sx * sx, grid->width), 0.0, capped(sy * sy, grid->height)};
+  }
+};
+
+Covariance covariance_of(const Json& v, const std::string& name, double image_side,
+                         const Frame& frame) {
   const auto bad = [&name] {
     return InputError(name + ": expected a symmetric 2x2 matrix [[a, b], [b, c]]");
   };
@@ -147,19 +190,27 @@ Covariance covariance_of(const Json& v, const std::string& name, double image_si
   if (const std::string problem = covariance_problem(cov, image_side); !problem.empty()) {
     throw InputError(name + ": " + problem);
   }
-  return cov;
+  return frame.of(cov);
 }
 
-Covariance sigma_of(const Json& v, const std::string& name, double image_side) {
+Covariance sigma_of(const Json& v, const std::string& name, double image_side, const Frame& frame) {
   const double sigma = finite_number(v, name);
   if (const std::string problem = sigma_problem(sigma, image_side); !problem.empty()) {
     throw InputError(name + ": " + problem + ", found " + number_text(sigma));
+  }
+  if (frame.scaled()) {
+    return frame.isotropic(sigma);
   }
   const Covariance cov = Covariance::isotropic(sigma);
   if (const std::string problem = covariance_problem(cov, image_side); !problem.empty()) {
     throw InputError(name + ": " + problem);
   }
   return cov;
+}
+
+// The exponent that brings a side into [1, 2), or 0 when it is comfortable as it is.
+int scale_exponent(double side) {
+  return side >= kMinUnscaledSide && side <= kMaxUnscaledSide ? 0 : std::ilogb(side);
 }
 
 // The shapes the analysis will build kernels for, the default first, checked while parsing so
@@ -237,12 +288,30 @@ AnalysisRequest parse(std::string_view text) {
   if (root.contains("subcell")) {
     grid.subcell = integer_in(root["subcell"], "subcell", 1, kMaxSubcell);
   }
+  if (const double area = grid.width * grid.height; !std::isfinite(area)) {
+    throw InputError("width x height: the image area " + number_text(grid.width) + " x " +
+                     number_text(grid.height) +
+                     " is larger than the largest double (1.7976931348623157e308)");
+  } else if (area < kMinImageArea) {
+    throw InputError(
+        "width x height: the image area " + number_text(grid.width) + " x " +
+        number_text(grid.height) +
+        " is smaller than 2^-1000 (9.33e-302), where densities per unit area overflow");
+  }
+  // Sigma is checked against the sides as given; everything else is then held in the frame.
+  const double side = std::max(grid.width, grid.height);
+  const double input_width = grid.width;
+  const double input_height = grid.height;
+  Frame frame{scale_exponent(grid.width), scale_exponent(grid.height), &grid};
+  request.scale_x = frame.ex;
+  request.scale_y = frame.ey;
+  grid.width = std::ldexp(grid.width, -frame.ex);
+  grid.height = std::ldexp(grid.height, -frame.ey);
   try {
     validate(grid);
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
-  const double side = std::max(grid.width, grid.height);
 
   ConsensusOptions& c = request.consensus;
   if (root.contains("cut")) {
@@ -293,7 +362,10 @@ AnalysisRequest parse(std::string_view text) {
   }
   const bool has_sigma = root.contains("sigma");
   if (has_sigma) {
-    request.covariance = sigma_of(root["sigma"], "sigma", side);
+    request.covariance = sigma_of(root["sigma"], "sigma", side, frame);
+  } else if (frame.scaled()) {
+    // No vote uses the default shape, but the ensemble builds it: sigma as large as the image.
+    request.covariance = frame.isotropic(side);
   } else if (!sigma_problem(1.0, side).empty()) {
     // No vote uses the default shape, but the ensemble builds it: on an image far from unit
     // size, sigma 1 is out of range, so the default is as wide as the image instead.
@@ -335,22 +407,25 @@ AnalysisRequest parse(std::string_view text) {
     votel.at.x = finite_number(required(v, "x", where + ": "), where + ".x");
     votel.at.y = finite_number(required(v, "y", where + ": "), where + ".y");
     votel.t = finite_number(required(v, "t", where + ": "), where + ".t");
-    if (votel.at.x < 0.0 || votel.at.x > grid.width) {
+    if (votel.at.x < 0.0 || votel.at.x > input_width) {
       throw InputError(where + ".x: " + number_text(votel.at.x) +
-                       " is outside the image width [0, " + number_text(grid.width) + "]");
+                       " is outside the image width [0, " + number_text(input_width) + "]");
     }
-    if (votel.at.y < 0.0 || votel.at.y > grid.height) {
+    if (votel.at.y < 0.0 || votel.at.y > input_height) {
       throw InputError(where + ".y: " + number_text(votel.at.y) +
-                       " is outside the image height [0, " + number_text(grid.height) + "]");
+                       " is outside the image height [0, " + number_text(input_height) + "]");
+    }
+    if (frame.scaled()) {
+      votel.at = {std::ldexp(votel.at.x, -frame.ex), std::ldexp(votel.at.y, -frame.ey)};
     }
     if (v.contains("sigma") && v.contains("covariance")) {
       throw InputError(where + ": give either \"sigma\" or \"covariance\", not both");
     }
     if (v.contains("sigma")) {
-      votel.covariance = sigma_of(v["sigma"], where + ".sigma", side);
+      votel.covariance = sigma_of(v["sigma"], where + ".sigma", side, frame);
       shapes.add(*votel.covariance, where + ".sigma");
     } else if (v.contains("covariance")) {
-      votel.covariance = covariance_of(v["covariance"], where + ".covariance", side);
+      votel.covariance = covariance_of(v["covariance"], where + ".covariance", side, frame);
       shapes.add(*votel.covariance, where + ".covariance");
     } else if (!has_sigma) {
       throw InputError(where +
@@ -511,18 +586,22 @@ ImageAnalysis analyze_request(const AnalysisRequest& request) {
 
 namespace {
 
-OrderedJson consensus_json(const Consensus& consensus) {
+// `consensus` in a frame scaled by 2^-ex along x and 2^-ey along y, written in input units (ex
+// = ey = 0: as it is).
+OrderedJson consensus_json(const Consensus& consensus, int ex = 0, int ey = 0) {
+  const auto x = [ex](double v) { return std::ldexp(v, ex); };
+  const auto y = [ey](double v) { return std::ldexp(v, ey); };
   OrderedJson out;
-  out["threshold"] = consensus.threshold;
+  out["threshold"] = std::ldexp(consensus.threshold, -(ex + ey));
   OrderedJson regions = OrderedJson::array();
   for (const Region& r : consensus.regions) {
     OrderedJson region;
     region["label"] = r.label;
     region["cells"] = r.cells;
-    region["area"] = r.area;
+    region["area"] = std::ldexp(r.area, ex + ey);
     region["votes"] = r.votes;
     region["density_ratio"] = r.density_ratio;
-    region["bbox"] = {r.bbox.x0, r.bbox.y0, r.bbox.x1, r.bbox.y1};
+    region["bbox"] = {x(r.bbox.x0), y(r.bbox.y0), x(r.bbox.x1), y(r.bbox.y1)};
     regions.push_back(std::move(region));
   }
   out["regions"] = std::move(regions);
@@ -535,7 +614,7 @@ OrderedJson consensus_json(const Consensus& consensus) {
 
 std::string format_analysis(const AnalysisRequest& request, const ImageAnalysis& analysis,
                             double elapsed_us, int indent) {
-  OrderedJson out = consensus_json(analysis.consensus);
+  OrderedJson out = consensus_json(analysis.consensus, request.scale_x, request.scale_y);
   OrderedJson voters = OrderedJson::array();
   for (std::size_t i = 0; i < request.votes.size(); ++i) {
     OrderedJson voter;

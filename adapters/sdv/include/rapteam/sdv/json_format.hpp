@@ -45,8 +45,24 @@ struct AnalysisRequest {
   std::vector<std::uint64_t> voter_hashes;
   /// Whether some vote carries its own covariance (the analysis then reads `votes` for shapes).
   bool shaped = false;
+  /// The frame the request is held in (docs/sdv.md, "Input ranges"): grid.width, x positions and
+  /// x extents are the input's times 2^-scale_x, and likewise y with scale_y. The parser sets them
+  /// to 0 (no scaling, bit-for-bit the input) for a side within [kMinUnscaledSide,
+  /// kMaxUnscaledSide] and otherwise to std::ilogb of the side, so that the analysis never squares
+  /// an extreme length; format_analysis() writes its output back in input units. 0 for a request
+  /// built by hand.
+  int scale_x = 0;
+  int scale_y = 0;
   std::size_t votes_read = 0;  ///< votes in the input, before later ones replaced earlier ones
 };
+
+/// Image sides in [kMinUnscaledSide, kMaxUnscaledSide] are analysed as given; a side outside is
+/// rescaled exactly by a power of two (AnalysisRequest::scale_x, scale_y).
+inline constexpr double kMinUnscaledSide = 0x1p-60;
+inline constexpr double kMaxUnscaledSide = 0x1p60;
+/// Smallest image area width * height accepted: the densities per unit area of the output (at
+/// most cells / area) then stay finite. The largest is the largest finite double.
+inline constexpr double kMinImageArea = 0x1p-1000;
 
 /// Either a request or the reason there is none ("votes[2].x: 700 is outside the image width
 /// [0, 640]", ...).
@@ -66,7 +82,8 @@ using ParsedRequest = Checked<AnalysisRequest>;
 void replace_voters(AnalysisRequest& request);
 
 /// The analysis of a request: the ensemble, its consensus, and for every vote of the request
-/// whether its votel lies in the majority region.
+/// whether its votel lies in the majority region. Lengths, areas and densities are in the frame
+/// of the request (AnalysisRequest::scale_x, scale_y; the input's units unless it was rescaled).
 struct ImageAnalysis {
   Ensemble ensemble;
   Consensus consensus;
@@ -78,7 +95,8 @@ struct ImageAnalysis {
 [[nodiscard]] ImageAnalysis analyze_request(const AnalysisRequest& request);
 
 /// The output format: threshold, regions by label, majority, collaboration, voters in request
-/// order, elapsed_us. `indent` < 0 prints on one line.
+/// order, elapsed_us; lengths, areas and densities in the input's units (undoing the request's
+/// scale_x and scale_y exactly). `indent` < 0 prints on one line.
 [[nodiscard]] std::string format_analysis(const AnalysisRequest& request,
                                           const ImageAnalysis& analysis, double elapsed_us,
                                           int indent = 2);
