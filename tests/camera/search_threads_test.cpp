@@ -26,7 +26,7 @@ TEST(SearchThreads, MoreThanTheCapIsAnInputErrorBeforeAnyThreadStarts) {
 }
 
 // Virtual memory in use by this process, in bytes (the first field of /proc/self/statm).
-long long virtual_size() {
+[[maybe_unused]] long long virtual_size() {  // unused where the test skips (sanitizers)
   std::ifstream statm("/proc/self/statm");
   long long pages = 0;
   statm >> pages;
