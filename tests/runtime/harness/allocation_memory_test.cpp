@@ -21,6 +21,10 @@ TEST(AllocationWorkloadMemory, TheLargestAllowedWorkloadIsEstimatedWithinTheBudg
 }
 
 TEST(AllocationWorkloadMemory, TheEstimateCoversTheMeasuredPeakOfARun) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP()
+      << "a sanitizer's shadow memory is not the program's: the estimate is for release builds";
+#endif
   // Measured in a child, in the heavier shape (every role travels from the observer).
   AllocationWorkload w;
   w.proxies = 4000;
