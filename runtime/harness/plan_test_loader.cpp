@@ -29,52 +29,6 @@ Written written(const xml::Attribute& a) {
   return Written{a.value, a.where};
 }
 
-/// A field value as written: Type says which, else true/false is a bool, a whole number an
-/// integer, a decimal number a real, anything else a string.
-std::optional<Value> field_value(const std::string& text, const std::string& type) {
-  auto as_integer = [&]() -> std::optional<Value> {
-    std::int64_t v = 0;
-    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
-      return std::nullopt;
-    }
-    return Value(v);
-  };
-  auto as_real = [&]() -> std::optional<Value> {
-    double v = 0;
-    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
-      return std::nullopt;
-    }
-    return Value(v);
-  };
-  auto as_bool = [&]() -> std::optional<Value> {
-    std::string lower = text;
-    std::transform(lower.begin(), lower.end(), lower.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (lower == "true")
-      return Value(true);
-    if (lower == "false")
-      return Value(false);
-    return std::nullopt;
-  };
-  if (type == "string")
-    return Value(text);
-  if (type == "bool")
-    return as_bool();
-  if (type == "integer")
-    return as_integer();
-  if (type == "real")
-    return as_real();
-  if (auto b = as_bool())
-    return b;
-  if (auto i = as_integer())
-    return i;
-  if (auto r = as_real())
-    return r;
-  return Value(text);
-}
-
 /// Splits a list attribute ("brigade-1 brigade-2", commas allowed too) into its names, each
 /// located at its own column (the value's column plus its offset, for a value on one line).
 std::vector<Written> list_of(const xml::Attribute& a) {

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <rapteam/testing/plan_test_model.hpp>
 #include <rapteam/testing/team_harness.hpp>
 #include <rapteam/testing/team_script.hpp>
 #include <rapteam/top/loader.hpp>
@@ -33,49 +34,6 @@ const xml::Schema& team_script_schema() {
 std::string attr(const Element& e, std::string_view name) {
   const auto* a = e.attribute(name);
   return a != nullptr ? a->value : std::string();
-}
-
-/// A field value as written, by the rule of plan tests (docs/testing-plans.md): Type says which;
-/// else true/false is a bool, a whole number an integer, a decimal number a real, else a string.
-std::optional<Value> field_value(const std::string& text, const std::string& type) {
-  auto number = [&](auto v) -> std::optional<Value> {
-    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
-      return std::nullopt;
-    }
-    return Value(v);
-  };
-  auto boolean = [&]() -> std::optional<Value> {
-    if (text == "true") {
-      return Value(true);
-    }
-    if (text == "false") {
-      return Value(false);
-    }
-    return std::nullopt;
-  };
-  if (type == "string") {
-    return Value(text);
-  }
-  if (type == "bool") {
-    return boolean();
-  }
-  if (type == "integer") {
-    return number(std::int64_t{0});
-  }
-  if (type == "real") {
-    return number(0.0);
-  }
-  if (auto b = boolean()) {
-    return b;
-  }
-  if (auto i = number(std::int64_t{0})) {
-    return i;
-  }
-  if (auto r = number(0.0)) {
-    return r;
-  }
-  return Value(text);
 }
 
 /// Every number of the script through the bounded attribute reader: located errors at load.

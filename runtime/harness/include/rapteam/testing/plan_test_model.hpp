@@ -81,4 +81,10 @@ struct PlanTestSuite {
   std::vector<PlanTestCase> tests;
 };
 
+/// A <Field> value as written, by the one rule of plan tests and team scripts
+/// (docs/testing-plans.md): Type ("bool", "integer", "real", "string") says which; without it,
+/// true/false (any case) is a bool, a whole number an integer, a decimal number a real, anything
+/// else a string. Empty when the text is not of the Type given.
+std::optional<Value> field_value(const std::string& text, const std::string& type);
+
 }  // namespace rapteam::testing
