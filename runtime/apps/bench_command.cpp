@@ -40,7 +40,7 @@ void add_bench_command(CLI::App& app) {
   allocate->callback([workload, max_asked, quiet] {
     // The range `rapteam run` allows: a share of the team above 100 % means nothing.
     auto parsed = top::MaxAsked::parse(*max_asked);
-    if (!parsed || (parsed->kind == top::MaxAsked::Kind::Percent && parsed->value > 100.0)) {
+    if (!parsed) {
       std::fprintf(stderr,
                    "rapteam bench allocate: --max-asked must be a count (3), a percentage from "
                    "0%% to 100%% (50%%) or infinite; found '%s'\n",

@@ -110,7 +110,8 @@ class Loader {
     if (const auto* a = e.attribute("MaxAsked")) {
       s.max_asked = written(*a);
       if (!top::MaxAsked::parse(a->value)) {
-        error(a->where, fmt::format("MaxAsked '{}' is not a count, a percentage or 'infinite' "
+        error(a->where, fmt::format("MaxAsked '{}' is not a count, a percentage from 0% to 100% or "
+                                    "'infinite' "
                                     "(\"3\", \"50%\", \"infinite\")",
                                     a->value));
       }

@@ -46,7 +46,7 @@ void check_numbers(const Element& e, std::vector<Diagnostic>& errors) {
   (void)reader.real("Loss", {.min = 0, .max = 1});
   if (const auto* a = e.attribute("MaxAsked"); a != nullptr) {
     const auto parsed = top::MaxAsked::parse(a->value);
-    if (!parsed || (parsed->kind == top::MaxAsked::Kind::Percent && parsed->value > 100.0)) {
+    if (!parsed) {
       errors.push_back(
           {a->value_where, fmt::format("MaxAsked must be a count (3), a percentage from 0% to 100% "
                                        "(50%) or infinite; found '{}'",

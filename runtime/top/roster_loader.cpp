@@ -68,7 +68,7 @@ class RosterReader {
     t.where = e.where;
     if (const auto text = a.string("MaxAsked")) {
       const auto parsed = MaxAsked::parse(*text);
-      if (!parsed || (parsed->kind == MaxAsked::Kind::Percent && parsed->value > 100.0)) {
+      if (!parsed) {
         errors_.push_back({e.attribute("MaxAsked")->value_where,
                            fmt::format("attribute 'MaxAsked' of <Team> must be a count of RAPs "
                                        "(\"3\"), a percentage of the capable RAPs from 0% to "

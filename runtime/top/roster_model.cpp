@@ -47,7 +47,8 @@ std::optional<MaxAsked> MaxAsked::parse(std::string_view text) {
     return std::nullopt;
   }
   if (percent) {
-    return MaxAsked::percent(value);
+    // A share of the team above all of it means nothing: refused here, for every reader.
+    return value <= 100.0 ? std::optional(MaxAsked::percent(value)) : std::nullopt;
   }
   // A count is an int (a team has fewer RAPs than that); a larger one would not convert.
   if (value != std::floor(value) || value > std::numeric_limits<int>::max()) {

@@ -69,7 +69,7 @@ void run(const RunArgs& args) {
   }
   if (args.max_asked) {
     const auto parsed = top::MaxAsked::parse(*args.max_asked);
-    if (!parsed || (parsed->kind == top::MaxAsked::Kind::Percent && parsed->value > 100.0)) {
+    if (!parsed) {
       fail("run",
            fmt::format("--max-asked must be a count (3), a percentage from 0% to 100% "
                        "(50%) or infinite; found '{}'",

@@ -129,8 +129,12 @@ TEST(PlanTestChecker, AnUnknownTemplateInExpectPlansIsAnError) {
 TEST(PlanTestChecker, AMaxAskedThatIsNoCountPercentageOrInfiniteIsLocatedAtTheAttribute) {
   const auto text = errors_of("maxasked", R"(    <Setup MaxAsked="lots"/>
     <Settle/>)");
-  EXPECT_THAT(text, HasSubstr(":5:12: error: MaxAsked 'lots' is not a count, a percentage or "
-                              "'infinite'"));
+  EXPECT_THAT(text, HasSubstr(":5:12: error: MaxAsked 'lots' is not a count, a percentage from "
+                              "0% to 100% or 'infinite'"));
+  // As in a roster: a share of the team above all of it is refused too.
+  EXPECT_THAT(errors_of("maxasked-over", R"(    <Setup MaxAsked="150%"/>
+    <Settle/>)"),
+              HasSubstr(":5:12: error: MaxAsked '150%' is not a count"));
 }
 
 TEST(PlanTestChecker, AnUnknownInstantiationPolicyIsAnErrorWithADidYouMean) {

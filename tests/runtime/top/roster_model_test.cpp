@@ -11,6 +11,14 @@ TEST(MaxAsked, ACountBeyondAnIntIsRefusedNotConverted) {
   EXPECT_FALSE(MaxAsked::parse("1844674407370955161609551616").has_value());
 }
 
+// Every reader (roster, scenario, plan test, team script, run and bench options) refused a share
+// above 100 % on its own, and the plan-test loader did not; the parser refuses it for all.
+TEST(MaxAsked, APercentageAboveAHundredIsRefusedByTheParserItself) {
+  EXPECT_EQ(MaxAsked::parse("100%")->value, 100.0);
+  EXPECT_FALSE(MaxAsked::parse("100.5%").has_value());
+  EXPECT_FALSE(MaxAsked::parse("1000%").has_value());
+}
+
 TEST(MaxAsked, ParsesTheThreeFormsTheSeedUses) {
   EXPECT_EQ(MaxAsked::parse("0%")->kind, MaxAsked::Kind::Percent);
   EXPECT_EQ(MaxAsked::parse("100%")->value, 100.0);

@@ -504,7 +504,7 @@ class ScenarioReader {
                          .value_or(t.step_seconds);
     if (auto text = a.string("MaxAsked")) {
       const auto parsed = top::MaxAsked::parse(*text);
-      if (!parsed || (parsed->kind == top::MaxAsked::Kind::Percent && parsed->value > 100.0)) {
+      if (!parsed) {
         errors_.push_back({e.attribute("MaxAsked")->value_where,
                            fmt::format("attribute 'MaxAsked' of <Coordination> must be a count "
                                        "(\"3\"), a percentage from 0% to 100% (\"50%\") or "

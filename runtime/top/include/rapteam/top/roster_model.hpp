@@ -50,7 +50,8 @@ struct MaxAsked {
   static MaxAsked percent(double p) { return {Kind::Percent, p}; }
   static MaxAsked infinite() { return {Kind::Infinite, 0.0}; }
 
-  /// "3", "50%", "infinite"; parse() accepts the same forms (and "inf", "∞").
+  /// "3", "50%", "infinite"; parse() accepts the same forms (and "inf", "∞"): a whole count up
+  /// to INT_MAX, a percentage from 0% to 100%, or infinite; anything else is empty.
   std::string str() const;
   static std::optional<MaxAsked> parse(std::string_view text);
 };
