@@ -3,7 +3,7 @@
 # even be found from a lower one; the CTest check `layers.includes` enforces the same rule over
 # every source of the project.
 #
-#   core -> xml -> top -> semantics -> proxy -> harness -> command
+#   core -> xml -> top -> semantics -> proxy -> net, harness -> command
 #
 # rapteam::runtime is what a deployment links: core to proxy, without the test harness.
 add_subdirectory(core)
@@ -11,6 +11,7 @@ add_subdirectory(xml)
 add_subdirectory(top)
 add_subdirectory(semantics)
 add_subdirectory(proxy)
+add_subdirectory(net)
 
 add_library(rapteam_runtime INTERFACE)
 add_library(rapteam::runtime ALIAS rapteam_runtime)

@@ -31,6 +31,8 @@ LAYERS = {
         ["core", "xml", "top"],
     ),
     "proxy": (["runtime/proxy"], ["rapteam/proxy/", "rapteam/comm/"], RUNTIME[:4]),
+    # Proxies across processes: the wire codec, links and the transports over them.
+    "net": (["runtime/net"], ["rapteam/net/", "rapteam/wire/"], RUNTIME),
     "harness": (["runtime/harness", "runtime/testing"], ["rapteam/testing/", "rapteam/testing.hpp"],
                 RUNTIME),
     "command": (["runtime/command"], ["rapteam/command/"], ["core"]),

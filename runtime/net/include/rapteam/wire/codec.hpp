@@ -1,0 +1,43 @@
+// The codec of the wire format (interfaces/wire-format.md): frames to bytes and back, and the
+// length-prefixed framing of a byte stream (TCP). A datagram-like link (an MQTT message) carries
+// one encoded frame per message, without the prefix.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <rapteam/wire/frame.hpp>
+
+namespace rapteam::wire {
+
+/// The bytes of one frame (no length prefix). Throws DecodeError if the frame could not be
+/// decoded within `limits` (too large), so that nothing is sent that a receiver must refuse.
+std::string encode(const Frame& frame, const Limits& limits = {});
+
+/// The frame in `bytes`. Throws DecodeError (with the reason) for anything that is not one
+/// valid frame within `limits`; never reads past `bytes`, never allocates more than the limits.
+Frame decode(std::string_view bytes, const Limits& limits = {});
+
+/// `encode(frame)` preceded by its length as a 4-byte big-endian unsigned integer.
+std::string encode_for_stream(const Frame& frame, const Limits& limits = {});
+
+/// Cuts a byte stream into frames. Feed it bytes as they arrive; it returns the frames completed.
+/// Throws DecodeError on a length over limits.max_frame_bytes (before buffering it) or a frame
+/// that does not decode; the stream is unusable after that (the link closes the connection).
+class StreamDecoder {
+ public:
+  explicit StreamDecoder(Limits limits = {}) : limits_(limits) {}
+
+  std::vector<Frame> feed(std::string_view bytes);
+
+  /// Bytes received that are not yet a whole frame.
+  std::size_t buffered() const { return buffer_.size(); }
+
+ private:
+  Limits limits_;
+  std::string buffer_;
+};
+
+}  // namespace rapteam::wire
