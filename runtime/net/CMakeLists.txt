@@ -1,6 +1,9 @@
-# Layer net: proxies across processes (issue 12). The wire format's codec (wire/), the Link
-# contract and the reliable transport over it; the TCP and MQTT links live in their own targets
-# (tcp/, mqtt/) so that a deployment links only the one it uses.
+# Layer net: proxies across processes (issue 12). The real-time executor (clock/), the wire
+# format's codec (wire/), the Link contract and the reliable transport over it; the TCP and MQTT
+# links live in their own targets (tcp/, mqtt/) so that a deployment links only the one it uses.
+find_package(Boost 1.74 REQUIRED GLOBAL)
 rapteam_add_library(rapteam_net ALIAS rapteam::net INSTALL SOURCES
+  clock/asio_executor.cpp
   wire/codec.cpp)
-target_link_libraries(rapteam_net PUBLIC rapteam::proxy PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(rapteam_net PUBLIC rapteam::proxy Boost::headers Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
