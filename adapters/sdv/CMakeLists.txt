@@ -9,17 +9,22 @@ rapteam_add_library(rapteam_sdv ALIAS rapteam::sdv INSTALL SOURCES
   src/covariance.cpp
   src/kernel.cpp
   src/ensemble.cpp
+  src/convolution.cpp
   src/threshold.cpp
   src/labelling.cpp
   src/consensus.cpp
   src/leadership.cpp
   src/json_format.cpp
+  src/voter_replacement.cpp
   src/svg.cpp
   src/voting_session.cpp
   src/crowd.cpp
   src/store.cpp)
 target_link_libraries(rapteam_sdv PUBLIC rapteam::core
   PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json rapteam::core_json rapteam::core_sqlite)
+# The convolution's products are rounded and added one by one, in a fixed order, on every
+# instruction set its clones are built for: no fused multiply-add (src/convolution.hpp).
+set_source_files_properties(src/convolution.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 add_library(rapteam_sdv_cli STATIC cli/sdv_command.cpp)
 target_include_directories(rapteam_sdv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)

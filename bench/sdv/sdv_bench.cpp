@@ -7,11 +7,18 @@
 //   BM_AnalyzeRequest:  analyze_request on the parsed input `rapteam sdv` reads for the same
 //                       crowd (rapteam_sdv_workload N): exactly what the command's elapsed_us
 //                       times.
+//   BM_ReplaceVoters, BM_ReplaceVotersBaseline: voter replacement alone, now and before the
+//                       third round (the previous table, kept below as a reference).
+//   BM_AnalyzeRequestReplaceBaseline: BM_AnalyzeRequest with the previous replacement.
 //   BM_AnalyzeRequestBaseline: the same request analysed the way analyze_request did before
 //                       issue 16 (a Placement per vote, Ensemble::assign, find_consensus with
 //                       fresh buffers, membership from the Votel array), for comparison in one run.
 // Run: rapteam_sdv_bench --benchmark_counters_tabular=true
+#include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <map>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -150,6 +157,96 @@ void BM_ReplaceVoters(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_ReplaceVoters)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond);
+
+// replace_voters as it was before this round (issue 16, third round): single-entry linear probing
+// over 32-bit entries (8 bits of tag, 24 of kept index + 1), at most two thirds full, with the
+// first probe of the vote 16 places ahead prefetched. Kept here, verbatim but for names, so that
+// BM_ReplaceVotersBaseline runs it beside replace_voters in the same program.
+void replace_voters_baseline(AnalysisRequest& request) {
+  using Entry = std::uint32_t;
+  constexpr int kIndexBits = 24;
+  constexpr int kTagBits = 8;
+  constexpr Entry kIndexMask = (Entry{1} << kIndexBits) - 1;
+  std::vector<Votel>& votes = request.votes;
+  std::vector<Point>& points = request.points;
+  std::vector<std::uint64_t>& hashes = request.voter_hashes;
+  const bool parallel = points.size() == votes.size();
+  const std::size_t n = votes.size();
+  const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(n + n / 2, 16));
+  const std::unique_ptr<Entry[]> table(new Entry[capacity]());
+  const std::size_t mask = capacity - 1;
+  constexpr std::size_t kAhead = 16;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) {
+      __builtin_prefetch(&table[hashes[i + kAhead] & mask], 1);
+    }
+    const std::uint64_t h = hashes[i];
+    const auto tag = static_cast<Entry>(static_cast<Entry>(h >> (64 - kTagBits)) << kIndexBits);
+    std::size_t at = h & mask;
+    std::size_t slot = n;
+    for (;; at = (at + 1) & mask) {
+      const Entry entry = table[at];
+      if (entry == 0) {
+        table[at] = static_cast<Entry>(tag | static_cast<Entry>(kept + 1));
+        break;
+      }
+      const std::size_t index = static_cast<std::size_t>(entry & kIndexMask) - 1;
+      if ((entry & ~kIndexMask) == tag && hashes[index] == h &&
+          votes[index].voter == votes[i].voter) {
+        slot = index;
+        break;
+      }
+    }
+    if (slot == n) {
+      if (kept != i) {
+        hashes[kept] = h;
+        votes[kept] = std::move(votes[i]);
+        if (parallel) {
+          points[kept] = points[i];
+        }
+      }
+      ++kept;
+    } else if (votes[i].t >= votes[slot].t) {
+      votes[slot] = std::move(votes[i]);
+      if (parallel) {
+        points[slot] = points[i];
+      }
+    }
+  }
+  votes.resize(kept);
+  hashes.resize(kept);
+  if (parallel) {
+    points.resize(kept);
+  }
+}
+
+void BM_ReplaceVotersBaseline(benchmark::State& state) {
+  AnalysisRequest& request = parsed_crowd(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    replace_voters_baseline(request);
+    benchmark::DoNotOptimize(request.votes.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_ReplaceVotersBaseline)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond);
+
+// What elapsed_us covered before this round: the baseline replacement, then analyze_request.
+// (The analysis's own speed-up this round, the convolution at the processor's vector width, is
+// inside the library; docs/sdv.md gives the figures of the previous commit's build beside it.)
+void BM_AnalyzeRequestReplaceBaseline(benchmark::State& state) {
+  AnalysisRequest& request = parsed_crowd(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    replace_voters_baseline(request);
+    ImageAnalysis analysis = analyze_request(request);
+    benchmark::DoNotOptimize(analysis.in_majority.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_AnalyzeRequestReplaceBaseline)
+    ->Arg(100'000)
+    ->Arg(1'000'000)
+    ->Unit(benchmark::kMicrosecond);
 
 // analyze_request as it was before issue 16.
 ImageAnalysis analyze_request_baseline(const AnalysisRequest& request) {

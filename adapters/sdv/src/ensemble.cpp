@@ -2,10 +2,9 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Core>
-
 #include <rapteam/sdv/ensemble.hpp>
 
+#include "convolution.hpp"
 #include "kernel.hpp"
 
 namespace rapteam::sdv {
@@ -336,14 +335,13 @@ void Ensemble::accumulate_binned(const detail::Kernel& k) {
 // y profile along columns. Cost O(n + m*K), independent of how many votels share a bin.
 //
 // Both passes keep a block of kBlock outputs in registers and run over the kernel's taps inside,
-// instead of adding one scaled row per tap to memory. Every output still receives the same
+// instead of adding one scaled row per tap to memory (detail::convolve_row, detail::sum_rows, at
+// the widest vector width the processor has). Every output still receives the same
 // products in the same order (taps ascending along x; source rows ascending along y), and the
 // zeros padding the rows only add +0 to non-negative sums, so the result is bit for bit that of
 // the row-by-row formulation (tests/sdv/golden_analysis_test.cpp pins it).
 void Ensemble::convolve_separable(const detail::Kernel& k) {
-  constexpr int kBlock = 8;
-  using Block = Eigen::Array<double, kBlock, 1>;
-  using ConstBlock = Eigen::Map<const Block>;
+  constexpr int kBlock = detail::kConvolutionBlock;
   const int s = grid_.subcell;
   const int cols = grid_.cols;
   const int rows = grid_.rows;
@@ -387,15 +385,7 @@ void Ensemble::convolve_separable(const detail::Kernel& k) {
       if (!any) {
         continue;
       }
-      const double* g = k.profile_x(phase) + rx;
-      for (int i0 = 0; i0 < padded_cols; i0 += kBlock) {
-        Block acc = ConstBlock(out + i0);
-        // w[i - d] for i = i0 .. i0 + kBlock - 1 starts at w_pad[rx + i0 - d].
-        for (int d = -rx; d <= rx; ++d) {
-          acc += g[d] * ConstBlock(w_pad + rx + i0 - d);
-        }
-        Eigen::Map<Block>(out + i0) = acc;
-      }
+      detail::convolve_row(out, padded_cols, w_pad, k.profile_x(phase) + rx, rx);
     }
   }
 
@@ -417,22 +407,8 @@ void Ensemble::convolve_separable(const detail::Kernel& k) {
     if (coefficients_.empty()) {
       continue;
     }
-    double* target = &mass_[static_cast<std::size_t>(r) * cols];
-    int i0 = 0;
-    for (; i0 + kBlock <= cols; i0 += kBlock) {
-      Block acc = ConstBlock(target + i0);
-      for (const auto& [coefficient, source] : coefficients_) {
-        acc += coefficient * ConstBlock(source + i0);
-      }
-      Eigen::Map<Block>(target + i0) = acc;
-    }
-    for (; i0 < cols; ++i0) {
-      double acc = target[i0];
-      for (const auto& [coefficient, source] : coefficients_) {
-        acc += coefficient * source[i0];
-      }
-      target[i0] = acc;
-    }
+    detail::sum_rows(&mass_[static_cast<std::size_t>(r) * cols], cols, coefficients_.data(),
+                     coefficients_.size());
   }
 }
 

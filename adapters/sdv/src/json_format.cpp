@@ -1,9 +1,7 @@
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -17,6 +15,7 @@
 #include <rapteam/sdv/json_format.hpp>
 
 #include "kernel.hpp"
+#include "voter_hash.hpp"
 
 namespace rapteam::sdv {
 
@@ -24,25 +23,6 @@ namespace {
 
 using Json = nlohmann::json;
 using OrderedJson = nlohmann::ordered_json;
-
-// A 64-bit hash of a voter name, eight bytes at a time (names are short: one or two words).
-std::uint64_t name_hash(std::string_view name) {
-  std::uint64_t h = name.size() * 0x9E3779B97F4A7C15ULL;
-  const char* p = name.data();
-  std::size_t left = name.size();
-  while (left > 0) {
-    std::uint64_t w = 0;
-    const std::size_t take = left < 8 ? left : 8;
-    std::memcpy(&w, p, take);
-    h = (h ^ w) * 0xBF58476D1CE4E5B9ULL;
-    h ^= h >> 31;
-    p += take;
-    left -= take;
-  }
-  h ^= h >> 29;
-  h *= 0x94D049BB133111EBULL;
-  return h ^ (h >> 32);
-}
 
 // Thrown inside the parser only; parse_analysis_request turns it into an error message.
 struct InputError : std::runtime_error {
@@ -435,101 +415,13 @@ AnalysisRequest parse(std::string_view text) {
     // Every votel is kept here; replace_voters() keeps each voter's latest.
     request.shaped = request.shaped || votel.covariance.has_value();
     request.points.push_back(votel.at);
-    request.voter_hashes.push_back(name_hash(votel.voter));
+    request.voter_hashes.push_back(detail::name_hash(votel.voter));
     request.votes.push_back(std::move(votel));
   }
   return request;
 }
 
 }  // namespace
-
-namespace {
-
-// One pass in input order over an open-addressed table of (hash tag, kept index + 1) entries, at
-// most two thirds full. A voter seen before sends its votel to that voter's slot when it is as
-// late or later (the rule the parser applied with a std::unordered_map before issue 16); a new
-// voter takes the next slot, so the kept votels stay in order of first appearance. Entries are
-// 32 bits (8 of tag) when the indices fit in 24 bits, else 64 (32 of tag): the table is the only
-// memory the pass touches for the first time, and on this machine a page fault costs about as
-// much as a hundred probes.
-template <typename Entry>
-void replace_voters_with(AnalysisRequest& request) {
-  constexpr int kIndexBits = sizeof(Entry) == 4 ? 24 : 32;
-  constexpr int kTagBits = static_cast<int>(sizeof(Entry)) * 8 - kIndexBits;
-  constexpr Entry kIndexMask = (Entry{1} << kIndexBits) - 1;
-  std::vector<Votel>& votes = request.votes;
-  std::vector<Point>& points = request.points;
-  std::vector<std::uint64_t>& hashes = request.voter_hashes;
-  const bool parallel = points.size() == votes.size();
-  const std::size_t n = votes.size();
-  const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(n + n / 2, 16));
-  const std::unique_ptr<Entry[]> table(new Entry[capacity]());
-  const std::size_t mask = capacity - 1;
-  // The probes land anywhere in a table larger than the cache: the first probe of the vote
-  // kAhead votes on is prefetched, so that the misses overlap.
-  constexpr std::size_t kAhead = 16;
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i + kAhead < n) {
-      __builtin_prefetch(&table[hashes[i + kAhead] & mask], 1);
-    }
-    const std::uint64_t h = hashes[i];
-    const auto tag = static_cast<Entry>(static_cast<Entry>(h >> (64 - kTagBits)) << kIndexBits);
-    std::size_t at = h & mask;
-    std::size_t slot = n;  // n: a voter not seen before
-    for (;; at = (at + 1) & mask) {
-      const Entry entry = table[at];
-      if (entry == 0) {
-        table[at] = static_cast<Entry>(tag | static_cast<Entry>(kept + 1));
-        break;
-      }
-      const std::size_t index = static_cast<std::size_t>(entry & kIndexMask) - 1;
-      if ((entry & ~kIndexMask) == tag && hashes[index] == h &&
-          votes[index].voter == votes[i].voter) {
-        slot = index;
-        break;
-      }
-    }
-    if (slot == n) {
-      if (kept != i) {
-        hashes[kept] = h;
-        votes[kept] = std::move(votes[i]);
-        if (parallel) {
-          points[kept] = points[i];
-        }
-      }
-      ++kept;
-    } else if (votes[i].t >= votes[slot].t) {
-      votes[slot] = std::move(votes[i]);
-      if (parallel) {
-        points[slot] = points[i];
-      }
-    }
-  }
-  votes.resize(kept);
-  hashes.resize(kept);
-  if (parallel) {
-    points.resize(kept);
-  }
-}
-
-}  // namespace
-
-void replace_voters(AnalysisRequest& request) {
-  std::vector<std::uint64_t>& hashes = request.voter_hashes;
-  const std::size_t n = request.votes.size();
-  if (hashes.size() != n) {
-    hashes.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      hashes[i] = name_hash(request.votes[i].voter);
-    }
-  }
-  if (n < (std::size_t{1} << 24)) {
-    replace_voters_with<std::uint32_t>(request);
-  } else {
-    replace_voters_with<std::uint64_t>(request);
-  }
-}
 
 ParsedRequest parse_analysis_request(std::string_view json) {
   ParsedRequest parsed = parse_analysis_request_as_read(json);
