@@ -377,11 +377,15 @@ void Ensemble::convolve_separable(const detail::Kernel& k) {
     std::fill(out, out + padded_cols, 0.0);
     for (int phase = 0; phase < s; ++phase) {
       bool any = false;
+      // Without a branch on the count (an empty bin's weight is 0 * a finite factor, +0.0, as
+      // it always was): the counts of a sparse row are as good as random.
+      std::uint32_t seen = 0;
       for (int p = 0; p < cols; ++p) {
         const std::uint32_t c = counts[p * s + phase];
-        w_pad[rx + p] = c != 0 ? c * inv_norm_x_[p * s + phase] : 0.0;
-        any = any || c != 0;
+        w_pad[rx + p] = static_cast<double>(c) * inv_norm_x_[p * s + phase];
+        seen |= c;
       }
+      any = seen != 0;
       if (!any) {
         continue;
       }
