@@ -1,5 +1,6 @@
 // The JSON format of `rapteam sdv`: what it accepts, what it prints, and the message for every
 // kind of bad input.
+#include <cstdint>
 #include <map>
 #include <random>
 #include <string>
@@ -109,6 +110,54 @@ TEST(SdvJsonFormat, ReplaceVotersKeepsEachVotersLatestVotelInOrderOfFirstAppeara
       EXPECT_EQ(r->points[i].x, expected[i].x);
       EXPECT_EQ(r->votes[i].t, expected[i].t);
     }
+  }
+}
+
+// The replacement table's rare paths, forced through hashes given by hand (a request built without
+// the parser may carry any): every voter's hash falls in the same bucket, so buckets fill and
+// overflow into the next ones, and pairs of different voters share the whole 64-bit hash, so
+// only the names tell them apart.
+TEST(SdvJsonFormat, ReplaceVotersKeepsVotersApartWhoseHashesCollideOrWhoseBucketsAreFull) {
+  AnalysisRequest request;
+  request.grid = {.width = 100, .height = 100, .cols = 10, .rows = 10};
+  struct Read {
+    std::string voter;
+    double x, t;
+  };
+  std::vector<Read> read;
+  for (int round = 0; round < 3; ++round) {
+    for (int id = 0; id < 200; ++id) {
+      const double x = static_cast<double>((id * 7 + round * 13) % 100);
+      const double t = round == 2 && id % 3 == 0 ? 0.5 : static_cast<double>(round);
+      read.push_back({"voter-" + std::to_string(id), x, t});
+      Votel v;
+      v.voter = read.back().voter;
+      v.at = {x, 1.0};
+      v.t = t;
+      request.votes.push_back(v);
+      request.points.push_back(v.at);
+      // Low 32 bits equal for all (one bucket); the top bits shared by voters 2k and 2k + 1.
+      request.voter_hashes.push_back((static_cast<std::uint64_t>(id / 2) << 40) | 0x1234u);
+    }
+  }
+  std::map<std::string, std::size_t> slot;
+  std::vector<Read> expected;
+  for (const Read& r : read) {
+    const auto [it, fresh] = slot.try_emplace(r.voter, expected.size());
+    if (fresh) {
+      expected.push_back(r);
+    } else if (r.t >= expected[it->second].t) {
+      expected[it->second] = r;
+    }
+  }
+  replace_voters(request);
+  ASSERT_EQ(request.votes.size(), expected.size());
+  ASSERT_EQ(request.points.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(request.votes[i].voter, expected[i].voter);
+    EXPECT_EQ(request.votes[i].at.x, expected[i].x);
+    EXPECT_EQ(request.points[i].x, expected[i].x);
+    EXPECT_EQ(request.votes[i].t, expected[i].t);
   }
 }
 
