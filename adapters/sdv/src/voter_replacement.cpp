@@ -39,8 +39,9 @@ void finish(AnalysisRequest& request, bool parallel, std::size_t kept) {
 // cache line each, holding (8 bits of hash tag, 24 bits of kept index + 1); 0 is empty. A vote
 // reads one line, compares all sixteen tags at once and takes the first empty entry, so the only
 // branches that depend on the table's contents (a tag that matches, a full bucket) are rarely
-// taken: the single-entry linear probing this replaced mispredicted on about every third vote,
-// each time waiting for the cache miss that decided it. Entries fill each bucket from the front
+// taken, whereas the single-entry linear probing this replaced branched on whether each probed
+// entry was empty, an outcome that waits for the probe's cache miss (about a third of the probes
+// at the end found an entry in use). Entries fill each bucket from the front
 // and are never removed, so the first empty entry is the next free one, and a voter whose bucket
 // was full is found in the next bucket that was not.
 constexpr int kSlots = 16;
