@@ -402,8 +402,11 @@ constexpr std::ptrdiff_t kStopped = std::numeric_limits<std::ptrdiff_t>::min();
 
 }  // namespace
 
-struct FrameSelector::Workspace {
-  explicit Workspace(unsigned threads)
+namespace {
+
+// FrameSelector's buffers and threads, kept between searches.
+struct SearchSpace {
+  explicit SearchSpace(unsigned threads)
       : pool(threads), rasters(threads), counts(threads), predicted(threads) {}
 
   detail::WorkerPool pool;
@@ -412,49 +415,109 @@ struct FrameSelector::Workspace {
   std::vector<MaskCounts> counts;
   std::vector<detail::NodeMask> predicted;
   std::vector<double> values;  // Evaluation::clip: s of the current layer
+  detail::NodeMask seed_mask;  // coarse_start: the fine frames around the coarse answer
 };
 
-FrameSelector::FrameSelector(SearchOptions options)
-    : options_(options), workspace_(std::make_unique<Workspace>(thread_count(options.threads))) {}
+// What one search over one lattice found (before the exact s of the answer is computed).
+struct Outcome {
+  Frame frame;
+  std::uint64_t evaluated = 0, layers_evaluated = 0;
+  std::uint64_t coarse_evaluated = 0;  // by coarse_start, on coarser lattices and around
+};
 
-FrameSelector::~FrameSelector() = default;
+// SearchOptions::coarse_start: the coarser lattice's bound, epsilon times this (so about 4^3 =
+// 64 times fewer frames), and the smallest lattice worth starting that way. Below it a search is
+// cheap enough that the coarse search would cost more than it saves.
+constexpr double kCoarseFactor = 4;
+constexpr double kLargestCoarseEpsilon = 0.5;
+constexpr std::uint64_t kSmallestCoarseStarted = 1U << 17;
 
-SearchResult FrameSelector::select(const Problem& problem) {
-  if (auto error = check_problem(problem)) {
-    throw InputError(*error);
-  }
-  const Lattice lattice = Lattice::for_bound(problem.camera, options_.epsilon, options_.limits);
-  const Camera& camera = problem.camera;
-  SearchResult result;
-  result.lattice_points = lattice.size();
-  result.guaranteed_bound = lattice.guaranteed_bound();
-  result.guaranteed_zmax = lattice.guaranteed_zmax();
-  if (problem.requests.empty()) {
-    result.frame = Frame{camera.w / 2, camera.h / 2, camera.zmax};
-    return result;
-  }
+bool starts_coarse(const SearchOptions& o, const Lattice& lattice) {
+  return o.coarse_start && o.algorithm == Algorithm::branch_and_bound &&
+         o.evaluation == Evaluation::raster && o.pruning == Pruning::containment_bounds &&
+         lattice.size() >= kSmallestCoarseStarted &&
+         kCoarseFactor * o.epsilon <= kLargestCoarseEpsilon;
+}
 
-  const detail::PreparedRequests requests(problem.requests);
-  if (options_.evaluation == Evaluation::raster) {
-    check_raster_work(lattice, requests, options_.limits);
+Outcome search(const Problem& problem, const Lattice& lattice,
+               const detail::PreparedRequests& requests, const SearchOptions& options,
+               SearchSpace& ws, double known);
+
+// SearchOptions::coarse_start. Algorithm 2's pruning compares with the best value found so far,
+// and from no value at all it climbs to the optimum only layer by layer, evaluating many frames
+// that a good value would have ruled out. A search of a lattice kCoarseFactor times coarser finds
+// a frame close to the optimum at a small fraction of the cost; the lattice frames of this
+// (fine) lattice around it (the nearest centre and its eight neighbours, in the layers just above
+// and below its size) are evaluated the way the search evaluates frames, and the best of them,
+// less the rounding tolerance, is returned. It is the value of a frame of this lattice (rounded
+// down), so it is at most the lattice optimum: starting from it the search still never skips the
+// lattice optimum and returns the frame it would return without it.
+double coarse_start(const Problem& problem, const Lattice& lattice,
+                    const detail::PreparedRequests& requests, const SearchOptions& options,
+                    SearchSpace& ws, double eta, std::uint64_t& evaluated) {
+  SearchOptions coarse_options = options;
+  coarse_options.epsilon = kCoarseFactor * options.epsilon;
+  coarse_options.hint.reset();
+  const Lattice coarse = Lattice::for_bound(problem.camera, coarse_options.epsilon, options.limits);
+  const Outcome found = search(problem, coarse, requests, coarse_options, ws,
+                               -std::numeric_limits<double>::infinity());
+  evaluated += found.evaluated + found.coarse_evaluated;
+
+  auto nearest = [](const std::vector<double>& v, double x) {
+    const auto it = std::lower_bound(v.begin(), v.end(), x);
+    if (it == v.end()) {
+      return v.size() - 1;
+    }
+    const auto i = static_cast<std::size_t>(it - v.begin());
+    return i > 0 && x - v[i - 1] < *it - x ? i - 1 : i;
+  };
+  const auto& xs = lattice.xs();
+  const auto& ys = lattice.ys();
+  const auto& zs = lattice.zs();
+  const std::size_t pc = nearest(xs, found.frame.x), qc = nearest(ys, found.frame.y);
+  const std::size_t tc = nearest(zs, found.frame.z);
+  Support support;
+  for (std::size_t p = pc > 0 ? pc - 1 : 0; p <= std::min(pc + 1, xs.size() - 1); ++p) {
+    support.ps.push_back(static_cast<std::uint32_t>(p));
   }
-  double known = -std::numeric_limits<double>::infinity();
-  Frame hint;
-  if (options_.hint) {
-    hint = Frame{std::clamp(options_.hint->x, 0.0, camera.w),
-                 std::clamp(options_.hint->y, 0.0, camera.h),
-                 std::clamp(options_.hint->z, camera.zmin, camera.zmax)};
-    if (std::isfinite(hint.x) && std::isfinite(hint.y) && std::isfinite(hint.z)) {
-      known = satisfaction(problem, hint);
+  for (std::size_t q = qc > 0 ? qc - 1 : 0; q <= std::min(qc + 1, ys.size() - 1); ++q) {
+    support.qs.push_back(static_cast<std::uint32_t>(q));
+  }
+  detail::NodeMask& mask = ws.seed_mask;
+  mask = detail::NodeMask(xs.size(), ys.size());
+  for (const std::uint32_t p : support.ps) {
+    for (const std::uint32_t q : support.qs) {
+      mask.set(p, q);
     }
   }
-  LayerScan scan(lattice, options_, rounding_tolerance(requests, lattice), known);
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t t = tc > 0 ? tc - 1 : 0; t <= std::min(tc + 1, zs.size() - 1); ++t) {
+    raster_layer(lattice, requests, mask, support, t, ws.rasters[0], ws.counts[0]);
+    for (const std::uint32_t p : support.ps) {
+      for (const std::uint32_t q : support.qs) {
+        best = std::max(best, ws.rasters[0].value(p, q));
+        ++evaluated;
+      }
+    }
+  }
+  return best - eta;
+}
+
+Outcome search(const Problem& problem, const Lattice& lattice,
+               const detail::PreparedRequests& requests, const SearchOptions& options,
+               SearchSpace& ws, double known) {
+  const double eta = rounding_tolerance(requests, lattice);
+  Outcome outcome;
+  if (starts_coarse(options, lattice)) {
+    known = std::max(known, coarse_start(problem, lattice, requests, options, ws, eta,
+                                         outcome.coarse_evaluated));
+  }
+  LayerScan scan(lattice, options, eta, known);
   const std::size_t nx = lattice.xs().size(), ny = lattice.ys().size();
   const auto top = static_cast<std::ptrdiff_t>(lattice.zs().size()) - 1;
   const Support all = Support::all(nx, ny);
-  Workspace& ws = *workspace_;
 
-  if (options_.evaluation == Evaluation::clip) {
+  if (options.evaluation == Evaluation::clip) {
     // The naive evaluation is per frame, so it evaluates exactly the active frames, spread over
     // the threads within each layer.
     ws.values.resize(nx * ny);
@@ -552,7 +615,54 @@ SearchResult FrameSelector::select(const Problem& problem) {
     }
   }
 
-  result.frame = scan.chosen();
+  outcome.frame = scan.chosen();
+  outcome.evaluated = scan.evaluated();
+  outcome.layers_evaluated = scan.layers_evaluated();
+  return outcome;
+}
+
+}  // namespace
+
+struct FrameSelector::Workspace : SearchSpace {
+  using SearchSpace::SearchSpace;
+};
+
+FrameSelector::FrameSelector(SearchOptions options)
+    : options_(options), workspace_(std::make_unique<Workspace>(thread_count(options.threads))) {}
+
+FrameSelector::~FrameSelector() = default;
+
+SearchResult FrameSelector::select(const Problem& problem) {
+  if (auto error = check_problem(problem)) {
+    throw InputError(*error);
+  }
+  const Lattice lattice = Lattice::for_bound(problem.camera, options_.epsilon, options_.limits);
+  const Camera& camera = problem.camera;
+  SearchResult result;
+  result.lattice_points = lattice.size();
+  result.guaranteed_bound = lattice.guaranteed_bound();
+  result.guaranteed_zmax = lattice.guaranteed_zmax();
+  if (problem.requests.empty()) {
+    result.frame = Frame{camera.w / 2, camera.h / 2, camera.zmax};
+    return result;
+  }
+
+  const detail::PreparedRequests requests(problem.requests);
+  if (options_.evaluation == Evaluation::raster) {
+    check_raster_work(lattice, requests, options_.limits);
+  }
+  double known = -std::numeric_limits<double>::infinity();
+  Frame hint;
+  if (options_.hint) {
+    hint = Frame{std::clamp(options_.hint->x, 0.0, camera.w),
+                 std::clamp(options_.hint->y, 0.0, camera.h),
+                 std::clamp(options_.hint->z, camera.zmin, camera.zmax)};
+    if (std::isfinite(hint.x) && std::isfinite(hint.y) && std::isfinite(hint.z)) {
+      known = satisfaction(problem, hint);
+    }
+  }
+  const Outcome outcome = search(problem, lattice, requests, options_, *workspace_, known);
+  result.frame = outcome.frame;
   result.satisfaction = satisfaction(problem, result.frame);
   // Lattice frames that could not beat the hint were skipped, so a hint better than the lattice
   // optimum (it need not be on the lattice) is the answer.
@@ -560,8 +670,9 @@ SearchResult FrameSelector::select(const Problem& problem) {
     result.frame = hint;
     result.satisfaction = known;
   }
-  result.evaluated = scan.evaluated();
-  result.layers_evaluated = scan.layers_evaluated();
+  result.evaluated = outcome.evaluated;
+  result.layers_evaluated = outcome.layers_evaluated;
+  result.coarse_evaluated = outcome.coarse_evaluated;
   return result;
 }
 

@@ -22,13 +22,17 @@ std::size_t Pruner::radius(double reach, double step, std::size_t count) const {
 }
 
 const NodeMask& Pruner::deleted_at(std::size_t t) {
-  deleted_.clear();
   if (rule_ == Pruning::paper_lemma3_unsound) {
+    deleted_.clear();
     if (carried_any_) {
       deleted_ = carried_;
     }
     return deleted_;
   }
+  // The deleted set only grows as t falls (every source's rectangles grow with the gap, and
+  // sources are only added), so deleted_ keeps the union so far and takes in only the sources
+  // that are new or grew since the last layer: the same set as OR-ing all of them afresh, without
+  // a pass over every source's rows for every layer.
   const Camera& camera = lattice_.camera();
   const auto& zs = lattice_.zs();
   const std::size_t nx = lattice_.xs().size(), ny = lattice_.ys().size();
@@ -38,15 +42,21 @@ const NodeMask& Pruner::deleted_at(std::size_t t) {
     const double gap = zs[s.layer] - zs[t];
     const std::size_t rows = radius(camera.kx * gap / 2, lattice_.dx(), nx);
     const std::size_t columns = radius(camera.ky * gap / 2, lattice_.dy(), ny);
+    bool changed = !s.merged;
     if (rows > s.rows_applied) {
       s.mask.dilate_rows(rows - s.rows_applied, s.p0, s.p1, scratch_);
       s.rows_applied = rows;
+      changed = true;
     }
     if (columns > s.columns_applied) {
       s.mask.dilate_columns(columns - s.columns_applied, s.p0, s.p1);
       s.columns_applied = columns;
+      changed = true;
     }
-    deleted_.or_rows(s.mask, s.p0, s.p1);
+    if (changed) {
+      deleted_.or_rows(s.mask, s.p0, s.p1);
+      s.merged = true;
+    }
   }
   return deleted_;
 }

@@ -28,13 +28,14 @@ class Pruner {
     NodeMask mask;  // failures of `layer`, spread to the frames they contain so far
     std::size_t p0, p1;
     std::size_t rows_applied = 0, columns_applied = 0;
+    bool merged = false;  // mask, as it is now, is in deleted_
   };
   std::size_t radius(double reach, double step, std::size_t count) const;
 
   const Lattice& lattice_;
   Pruning rule_;
   std::vector<Source> sources_;
-  NodeMask deleted_;
+  NodeMask deleted_;  // contained_frames: the union of the sources' masks, kept between layers
   NodeMask carried_;  // Pruning::paper_lemma3_unsound: what the layer above passes down
   bool carried_any_ = false;
   std::vector<std::uint64_t> scratch_;

@@ -50,6 +50,12 @@ struct SearchOptions {
   Algorithm algorithm = Algorithm::branch_and_bound;
   Evaluation evaluation = Evaluation::raster;
   Pruning pruning = Pruning::containment_bounds;
+  /// Algorithm 2 with Pruning::containment_bounds on a large lattice (2^17 frames or more, and
+  /// 4 epsilon <= 0.5): first search a lattice for 4 epsilon (about 64 times fewer frames), and
+  /// start the pruning from the best of this lattice's frames around that search's answer. The
+  /// answer is the same lattice optimum either way (that start is the value of one of its frames);
+  /// only fewer frames are evaluated. false is the search as before (issue 16's baseline).
+  bool coarse_start = true;
   /// Threads to use, the caller's included; 0 = hardware concurrency. At most kMaxSearchThreads.
   unsigned threads = 0;
   LatticeLimits limits;
@@ -67,6 +73,9 @@ struct SearchResult {
   std::uint64_t evaluated = 0;  // lattice frames whose s(c) was computed
   std::uint64_t lattice_points = 0;
   std::uint64_t layers_evaluated = 0;  // zoom layers with at least one frame evaluated
+  /// Frames evaluated by SearchOptions::coarse_start (on the coarser lattices, and this lattice's
+  /// frames around their answer); not in `evaluated`.
+  std::uint64_t coarse_evaluated = 0;
   /// Theorem 1 for this lattice: satisfaction >= (1 - guaranteed_bound) s(c) for every frame c
   /// with c.z <= guaranteed_zmax (see Lattice). With Pruning::contained_frames, also
   /// satisfaction >= every lattice frame's s(c), up to rounding.
