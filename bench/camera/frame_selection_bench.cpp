@@ -2,7 +2,12 @@
 // 4:3; four seeds, triangles, random resolutions), n = 5 .. 1000 requests, epsilon 0.02 .. 0.2.
 //
 //   BM_Search/<algorithm>/<n>/<eps x 1000>/<threads>   one search, fast whole-layer evaluation;
-//                                        evaluated_mean frames per search, ns_per_eval (wall)
+//                                        evaluated_mean frames per search, coarse_mean frames
+//                                        evaluated by SearchOptions::coarse_start, ns_per_eval
+//                                        (wall time per frame evaluated, both counted)
+//   BM_SearchBaseline/...                the same without coarse_start: the search before issue
+//   16's
+//                                        pruning change (same frames evaluated as before it)
 //   BM_Gamma/<n>/<eps x 1000>           gamma of eq. (22): time(Algorithm 2) / time(Algorithm 1)
 //   BM_GammaClip/<n>/<eps x 1000>       the same with per-frame clipping, the paper's setting
 //   BM_NaiveBaseline/<n>/<eps x 1000>   Algorithm 2 the straightforward way: per frame, per
@@ -37,8 +42,10 @@ const std::vector<Problem>& instances(std::size_t n) {
   return list;
 }
 
-SearchOptions options(Algorithm algorithm, double eps, Evaluation evaluation, unsigned threads) {
+SearchOptions options(Algorithm algorithm, double eps, Evaluation evaluation, unsigned threads,
+                      bool coarse_start = true) {
   SearchOptions o;
+  o.coarse_start = coarse_start;
   o.epsilon = eps;
   o.algorithm = algorithm;
   o.evaluation = evaluation;
@@ -53,21 +60,22 @@ void report(benchmark::State& state, const SearchResult& r) {
       static_cast<double>(r.evaluated) / static_cast<double>(r.lattice_points);
 }
 
-void BM_Search(benchmark::State& state) {
+void search(benchmark::State& state, bool coarse_start) {
   const auto algorithm =
       state.range(0) == 0 ? Algorithm::exhaustive_lattice : Algorithm::branch_and_bound;
   const auto n = static_cast<std::size_t>(state.range(1));
   const double eps = static_cast<double>(state.range(2)) / 1000;
   const auto threads = static_cast<unsigned>(state.range(3));
-  FrameSelector selector(options(algorithm, eps, Evaluation::raster, threads));
+  FrameSelector selector(options(algorithm, eps, Evaluation::raster, threads, coarse_start));
   const auto& problems = instances(n);
   std::size_t i = 0;
   SearchResult last;
-  double evaluated = 0;
+  double evaluated = 0, coarse = 0;
   const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) {
     last = selector.select(problems[i++ % problems.size()]);
     evaluated += static_cast<double>(last.evaluated);
+    coarse += static_cast<double>(last.coarse_evaluated);
     benchmark::DoNotOptimize(last.satisfaction);
   }
   const std::chrono::duration<double, std::nano> wall = std::chrono::steady_clock::now() - start;
@@ -76,8 +84,17 @@ void BM_Search(benchmark::State& state) {
   // evaluated, so that fewer evaluations (pruning) and cheaper ones (evaluation) can be told apart.
   const auto searches = static_cast<double>(std::max<std::size_t>(i, 1));
   state.counters["evaluated_mean"] = evaluated / searches;
-  state.counters["ns_per_eval"] = evaluated > 0 ? wall.count() / evaluated : 0.0;
+  state.counters["coarse_mean"] = coarse / searches;
+  state.counters["ns_per_eval"] =
+      evaluated + coarse > 0 ? wall.count() / (evaluated + coarse) : 0.0;
   state.SetLabel(algorithm == Algorithm::exhaustive_lattice ? "lattice" : "bnb");
+}
+
+void BM_Search(benchmark::State& state) {
+  search(state, true);
+}
+void BM_SearchBaseline(benchmark::State& state) {
+  search(state, false);
 }
 
 // Times both algorithms on the same instances inside one benchmark, so that their ratio is
@@ -178,6 +195,12 @@ void gamma_clip_args(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(BM_Search)->Apply(search_args)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Issue 16's figures beside their baseline, in the same run (scripts/bench-issue16.sh).
+BENCHMARK(BM_SearchBaseline)
+    ->Args({1, 1000, 50, 1})
+    ->Args({1, 1000, 20, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_Gamma)->Apply(gamma_args)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GammaClip)
     ->Apply(gamma_clip_args)

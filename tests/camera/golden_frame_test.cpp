@@ -37,7 +37,7 @@ const Golden kGolden[] = {
 };
 // clang-format on
 
-std::string answer_of(const Case& c, std::uint64_t seed) {
+std::string answer_of(const Case& c, std::uint64_t seed, bool coarse_start = true) {
   const Camera camera{500, 500, 40, 80, 4, 3};
   std::mt19937_64 random(1000 + seed);
   const Problem problem{camera, seed_workload(camera, c.n, random)};
@@ -46,6 +46,7 @@ std::string answer_of(const Case& c, std::uint64_t seed) {
   options.algorithm = c.lattice ? Algorithm::exhaustive_lattice : Algorithm::branch_and_bound;
   options.pruning = c.contained ? Pruning::contained_frames : Pruning::containment_bounds;
   options.threads = c.threads;
+  options.coarse_start = coarse_start;
   if (c.hint) {
     options.hint = Frame{250, 250, 80};
   }
@@ -69,6 +70,51 @@ TEST(FrameGolden, FramesAndSatisfactionEqualThoseOfTheCodeBeforeIssue16) {
     }
     EXPECT_EQ(answer, g.answer) << c.name;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// SearchOptions::coarse_start only changes where Algorithm 2's pruning starts from (the value of a
+// frame of the lattice): the answer is the same lattice optimum, bit for bit, with it and without
+// it, on every case above where it applies (epsilon 0.05 and 0.02, one and two threads).
+TEST(FrameGolden, TheCoarseStartReturnsTheFrameOfTheSearchWithoutIt) {
+  int compared = 0;
+  for (const Golden& g : kGolden) {
+    const Case& c = g.c;
+    if (c.lattice || c.contained || c.eps > 0.125) {
+      continue;  // no coarse start there
+    }
+    EXPECT_EQ(answer_of(c, c.n % 5, true), answer_of(c, c.n % 5, false)) << c.name;
+    EXPECT_EQ(answer_of(c, c.n % 5, false), g.answer) << c.name;
+    ++compared;
+  }
+  EXPECT_GE(compared, 5);
+}
+
+// Where SearchOptions::coarse_start applies (docs/frame-selection.md): Algorithm 2 with the
+// containment bounds on a lattice of 2^17 frames or more with 4 epsilon <= 0.5; nowhere else, and
+// never when switched off.
+TEST(FrameGolden, ACoarseStartIsTakenOnlyOnLargeLatticesOfAlgorithmTwo) {
+  const Camera camera{500, 500, 40, 80, 4, 3};
+  std::mt19937_64 random(7);
+  const Problem problem{camera, seed_workload(camera, 40, random)};
+  auto coarse = [&](double eps, Algorithm algorithm, Pruning pruning, bool on) {
+    SearchOptions o;
+    o.epsilon = eps;
+    o.algorithm = algorithm;
+    o.pruning = pruning;
+    o.coarse_start = on;
+    o.threads = 1;
+    return select_frame(problem, o).coarse_evaluated;
+  };
+  const auto bnb = Algorithm::branch_and_bound;
+  EXPECT_GT(coarse(0.05, bnb, Pruning::containment_bounds, true), 0U);
+  EXPECT_EQ(coarse(0.05, bnb, Pruning::containment_bounds, false), 0U);
+  EXPECT_EQ(coarse(0.05, bnb, Pruning::contained_frames, true), 0U);
+  EXPECT_EQ(coarse(0.05, Algorithm::exhaustive_lattice, Pruning::containment_bounds, true), 0U);
+  EXPECT_EQ(coarse(0.2, bnb, Pruning::containment_bounds, true), 0U);  // 15 thousand frames
 }
 
 }  // namespace

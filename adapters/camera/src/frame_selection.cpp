@@ -257,14 +257,23 @@ class LayerScan {
     for (std::size_t p = 0; p < nx; ++p) {
       std::uint64_t* row = mask.row(p);
       const std::uint64_t* from = candidates_.row(p);
-      std::copy(from, from + mask.words(), row);
       if (bounded_) {
+        // A word of comparisons at a time, without branches: most candidates are tested.
         const double* b = &bound_[p * ny];
-        Support::for_each_bit(from, mask.words(), [&](std::size_t q) {
-          if (b[q] < floor) {
-            row[q / 64] &= ~(std::uint64_t{1} << (q % 64));
+        for (std::size_t w = 0; w < mask.words(); ++w) {
+          const std::uint64_t bits = from[w];
+          std::uint64_t keep = 0;
+          if (bits != 0) {
+            const std::size_t base = w * 64;
+            const std::size_t n = std::min<std::size_t>(64, ny - base);
+            for (std::size_t j = 0; j < n; ++j) {
+              keep |= static_cast<std::uint64_t>(!(b[base + j] < floor)) << j;
+            }
           }
-        });
+          row[w] = bits & keep;
+        }
+      } else {
+        std::copy(from, from + mask.words(), row);
       }
       count += mask.count_row(p);
     }
@@ -290,45 +299,63 @@ class LayerScan {
   std::uint64_t evaluated_ = 0, layers_evaluated_ = 0;
 };
 
-// Prefix counts of a mask: "is any frame centred in this index box marked?" in O(1).
+// Prefix counts of a mask: "is any frame centred in this index box marked?" in O(1). Only the
+// support's rows and columns can hold marked frames, so the counts are kept over those alone
+// (a few times fewer than the lattice's once Algorithm 2 has narrowed a layer down), with a map
+// from lattice index to the number of support lines below it.
 class MaskCounts {
  public:
-  void build(const detail::NodeMask& mask) {
-    nx_ = mask.rows();
-    ny_ = mask.columns();
+  void build(const detail::NodeMask& mask, const Support& support) {
+    nx_ = support.ps.size();
+    ny_ = support.qs.size();
+    index_map(support.ps, mask.rows(), below_p_);
+    index_map(support.qs, mask.columns(), below_q_);
     const std::size_t w = ny_ + 1;
     // Every entry is written below (row 0 and column 0 are the zero border), so no zero-fill.
     counts_.resize((nx_ + 1) * w);
     std::fill(counts_.begin(), counts_.begin() + static_cast<std::ptrdiff_t>(w), 0);
-    for (std::size_t p = 0; p < nx_; ++p) {
-      const std::uint32_t* above = &counts_[p * w];
-      std::uint32_t* here = &counts_[(p + 1) * w];
-      if (mask.row_empty(p)) {
-        std::copy(above, above + w, here);  // most rows of a pruned layer
-        continue;
-      }
+    for (std::size_t i = 0; i < nx_; ++i) {
+      const std::uint32_t* above = &counts_[i * w];
+      std::uint32_t* here = &counts_[(i + 1) * w];
       here[0] = 0;
-      const std::uint64_t* bits = mask.row(p);
+      const std::uint64_t* bits = mask.row(support.ps[i]);
       std::uint32_t row = 0;
-      for (std::size_t q = 0; q < ny_; ++q) {
+      for (std::size_t j = 0; j < ny_; ++j) {
+        const std::uint32_t q = support.qs[j];
         row += static_cast<std::uint32_t>((bits[q / 64] >> (q % 64)) & 1U);
-        here[q + 1] = above[q + 1] + row;
+        here[j + 1] = above[j + 1] + row;
       }
     }
   }
-  /// Any marked frame with p in [p0, p1) and q in [q0, q1)?
+  /// Any marked frame with p in [p0, p1) and q in [q0, q1) (lattice indices)?
   bool any(std::size_t p0, std::size_t p1, std::size_t q0, std::size_t q1) const {
-    if (p0 >= p1 || q0 >= q1) {
+    const std::size_t i0 = below_p_[p0], i1 = below_p_[p1];
+    const std::size_t j0 = below_q_[q0], j1 = below_q_[q1];
+    if (i0 >= i1 || j0 >= j1) {
       return false;
     }
     const std::size_t w = ny_ + 1;
-    return counts_[p1 * w + q1] - counts_[p0 * w + q1] - counts_[p1 * w + q0] +
-               counts_[p0 * w + q0] >
+    return counts_[i1 * w + j1] - counts_[i0 * w + j1] - counts_[i1 * w + j0] +
+               counts_[i0 * w + j0] >
            0;
   }
 
  private:
+  // below[i] = how many of `lines` (ascending) are < i, for i in [0, count].
+  static void index_map(const std::vector<std::uint32_t>& lines, std::size_t count,
+                        std::vector<std::uint32_t>& below) {
+    below.resize(count + 1);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i <= count; ++i) {
+      while (k < lines.size() && lines[k] < i) {
+        ++k;
+      }
+      below[i] = static_cast<std::uint32_t>(k);
+    }
+  }
+
   std::size_t nx_ = 0, ny_ = 0;
+  std::vector<std::uint32_t> below_p_, below_q_;
   std::vector<std::uint32_t> counts_;
 };
 
@@ -344,7 +371,7 @@ void raster_layer(const Lattice& lattice, const detail::PreparedRequests& reques
   const double half_w = camera.kx * z / 2, half_h = camera.ky * z / 2;
   raster.reset(lattice.xs(), support.ps, lattice.ys(), support.qs, half_w, half_h);
   raster.clear();
-  counts.build(frames);
+  counts.build(frames, support);
   const auto& xs = lattice.xs();
   const auto& ys = lattice.ys();
   for (std::size_t i = 0; i < requests.size(); ++i) {

@@ -72,9 +72,17 @@ void LayerRaster::reset(const std::vector<double>& xs, const std::vector<std::ui
   y_index_.build(y_lines_);
   const std::size_t nx = x_lines_.size();
   const std::size_t ny = y_lines_.size();
-  partial_.resize((ny - 1) * (nx - 1));
-  cover_.resize((ny - 1) * nx);
-  g_.resize(ny * nx);
+  // Grown, never shrunk: a vector shrunk and grown again zero-fills the regrown part, and layer
+  // shapes go up and down all through a search. Cells beyond the shape in use are zero anyway
+  // (integrate() zeroes every cell of its shape), and g_ is written before it is read.
+  auto grow = [](std::vector<double>& v, std::size_t n) {
+    if (v.size() < n) {
+      v.resize(n);
+    }
+  };
+  grow(partial_, (ny - 1) * (nx - 1));
+  grow(cover_, (ny - 1) * nx);
+  grow(g_, ny * nx);
   std::fill(g_.begin(), g_.begin() + static_cast<std::ptrdiff_t>(nx), 0.0);  // row 0: nothing below
 }
 

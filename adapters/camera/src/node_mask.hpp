@@ -77,32 +77,48 @@ class NodeMask {
     }
   }
   /// Each set row spreads to the rows within `r` of it; rows [p0, p1] hold every set bit, and the
-  /// range grows by r on each side (clamped), returned through p0 and p1.
+  /// range grows by r on each side (clamped), returned through p0 and p1. In place, one row step
+  /// at a time (Algorithm 2's pyramids grow by about one row per layer, so r is almost always 1):
+  /// row p becomes the OR of the old rows p - 1, p and p + 1, with the old row p - 1 kept in
+  /// `tmp`; rows with nothing around them are skipped.
   void dilate_rows(std::size_t r, std::size_t& p0, std::size_t& p1,
                    std::vector<std::uint64_t>& tmp) {
-    if (r == 0) {
-      return;
-    }
-    const std::size_t lo = p0 >= r ? p0 - r : 0;
-    const std::size_t hi = std::min(rows_ - 1, p1 + r);
-    tmp.assign((hi - lo + 1) * words_, 0);
-    for (std::size_t p = p0; p <= p1; ++p) {
-      if (row_empty(p)) {
-        continue;  // spreads nothing; Algorithm 2's masks are mostly empty rows
-      }
-      const std::uint64_t* src = row(p);
-      const std::size_t from = p >= r ? p - r : 0;
-      const std::size_t to = std::min(rows_ - 1, p + r);
-      for (std::size_t t = from; t <= to; ++t) {
-        std::uint64_t* dst = &tmp[(t - lo) * words_];
-        for (std::size_t i = 0; i < words_; ++i) {
-          dst[i] |= src[i];
+    tmp.resize(2 * words_);
+    std::uint64_t* previous = tmp.data();  // old row p - 1
+    std::uint64_t* current = previous + words_;
+    for (std::size_t step = 0; step < r; ++step) {
+      const std::size_t lo = p0 > 0 ? p0 - 1 : 0;
+      const std::size_t hi = std::min(rows_ - 1, p1 + 1);
+      bool previous_empty = true;
+      for (std::size_t p = lo; p <= hi; ++p) {
+        std::uint64_t* w = row(p);
+        const bool empty = row_empty(p);
+        const bool next_empty = p + 1 > hi || row_empty(p + 1);
+        if (empty && previous_empty && next_empty) {
+          continue;  // stays empty; it is the next row's empty "previous"
         }
+        if (!empty) {
+          std::copy(w, w + words_, current);
+        }
+        if (!previous_empty) {
+          for (std::size_t i = 0; i < words_; ++i) {
+            w[i] |= previous[i];
+          }
+        }
+        if (!next_empty) {
+          const std::uint64_t* next = row(p + 1);
+          for (std::size_t i = 0; i < words_; ++i) {
+            w[i] |= next[i];
+          }
+        }
+        if (!empty) {
+          std::swap(previous, current);
+        }
+        previous_empty = empty;
       }
+      p0 = lo;
+      p1 = hi;
     }
-    std::copy(tmp.begin(), tmp.end(), bits_.begin() + static_cast<std::ptrdiff_t>(lo * words_));
-    p0 = lo;
-    p1 = hi;
   }
   /// First and last set bit of a non-empty row.
   std::size_t first_set(std::size_t p) const {
