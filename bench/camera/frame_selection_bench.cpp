@@ -4,10 +4,12 @@
 //   BM_Search/<algorithm>/<n>/<eps x 1000>/<threads>   one search, fast whole-layer evaluation;
 //                                        evaluated_mean frames per search, coarse_mean frames
 //                                        evaluated by SearchOptions::coarse_start, ns_per_eval
-//                                        (wall time per frame evaluated, both counted)
-//   BM_SearchBaseline/...                the same without coarse_start: the search before issue
-//   16's
-//                                        pruning change (same frames evaluated as before it)
+//                                        (wall time per frame evaluated, both counted),
+//                                        cpu_ns_per_eval (the same in CPU time)
+//   BM_Issue16/<coarse_start>/1000/<eps x 1000>/1   Algorithm 2, one thread, each of the five
+//                                        instances once, so both sides cover the same searches:
+//                                        1 is the new path, 0 the baseline without coarse_start
+//                                        (the frames the search evaluated before issue 16)
 //   BM_Gamma/<n>/<eps x 1000>           gamma of eq. (22): time(Algorithm 2) / time(Algorithm 1)
 //   BM_GammaClip/<n>/<eps x 1000>       the same with per-frame clipping, the paper's setting
 //   BM_NaiveBaseline/<n>/<eps x 1000>   Algorithm 2 the straightforward way: per frame, per
@@ -15,6 +17,7 @@
 //
 // As in the paper's Fig. 6, each measurement cycles through five random instances.
 #include <chrono>
+#include <ctime>
 #include <map>
 #include <random>
 #include <vector>
@@ -60,9 +63,7 @@ void report(benchmark::State& state, const SearchResult& r) {
       static_cast<double>(r.evaluated) / static_cast<double>(r.lattice_points);
 }
 
-void search(benchmark::State& state, bool coarse_start) {
-  const auto algorithm =
-      state.range(0) == 0 ? Algorithm::exhaustive_lattice : Algorithm::branch_and_bound;
+void search(benchmark::State& state, Algorithm algorithm, bool coarse_start) {
   const auto n = static_cast<std::size_t>(state.range(1));
   const double eps = static_cast<double>(state.range(2)) / 1000;
   const auto threads = static_cast<unsigned>(state.range(3));
@@ -72,6 +73,7 @@ void search(benchmark::State& state, bool coarse_start) {
   SearchResult last;
   double evaluated = 0, coarse = 0;
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   for (auto _ : state) {
     last = selector.select(problems[i++ % problems.size()]);
     evaluated += static_cast<double>(last.evaluated);
@@ -79,6 +81,7 @@ void search(benchmark::State& state, bool coarse_start) {
     benchmark::DoNotOptimize(last.satisfaction);
   }
   const std::chrono::duration<double, std::nano> wall = std::chrono::steady_clock::now() - start;
+  const double cpu_ns = 1e9 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   report(state, last);
   // Over all instances of the run: frames evaluated per search and the search time per frame
   // evaluated, so that fewer evaluations (pruning) and cheaper ones (evaluation) can be told apart.
@@ -87,14 +90,16 @@ void search(benchmark::State& state, bool coarse_start) {
   state.counters["coarse_mean"] = coarse / searches;
   state.counters["ns_per_eval"] =
       evaluated + coarse > 0 ? wall.count() / (evaluated + coarse) : 0.0;
+  state.counters["cpu_ns_per_eval"] = evaluated + coarse > 0 ? cpu_ns / (evaluated + coarse) : 0.0;
   state.SetLabel(algorithm == Algorithm::exhaustive_lattice ? "lattice" : "bnb");
 }
 
 void BM_Search(benchmark::State& state) {
-  search(state, true);
+  search(state, state.range(0) == 0 ? Algorithm::exhaustive_lattice : Algorithm::branch_and_bound,
+         true);
 }
-void BM_SearchBaseline(benchmark::State& state) {
-  search(state, false);
+void BM_Issue16(benchmark::State& state) {
+  search(state, Algorithm::branch_and_bound, state.range(0) != 0);
 }
 
 // Times both algorithms on the same instances inside one benchmark, so that their ratio is
@@ -196,9 +201,12 @@ void gamma_clip_args(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_Search)->Apply(search_args)->Unit(benchmark::kMillisecond)->UseRealTime();
 // Issue 16's figures beside their baseline, in the same run (scripts/bench-issue16.sh).
-BENCHMARK(BM_SearchBaseline)
+BENCHMARK(BM_Issue16)
     ->Args({1, 1000, 50, 1})
+    ->Args({0, 1000, 50, 1})
     ->Args({1, 1000, 20, 1})
+    ->Args({0, 1000, 20, 1})
+    ->Iterations(5)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_Gamma)->Apply(gamma_args)->Unit(benchmark::kMillisecond)->UseRealTime();
