@@ -142,6 +142,8 @@ class LayerScan {
     if (bounded_) {
       bound_.assign(lattice.xs().size() * lattice.ys().size(),
                     std::numeric_limits<double>::infinity());
+      word_max_.assign(lattice.xs().size() * active_.words(),
+                       std::numeric_limits<double>::infinity());
     }
   }
 
@@ -241,6 +243,15 @@ class LayerScan {
     }
   }
 
+  /// Lemma 1 from a frame b, evaluated outside the search, that contains every frame of column
+  /// (p, q): `b` >= s(b) z_b, rounding included.
+  void bound_column(std::size_t p, std::size_t q, double b) {
+    if (bounded_) {
+      double& entry = bound_[p * lattice_.ys().size() + q];
+      entry = std::min(entry, b);
+    }
+  }
+
   Frame chosen() const {
     return Frame{lattice_.xs()[chosen_p_], lattice_.ys()[chosen_q_], lattice_.zs()[chosen_t_]};
   }
@@ -258,17 +269,23 @@ class LayerScan {
       std::uint64_t* row = mask.row(p);
       const std::uint64_t* from = candidates_.row(p);
       if (bounded_) {
-        // A word of comparisons at a time, without branches: most candidates are tested.
+        // A word of comparisons at a time, without branches: most candidates are tested. A
+        // word whose largest bound (as of its last test; bounds only fall, so it stays an upper
+        // bound) is below the floor is skipped whole: most words, above the optimum's size.
         const double* b = &bound_[p * ny];
+        double* top = &word_max_[p * mask.words()];
         for (std::size_t w = 0; w < mask.words(); ++w) {
           const std::uint64_t bits = from[w];
           std::uint64_t keep = 0;
-          if (bits != 0) {
+          if (bits != 0 && !(top[w] < floor)) {
             const std::size_t base = w * 64;
             const std::size_t n = std::min<std::size_t>(64, ny - base);
+            double largest = -std::numeric_limits<double>::infinity();
             for (std::size_t j = 0; j < n; ++j) {
               keep |= static_cast<std::uint64_t>(!(b[base + j] < floor)) << j;
+              largest = std::max(largest, b[base + j]);
             }
+            top[w] = largest;
           }
           row[w] = bits & keep;
         }
@@ -290,7 +307,8 @@ class LayerScan {
   detail::NodeMask failing_;
   bool candidates_any_ = true;
   std::vector<std::uint64_t> scratch_;
-  std::vector<double> bound_;  // per column: upper bound on s z of the frames below
+  std::vector<double> bound_;             // per column: upper bound on s z of the frames below
+  mutable std::vector<double> word_max_;  // per 64 columns: an upper bound on their bound_
   std::vector<double> values_;
   std::size_t count_ = 0;
   double best_;                                              // largest s known
@@ -363,11 +381,11 @@ class MaskCounts {
 // layer_raster.hpp). A request that meets none of those frames cannot change their values, so it
 // is left out even when it lies inside the grid: most of them, once Algorithm 2 has narrowed the
 // layer down to a few clusters.
-void raster_layer(const Lattice& lattice, const detail::PreparedRequests& requests,
-                  const detail::NodeMask& frames, const Support& support, std::size_t t,
-                  detail::LayerRaster& raster, MaskCounts& counts) {
+// `z` is the frame size, normally lattice.zs()[t]; any size > 0 will do (see above_bounds).
+void raster_frames(const Lattice& lattice, const detail::PreparedRequests& requests,
+                   const detail::NodeMask& frames, const Support& support, double z,
+                   detail::LayerRaster& raster, MaskCounts& counts) {
   const Camera& camera = lattice.camera();
-  const double z = lattice.zs()[t];
   const double half_w = camera.kx * z / 2, half_h = camera.ky * z / 2;
   raster.reset(lattice.xs(), support.ps, lattice.ys(), support.qs, half_w, half_h);
   raster.clear();
@@ -390,6 +408,12 @@ void raster_layer(const Lattice& lattice, const detail::PreparedRequests& reques
     }
   }
   raster.integrate();
+}
+
+void raster_layer(const Lattice& lattice, const detail::PreparedRequests& requests,
+                  const detail::NodeMask& frames, const Support& support, std::size_t t,
+                  detail::LayerRaster& raster, MaskCounts& counts) {
+  raster_frames(lattice, requests, frames, support, lattice.zs()[t], raster, counts);
 }
 
 // Rough cost of rasterizing every layer, in cell visits, to decide whether threads pay.
@@ -530,6 +554,63 @@ double coarse_start(const Problem& problem, const Lattice& lattice,
   return best - eta;
 }
 
+// Relative size of the frames of above_bounds over zmax.
+constexpr double kAboveGrowth = 0.03;
+
+// SearchOptions::coarse_start, second part. The top layer has no frame above it, so the
+// containment bounds cannot skip any of its frames, and it is the most expensive layer (the
+// whole lattice, the largest grid). But Lemma 1 (s(a) z_a <= s(b) z_b for a inside b) needs no
+// camera: b may be larger than zmax. Frames of size zv = zmax (1 + kAboveGrowth) centred on
+// every (2 rx + 1)-th lattice column contain every frame of the (2 rx + 1) x (2 ry + 1) columns
+// around them, at every size; evaluating those few thousand frames bounds every column, so that
+// with the coarse start's value most of the top layers are skipped. The values get twice the
+// rounding tolerance (the frames are a little larger than those eta was computed for).
+void above_bounds(const Lattice& lattice, const detail::PreparedRequests& requests, SearchSpace& ws,
+                  double eta, LayerScan& scan, std::uint64_t& evaluated) {
+  const Camera& camera = lattice.camera();
+  const double zv = camera.zmax * (1 + kAboveGrowth);
+  const std::size_t nx = lattice.xs().size(), ny = lattice.ys().size();
+  const std::size_t rx =
+      detail::Pruner::radius_for(camera.kx * (zv - camera.zmax) / 2, lattice.dx(), nx);
+  const std::size_t ry =
+      detail::Pruner::radius_for(camera.ky * (zv - camera.zmax) / 2, lattice.dy(), ny);
+  if (rx == 0 && ry == 0) {
+    return;  // one frame per column: as dear as the top layer itself
+  }
+  // Block b of columns [b (2r + 1), (b + 1) (2r + 1)) has its centre r in, or at the last column.
+  auto centres = [](std::size_t count, std::size_t r, std::vector<std::uint32_t>& list,
+                    std::vector<std::uint32_t>& of) {
+    list.clear();
+    of.resize(count);
+    const std::size_t block = 2 * r + 1;
+    for (std::size_t i = 0; i < count; ++i) {
+      if (i % block == 0) {
+        list.push_back(static_cast<std::uint32_t>(std::min(i + r, count - 1)));
+      }
+      of[i] = static_cast<std::uint32_t>(list.size() - 1);
+    }
+  };
+  Support support;
+  std::vector<std::uint32_t> px, qy;
+  centres(nx, rx, support.ps, px);
+  centres(ny, ry, support.qs, qy);
+  detail::NodeMask& mask = ws.seed_mask;
+  mask = detail::NodeMask(nx, ny);
+  for (const std::uint32_t p : support.ps) {
+    for (const std::uint32_t q : support.qs) {
+      mask.set(p, q);
+    }
+  }
+  raster_frames(lattice, requests, mask, support, zv, ws.rasters[0], ws.counts[0]);
+  evaluated += support.ps.size() * support.qs.size();
+  for (std::size_t p = 0; p < nx; ++p) {
+    for (std::size_t q = 0; q < ny; ++q) {
+      const double v = ws.rasters[0].value(support.ps[px[p]], support.qs[qy[q]]);
+      scan.bound_column(p, q, (v + 2 * eta) * zv);
+    }
+  }
+}
+
 Outcome search(const Problem& problem, const Lattice& lattice,
                const detail::PreparedRequests& requests, const SearchOptions& options,
                SearchSpace& ws, double known) {
@@ -540,6 +621,9 @@ Outcome search(const Problem& problem, const Lattice& lattice,
                                          outcome.coarse_evaluated));
   }
   LayerScan scan(lattice, options, eta, known);
+  if (starts_coarse(options, lattice)) {
+    above_bounds(lattice, requests, ws, eta, scan, outcome.coarse_evaluated);
+  }
   const std::size_t nx = lattice.xs().size(), ny = lattice.ys().size();
   const auto top = static_cast<std::ptrdiff_t>(lattice.zs().size()) - 1;
   const Support all = Support::all(nx, ny);

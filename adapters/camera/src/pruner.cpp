@@ -14,6 +14,10 @@ Pruner::Pruner(const Lattice& lattice, Pruning rule)
 // half-width: the largest r with r * step <= reach. Rounded down a hair (1e-12) so that rounding
 // can only make the pyramid smaller, which skips less but never skips a frame that is not inside.
 std::size_t Pruner::radius(double reach, double step, std::size_t count) const {
+  return radius_for(reach, step, count);
+}
+
+std::size_t Pruner::radius_for(double reach, double step, std::size_t count) {
   if (!(step > 0) || count <= 1) {
     return 0;
   }

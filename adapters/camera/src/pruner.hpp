@@ -22,6 +22,11 @@ class Pruner {
   /// Call once for every layer visited, failures or not.
   void add_failures(std::size_t layer, const NodeMask& failing, std::size_t p0, std::size_t p1);
 
+  /// How many lattice steps (of `step`, `count` points) a frame may be shifted and still lie
+  /// inside a frame `reach` larger in half-width: the largest r with r * step <= reach, rounded
+  /// down a hair so that rounding can only make it smaller.
+  static std::size_t radius_for(double reach, double step, std::size_t count);
+
  private:
   struct Source {
     std::size_t layer;
