@@ -139,6 +139,7 @@ class LayerScan {
         failing_(lattice.xs().size(), lattice.ys().size()),
         best_(known),
         chosen_t_(lattice.zs().size() - 1) {
+    candidates_.fill();  // before the first begin_layer, for predict (nothing is ruled out yet)
     if (bounded_) {
       bound_.assign(lattice.xs().size() * lattice.ys().size(),
                     std::numeric_limits<double>::infinity());
@@ -626,7 +627,6 @@ Outcome search(const Problem& problem, const Lattice& lattice,
   }
   const std::size_t nx = lattice.xs().size(), ny = lattice.ys().size();
   const auto top = static_cast<std::ptrdiff_t>(lattice.zs().size()) - 1;
-  const Support all = Support::all(nx, ny);
 
   if (options.evaluation == Evaluation::clip) {
     // The naive evaluation is per frame, so it evaluates exactly the active frames, spread over
@@ -663,17 +663,26 @@ Outcome search(const Problem& problem, const Lattice& lattice,
       scanned.store(kStopped, std::memory_order_release);
       scanned.notify_all();
     };
+    // First predictions: what the bounds known before the top layer (the coarse start's) leave
+    // of each thread's first layer. The state only narrows as layers are scanned, so these
+    // are supersets as LayerScan::predict's are; made here, one at a time, as predict must be.
+    std::vector<Support> first_covered(static_cast<std::size_t>(threads));
+    for (std::ptrdiff_t i = 0; i < threads && top - i >= 0; ++i) {
+      auto& mask = ws.predicted[static_cast<std::size_t>(i)];
+      mask = detail::NodeMask(nx, ny);
+      first_covered[static_cast<std::size_t>(i)] =
+          scan.predict(static_cast<std::size_t>(top - i), mask);
+    }
     auto run = [&](std::size_t index) {
       if (static_cast<std::ptrdiff_t>(index) >= threads) {
         return;
       }
       detail::LayerRaster& raster = ws.rasters[index];
       MaskCounts& counts = ws.counts[index];
-      // What this thread's next layer may evaluate, from its last scan; everything at first.
+      // What this thread's next layer may evaluate, from its last scan; at first, from the state
+      // before any scan (made above, before the threads start).
       detail::NodeMask& predicted = ws.predicted[index];
-      predicted = detail::NodeMask(nx, ny);
-      predicted.fill();
-      Support covered = all;
+      Support covered = std::move(first_covered[index]);
       try {
         for (std::ptrdiff_t t = top - static_cast<std::ptrdiff_t>(index); t >= 0; t -= threads) {
           const auto layer = static_cast<std::size_t>(t);
