@@ -139,9 +139,12 @@ class LayerScan {
         failing_(lattice.xs().size(), lattice.ys().size()),
         best_(known),
         chosen_t_(lattice.zs().size() - 1) {
+    candidates_.fill();  // before the first begin_layer, for predict (nothing is ruled out yet)
     if (bounded_) {
       bound_.assign(lattice.xs().size() * lattice.ys().size(),
                     std::numeric_limits<double>::infinity());
+      word_max_.assign(lattice.xs().size() * active_.words(),
+                       std::numeric_limits<double>::infinity());
     }
   }
 
@@ -241,6 +244,15 @@ class LayerScan {
     }
   }
 
+  /// Lemma 1 from a frame b, evaluated outside the search, that contains every frame of column
+  /// (p, q): `b` >= s(b) z_b, rounding included.
+  void bound_column(std::size_t p, std::size_t q, double b) {
+    if (bounded_) {
+      double& entry = bound_[p * lattice_.ys().size() + q];
+      entry = std::min(entry, b);
+    }
+  }
+
   Frame chosen() const {
     return Frame{lattice_.xs()[chosen_p_], lattice_.ys()[chosen_q_], lattice_.zs()[chosen_t_]};
   }
@@ -257,14 +269,29 @@ class LayerScan {
     for (std::size_t p = 0; p < nx; ++p) {
       std::uint64_t* row = mask.row(p);
       const std::uint64_t* from = candidates_.row(p);
-      std::copy(from, from + mask.words(), row);
       if (bounded_) {
+        // A word of comparisons at a time, without branches: most candidates are tested. A
+        // word whose largest bound (as of its last test; bounds only fall, so it stays an upper
+        // bound) is below the floor is skipped whole: most words, above the optimum's size.
         const double* b = &bound_[p * ny];
-        Support::for_each_bit(from, mask.words(), [&](std::size_t q) {
-          if (b[q] < floor) {
-            row[q / 64] &= ~(std::uint64_t{1} << (q % 64));
+        double* top = &word_max_[p * mask.words()];
+        for (std::size_t w = 0; w < mask.words(); ++w) {
+          const std::uint64_t bits = from[w];
+          std::uint64_t keep = 0;
+          if (bits != 0 && !(top[w] < floor)) {
+            const std::size_t base = w * 64;
+            const std::size_t n = std::min<std::size_t>(64, ny - base);
+            double largest = -std::numeric_limits<double>::infinity();
+            for (std::size_t j = 0; j < n; ++j) {
+              keep |= static_cast<std::uint64_t>(!(b[base + j] < floor)) << j;
+              largest = std::max(largest, b[base + j]);
+            }
+            top[w] = largest;
           }
-        });
+          row[w] = bits & keep;
+        }
+      } else {
+        std::copy(from, from + mask.words(), row);
       }
       count += mask.count_row(p);
     }
@@ -281,7 +308,8 @@ class LayerScan {
   detail::NodeMask failing_;
   bool candidates_any_ = true;
   std::vector<std::uint64_t> scratch_;
-  std::vector<double> bound_;  // per column: upper bound on s z of the frames below
+  std::vector<double> bound_;             // per column: upper bound on s z of the frames below
+  mutable std::vector<double> word_max_;  // per 64 columns: an upper bound on their bound_
   std::vector<double> values_;
   std::size_t count_ = 0;
   double best_;                                              // largest s known
@@ -290,45 +318,63 @@ class LayerScan {
   std::uint64_t evaluated_ = 0, layers_evaluated_ = 0;
 };
 
-// Prefix counts of a mask: "is any frame centred in this index box marked?" in O(1).
+// Prefix counts of a mask: "is any frame centred in this index box marked?" in O(1). Only the
+// support's rows and columns can hold marked frames, so the counts are kept over those alone
+// (a few times fewer than the lattice's once Algorithm 2 has narrowed a layer down), with a map
+// from lattice index to the number of support lines below it.
 class MaskCounts {
  public:
-  void build(const detail::NodeMask& mask) {
-    nx_ = mask.rows();
-    ny_ = mask.columns();
+  void build(const detail::NodeMask& mask, const Support& support) {
+    nx_ = support.ps.size();
+    ny_ = support.qs.size();
+    index_map(support.ps, mask.rows(), below_p_);
+    index_map(support.qs, mask.columns(), below_q_);
     const std::size_t w = ny_ + 1;
     // Every entry is written below (row 0 and column 0 are the zero border), so no zero-fill.
     counts_.resize((nx_ + 1) * w);
     std::fill(counts_.begin(), counts_.begin() + static_cast<std::ptrdiff_t>(w), 0);
-    for (std::size_t p = 0; p < nx_; ++p) {
-      const std::uint32_t* above = &counts_[p * w];
-      std::uint32_t* here = &counts_[(p + 1) * w];
-      if (mask.row_empty(p)) {
-        std::copy(above, above + w, here);  // most rows of a pruned layer
-        continue;
-      }
+    for (std::size_t i = 0; i < nx_; ++i) {
+      const std::uint32_t* above = &counts_[i * w];
+      std::uint32_t* here = &counts_[(i + 1) * w];
       here[0] = 0;
-      const std::uint64_t* bits = mask.row(p);
+      const std::uint64_t* bits = mask.row(support.ps[i]);
       std::uint32_t row = 0;
-      for (std::size_t q = 0; q < ny_; ++q) {
+      for (std::size_t j = 0; j < ny_; ++j) {
+        const std::uint32_t q = support.qs[j];
         row += static_cast<std::uint32_t>((bits[q / 64] >> (q % 64)) & 1U);
-        here[q + 1] = above[q + 1] + row;
+        here[j + 1] = above[j + 1] + row;
       }
     }
   }
-  /// Any marked frame with p in [p0, p1) and q in [q0, q1)?
+  /// Any marked frame with p in [p0, p1) and q in [q0, q1) (lattice indices)?
   bool any(std::size_t p0, std::size_t p1, std::size_t q0, std::size_t q1) const {
-    if (p0 >= p1 || q0 >= q1) {
+    const std::size_t i0 = below_p_[p0], i1 = below_p_[p1];
+    const std::size_t j0 = below_q_[q0], j1 = below_q_[q1];
+    if (i0 >= i1 || j0 >= j1) {
       return false;
     }
     const std::size_t w = ny_ + 1;
-    return counts_[p1 * w + q1] - counts_[p0 * w + q1] - counts_[p1 * w + q0] +
-               counts_[p0 * w + q0] >
+    return counts_[i1 * w + j1] - counts_[i0 * w + j1] - counts_[i1 * w + j0] +
+               counts_[i0 * w + j0] >
            0;
   }
 
  private:
+  // below[i] = how many of `lines` (ascending) are < i, for i in [0, count].
+  static void index_map(const std::vector<std::uint32_t>& lines, std::size_t count,
+                        std::vector<std::uint32_t>& below) {
+    below.resize(count + 1);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i <= count; ++i) {
+      while (k < lines.size() && lines[k] < i) {
+        ++k;
+      }
+      below[i] = static_cast<std::uint32_t>(k);
+    }
+  }
+
   std::size_t nx_ = 0, ny_ = 0;
+  std::vector<std::uint32_t> below_p_, below_q_;
   std::vector<std::uint32_t> counts_;
 };
 
@@ -336,15 +382,15 @@ class MaskCounts {
 // layer_raster.hpp). A request that meets none of those frames cannot change their values, so it
 // is left out even when it lies inside the grid: most of them, once Algorithm 2 has narrowed the
 // layer down to a few clusters.
-void raster_layer(const Lattice& lattice, const detail::PreparedRequests& requests,
-                  const detail::NodeMask& frames, const Support& support, std::size_t t,
-                  detail::LayerRaster& raster, MaskCounts& counts) {
+// `z` is the frame size, normally lattice.zs()[t]; any size > 0 will do (see above_bounds).
+void raster_frames(const Lattice& lattice, const detail::PreparedRequests& requests,
+                   const detail::NodeMask& frames, const Support& support, double z,
+                   detail::LayerRaster& raster, MaskCounts& counts) {
   const Camera& camera = lattice.camera();
-  const double z = lattice.zs()[t];
   const double half_w = camera.kx * z / 2, half_h = camera.ky * z / 2;
   raster.reset(lattice.xs(), support.ps, lattice.ys(), support.qs, half_w, half_h);
   raster.clear();
-  counts.build(frames);
+  counts.build(frames, support);
   const auto& xs = lattice.xs();
   const auto& ys = lattice.ys();
   for (std::size_t i = 0; i < requests.size(); ++i) {
@@ -363,6 +409,12 @@ void raster_layer(const Lattice& lattice, const detail::PreparedRequests& reques
     }
   }
   raster.integrate();
+}
+
+void raster_layer(const Lattice& lattice, const detail::PreparedRequests& requests,
+                  const detail::NodeMask& frames, const Support& support, std::size_t t,
+                  detail::LayerRaster& raster, MaskCounts& counts) {
+  raster_frames(lattice, requests, frames, support, lattice.zs()[t], raster, counts);
 }
 
 // Rough cost of rasterizing every layer, in cell visits, to decide whether threads pay.
@@ -402,8 +454,11 @@ constexpr std::ptrdiff_t kStopped = std::numeric_limits<std::ptrdiff_t>::min();
 
 }  // namespace
 
-struct FrameSelector::Workspace {
-  explicit Workspace(unsigned threads)
+namespace {
+
+// FrameSelector's buffers and threads, kept between searches.
+struct SearchSpace {
+  explicit SearchSpace(unsigned threads)
       : pool(threads), rasters(threads), counts(threads), predicted(threads) {}
 
   detail::WorkerPool pool;
@@ -412,49 +467,168 @@ struct FrameSelector::Workspace {
   std::vector<MaskCounts> counts;
   std::vector<detail::NodeMask> predicted;
   std::vector<double> values;  // Evaluation::clip: s of the current layer
+  detail::NodeMask seed_mask;  // coarse_start: the fine frames around the coarse answer
 };
 
-FrameSelector::FrameSelector(SearchOptions options)
-    : options_(options), workspace_(std::make_unique<Workspace>(thread_count(options.threads))) {}
+// What one search over one lattice found (before the exact s of the answer is computed).
+struct Outcome {
+  Frame frame;
+  std::uint64_t evaluated = 0, layers_evaluated = 0;
+  std::uint64_t coarse_evaluated = 0;  // by coarse_start, on coarser lattices and around
+};
 
-FrameSelector::~FrameSelector() = default;
+// SearchOptions::coarse_start: the coarser lattice's bound, epsilon times this (so about 4^3 =
+// 64 times fewer frames), and the smallest lattice worth starting that way. Below it a search is
+// cheap enough that the coarse search would cost more than it saves.
+constexpr double kCoarseFactor = 4;
+constexpr double kLargestCoarseEpsilon = 0.5;
+constexpr std::uint64_t kSmallestCoarseStarted = 1U << 17;
 
-SearchResult FrameSelector::select(const Problem& problem) {
-  if (auto error = check_problem(problem)) {
-    throw InputError(*error);
-  }
-  const Lattice lattice = Lattice::for_bound(problem.camera, options_.epsilon, options_.limits);
-  const Camera& camera = problem.camera;
-  SearchResult result;
-  result.lattice_points = lattice.size();
-  result.guaranteed_bound = lattice.guaranteed_bound();
-  result.guaranteed_zmax = lattice.guaranteed_zmax();
-  if (problem.requests.empty()) {
-    result.frame = Frame{camera.w / 2, camera.h / 2, camera.zmax};
-    return result;
-  }
+bool starts_coarse(const SearchOptions& o, const Lattice& lattice) {
+  return o.coarse_start && o.algorithm == Algorithm::branch_and_bound &&
+         o.evaluation == Evaluation::raster && o.pruning == Pruning::containment_bounds &&
+         lattice.size() >= kSmallestCoarseStarted &&
+         kCoarseFactor * o.epsilon <= kLargestCoarseEpsilon;
+}
 
-  const detail::PreparedRequests requests(problem.requests);
-  if (options_.evaluation == Evaluation::raster) {
-    check_raster_work(lattice, requests, options_.limits);
+Outcome search(const Problem& problem, const Lattice& lattice,
+               const detail::PreparedRequests& requests, const SearchOptions& options,
+               SearchSpace& ws, double known);
+
+// SearchOptions::coarse_start. Algorithm 2's pruning compares with the best value found so far,
+// and from no value at all it climbs to the optimum only layer by layer, evaluating many frames
+// that a good value would have ruled out. A search of a lattice kCoarseFactor times coarser finds
+// a frame close to the optimum at a small fraction of the cost; the lattice frames of this
+// (fine) lattice around it (the nearest centre and its eight neighbours, in the layers just above
+// and below its size) are evaluated the way the search evaluates frames, and the best of them,
+// less the rounding tolerance, is returned. It is the value of a frame of this lattice (rounded
+// down), so it is at most the lattice optimum: starting from it the search still never skips the
+// lattice optimum and returns the frame it would return without it.
+double coarse_start(const Problem& problem, const Lattice& lattice,
+                    const detail::PreparedRequests& requests, const SearchOptions& options,
+                    SearchSpace& ws, double eta, std::uint64_t& evaluated) {
+  SearchOptions coarse_options = options;
+  coarse_options.epsilon = kCoarseFactor * options.epsilon;
+  coarse_options.hint.reset();
+  const Lattice coarse = Lattice::for_bound(problem.camera, coarse_options.epsilon, options.limits);
+  const Outcome found = search(problem, coarse, requests, coarse_options, ws,
+                               -std::numeric_limits<double>::infinity());
+  evaluated += found.evaluated + found.coarse_evaluated;
+
+  auto nearest = [](const std::vector<double>& v, double x) {
+    const auto it = std::lower_bound(v.begin(), v.end(), x);
+    if (it == v.end()) {
+      return v.size() - 1;
+    }
+    const auto i = static_cast<std::size_t>(it - v.begin());
+    return i > 0 && x - v[i - 1] < *it - x ? i - 1 : i;
+  };
+  const auto& xs = lattice.xs();
+  const auto& ys = lattice.ys();
+  const auto& zs = lattice.zs();
+  const std::size_t pc = nearest(xs, found.frame.x), qc = nearest(ys, found.frame.y);
+  const std::size_t tc = nearest(zs, found.frame.z);
+  Support support;
+  for (std::size_t p = pc > 0 ? pc - 1 : 0; p <= std::min(pc + 1, xs.size() - 1); ++p) {
+    support.ps.push_back(static_cast<std::uint32_t>(p));
   }
-  double known = -std::numeric_limits<double>::infinity();
-  Frame hint;
-  if (options_.hint) {
-    hint = Frame{std::clamp(options_.hint->x, 0.0, camera.w),
-                 std::clamp(options_.hint->y, 0.0, camera.h),
-                 std::clamp(options_.hint->z, camera.zmin, camera.zmax)};
-    if (std::isfinite(hint.x) && std::isfinite(hint.y) && std::isfinite(hint.z)) {
-      known = satisfaction(problem, hint);
+  for (std::size_t q = qc > 0 ? qc - 1 : 0; q <= std::min(qc + 1, ys.size() - 1); ++q) {
+    support.qs.push_back(static_cast<std::uint32_t>(q));
+  }
+  detail::NodeMask& mask = ws.seed_mask;
+  mask = detail::NodeMask(xs.size(), ys.size());
+  for (const std::uint32_t p : support.ps) {
+    for (const std::uint32_t q : support.qs) {
+      mask.set(p, q);
     }
   }
-  LayerScan scan(lattice, options_, rounding_tolerance(requests, lattice), known);
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t t = tc > 0 ? tc - 1 : 0; t <= std::min(tc + 1, zs.size() - 1); ++t) {
+    raster_layer(lattice, requests, mask, support, t, ws.rasters[0], ws.counts[0]);
+    for (const std::uint32_t p : support.ps) {
+      for (const std::uint32_t q : support.qs) {
+        best = std::max(best, ws.rasters[0].value(p, q));
+        ++evaluated;
+      }
+    }
+  }
+  return best - eta;
+}
+
+// Relative size of the frames of above_bounds over zmax.
+constexpr double kAboveGrowth = 0.03;
+
+// SearchOptions::coarse_start, second part. The top layer has no frame above it, so the
+// containment bounds cannot skip any of its frames, and it is the most expensive layer (the
+// whole lattice, the largest grid). But Lemma 1 (s(a) z_a <= s(b) z_b for a inside b) needs no
+// camera: b may be larger than zmax. Frames of size zv = zmax (1 + kAboveGrowth) centred on
+// every (2 rx + 1)-th lattice column contain every frame of the (2 rx + 1) x (2 ry + 1) columns
+// around them, at every size; evaluating those few thousand frames bounds every column, so that
+// with the coarse start's value most of the top layers are skipped. The values get twice the
+// rounding tolerance (the frames are a little larger than those eta was computed for).
+void above_bounds(const Lattice& lattice, const detail::PreparedRequests& requests, SearchSpace& ws,
+                  double eta, LayerScan& scan, std::uint64_t& evaluated) {
+  const Camera& camera = lattice.camera();
+  const double zv = camera.zmax * (1 + kAboveGrowth);
+  const std::size_t nx = lattice.xs().size(), ny = lattice.ys().size();
+  const std::size_t rx =
+      detail::Pruner::radius_for(camera.kx * (zv - camera.zmax) / 2, lattice.dx(), nx);
+  const std::size_t ry =
+      detail::Pruner::radius_for(camera.ky * (zv - camera.zmax) / 2, lattice.dy(), ny);
+  if (rx == 0 && ry == 0) {
+    return;  // one frame per column: as dear as the top layer itself
+  }
+  // Block b of columns [b (2r + 1), (b + 1) (2r + 1)) has its centre r in, or at the last column.
+  auto centres = [](std::size_t count, std::size_t r, std::vector<std::uint32_t>& list,
+                    std::vector<std::uint32_t>& of) {
+    list.clear();
+    of.resize(count);
+    const std::size_t block = 2 * r + 1;
+    for (std::size_t i = 0; i < count; ++i) {
+      if (i % block == 0) {
+        list.push_back(static_cast<std::uint32_t>(std::min(i + r, count - 1)));
+      }
+      of[i] = static_cast<std::uint32_t>(list.size() - 1);
+    }
+  };
+  Support support;
+  std::vector<std::uint32_t> px, qy;
+  centres(nx, rx, support.ps, px);
+  centres(ny, ry, support.qs, qy);
+  detail::NodeMask& mask = ws.seed_mask;
+  mask = detail::NodeMask(nx, ny);
+  for (const std::uint32_t p : support.ps) {
+    for (const std::uint32_t q : support.qs) {
+      mask.set(p, q);
+    }
+  }
+  raster_frames(lattice, requests, mask, support, zv, ws.rasters[0], ws.counts[0]);
+  evaluated += support.ps.size() * support.qs.size();
+  for (std::size_t p = 0; p < nx; ++p) {
+    for (std::size_t q = 0; q < ny; ++q) {
+      const double v = ws.rasters[0].value(support.ps[px[p]], support.qs[qy[q]]);
+      scan.bound_column(p, q, (v + 2 * eta) * zv);
+    }
+  }
+}
+
+Outcome search(const Problem& problem, const Lattice& lattice,
+               const detail::PreparedRequests& requests, const SearchOptions& options,
+               SearchSpace& ws, double known) {
+  const double eta = rounding_tolerance(requests, lattice);
+  Outcome outcome;
+  if (starts_coarse(options, lattice)) {
+    known = std::max(known, coarse_start(problem, lattice, requests, options, ws, eta,
+                                         outcome.coarse_evaluated));
+  }
+  LayerScan scan(lattice, options, eta, known);
+  if (starts_coarse(options, lattice)) {
+    above_bounds(lattice, requests, ws, eta, scan, outcome.coarse_evaluated);
+  }
   const std::size_t nx = lattice.xs().size(), ny = lattice.ys().size();
   const auto top = static_cast<std::ptrdiff_t>(lattice.zs().size()) - 1;
-  const Support all = Support::all(nx, ny);
-  Workspace& ws = *workspace_;
 
-  if (options_.evaluation == Evaluation::clip) {
+  if (options.evaluation == Evaluation::clip) {
     // The naive evaluation is per frame, so it evaluates exactly the active frames, spread over
     // the threads within each layer.
     ws.values.resize(nx * ny);
@@ -489,17 +663,26 @@ SearchResult FrameSelector::select(const Problem& problem) {
       scanned.store(kStopped, std::memory_order_release);
       scanned.notify_all();
     };
+    // First predictions: what the bounds known before the top layer (the coarse start's) leave
+    // of each thread's first layer. The state only narrows as layers are scanned, so these
+    // are supersets as LayerScan::predict's are; made here, one at a time, as predict must be.
+    std::vector<Support> first_covered(static_cast<std::size_t>(threads));
+    for (std::ptrdiff_t i = 0; i < threads && top - i >= 0; ++i) {
+      auto& mask = ws.predicted[static_cast<std::size_t>(i)];
+      mask = detail::NodeMask(nx, ny);
+      first_covered[static_cast<std::size_t>(i)] =
+          scan.predict(static_cast<std::size_t>(top - i), mask);
+    }
     auto run = [&](std::size_t index) {
       if (static_cast<std::ptrdiff_t>(index) >= threads) {
         return;
       }
       detail::LayerRaster& raster = ws.rasters[index];
       MaskCounts& counts = ws.counts[index];
-      // What this thread's next layer may evaluate, from its last scan; everything at first.
+      // What this thread's next layer may evaluate, from its last scan; at first, from the state
+      // before any scan (made above, before the threads start).
       detail::NodeMask& predicted = ws.predicted[index];
-      predicted = detail::NodeMask(nx, ny);
-      predicted.fill();
-      Support covered = all;
+      Support covered = std::move(first_covered[index]);
       try {
         for (std::ptrdiff_t t = top - static_cast<std::ptrdiff_t>(index); t >= 0; t -= threads) {
           const auto layer = static_cast<std::size_t>(t);
@@ -552,7 +735,54 @@ SearchResult FrameSelector::select(const Problem& problem) {
     }
   }
 
-  result.frame = scan.chosen();
+  outcome.frame = scan.chosen();
+  outcome.evaluated = scan.evaluated();
+  outcome.layers_evaluated = scan.layers_evaluated();
+  return outcome;
+}
+
+}  // namespace
+
+struct FrameSelector::Workspace : SearchSpace {
+  using SearchSpace::SearchSpace;
+};
+
+FrameSelector::FrameSelector(SearchOptions options)
+    : options_(options), workspace_(std::make_unique<Workspace>(thread_count(options.threads))) {}
+
+FrameSelector::~FrameSelector() = default;
+
+SearchResult FrameSelector::select(const Problem& problem) {
+  if (auto error = check_problem(problem)) {
+    throw InputError(*error);
+  }
+  const Lattice lattice = Lattice::for_bound(problem.camera, options_.epsilon, options_.limits);
+  const Camera& camera = problem.camera;
+  SearchResult result;
+  result.lattice_points = lattice.size();
+  result.guaranteed_bound = lattice.guaranteed_bound();
+  result.guaranteed_zmax = lattice.guaranteed_zmax();
+  if (problem.requests.empty()) {
+    result.frame = Frame{camera.w / 2, camera.h / 2, camera.zmax};
+    return result;
+  }
+
+  const detail::PreparedRequests requests(problem.requests);
+  if (options_.evaluation == Evaluation::raster) {
+    check_raster_work(lattice, requests, options_.limits);
+  }
+  double known = -std::numeric_limits<double>::infinity();
+  Frame hint;
+  if (options_.hint) {
+    hint = Frame{std::clamp(options_.hint->x, 0.0, camera.w),
+                 std::clamp(options_.hint->y, 0.0, camera.h),
+                 std::clamp(options_.hint->z, camera.zmin, camera.zmax)};
+    if (std::isfinite(hint.x) && std::isfinite(hint.y) && std::isfinite(hint.z)) {
+      known = satisfaction(problem, hint);
+    }
+  }
+  const Outcome outcome = search(problem, lattice, requests, options_, *workspace_, known);
+  result.frame = outcome.frame;
   result.satisfaction = satisfaction(problem, result.frame);
   // Lattice frames that could not beat the hint were skipped, so a hint better than the lattice
   // optimum (it need not be on the lattice) is the answer.
@@ -560,8 +790,9 @@ SearchResult FrameSelector::select(const Problem& problem) {
     result.frame = hint;
     result.satisfaction = known;
   }
-  result.evaluated = scan.evaluated();
-  result.layers_evaluated = scan.layers_evaluated();
+  result.evaluated = outcome.evaluated;
+  result.layers_evaluated = outcome.layers_evaluated;
+  result.coarse_evaluated = outcome.coarse_evaluated;
   return result;
 }
 

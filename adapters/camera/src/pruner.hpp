@@ -22,19 +22,25 @@ class Pruner {
   /// Call once for every layer visited, failures or not.
   void add_failures(std::size_t layer, const NodeMask& failing, std::size_t p0, std::size_t p1);
 
+  /// How many lattice steps (of `step`, `count` points) a frame may be shifted and still lie
+  /// inside a frame `reach` larger in half-width: the largest r with r * step <= reach, rounded
+  /// down a hair so that rounding can only make it smaller.
+  static std::size_t radius_for(double reach, double step, std::size_t count);
+
  private:
   struct Source {
     std::size_t layer;
     NodeMask mask;  // failures of `layer`, spread to the frames they contain so far
     std::size_t p0, p1;
     std::size_t rows_applied = 0, columns_applied = 0;
+    bool merged = false;  // mask, as it is now, is in deleted_
   };
   std::size_t radius(double reach, double step, std::size_t count) const;
 
   const Lattice& lattice_;
   Pruning rule_;
   std::vector<Source> sources_;
-  NodeMask deleted_;
+  NodeMask deleted_;  // contained_frames: the union of the sources' masks, kept between layers
   NodeMask carried_;  // Pruning::paper_lemma3_unsound: what the layer above passes down
   bool carried_any_ = false;
   std::vector<std::uint64_t> scratch_;
