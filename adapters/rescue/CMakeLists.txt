@@ -34,6 +34,7 @@ rapteam_add_library(rapteam_rescue_team ALIAS rapteam::rescue_team INSTALL
     src/team/capability_model.cpp
     src/team/role_journal.cpp
     src/team/unit_adapters.cpp
+    src/team/headquarters.cpp
     src/team/simulated_chief.cpp
     src/team/terminal_chief.cpp
     src/team/scenario_file.cpp
@@ -63,6 +64,9 @@ rapteam_embed_text(rapteam_rescue_team
                    FUNCTION determine_priority_xml NAMESPACE rapteam::rescue_team::embedded)
 rapteam_embed_text(rapteam_rescue_team FILE ${PROJECT_SOURCE_DIR}/plans/rescue/watch-fire.xml
                    FUNCTION watch_fire_xml NAMESPACE rapteam::rescue_team::embedded)
+rapteam_embed_text(rapteam_rescue_team
+                   FILE ${PROJECT_SOURCE_DIR}/plans/rescue/scenarios/seed-regime.xml
+                   FUNCTION seed_regime_xml NAMESPACE rapteam::rescue_team::embedded)
 rapteam_embed_text(rapteam_rescue_team FILE ${PROJECT_SOURCE_DIR}/plans/rescue/scenario.xsd
                    FUNCTION scenario_xsd NAMESPACE rapteam::rescue_team::embedded)
 # The installed copy is for editors, beside the plan and roster schemas (RAPTEAM_SCHEMA_DIR).

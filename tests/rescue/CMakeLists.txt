@@ -28,6 +28,7 @@ rapteam_add_test(rapteam_rescue_team_tests
     experiment_svg_test.cpp
     run_store_faults_test.cpp
     team_roster_test.cpp
+    seed_experiment_test.cpp
   LIBS rapteam::rescue_team rapteam::core_sqlite Threads::Threads)
 
 # The rescue commands as a user runs them: the built binary and what it prints.

@@ -35,6 +35,8 @@ struct ExperimentArgs {
   bool no_db = false;
   double db_wait_s = 60.0;
   bool json = false;
+  bool camera = false;
+  bool crowd = false;
   std::optional<std::string> svg;
 };
 
@@ -43,7 +45,12 @@ void experiment(const ExperimentArgs& args) {
     command::require_readable_files({*args.scenario});
   }
   rt::ExperimentOptions options = rt::default_experiment();
-  options.base = read_scenario("experiment", args.scenario);
+  if (args.scenario) {
+    options.base = read_scenario("experiment", args.scenario);
+  }
+  // The camera over the city and the crowd feed the chief's knowledge (docs/rescue.md).
+  options.base.team.camera.enabled = options.base.team.camera.enabled || args.camera;
+  options.base.team.crowd.enabled = options.base.team.crowd.enabled || args.crowd;
   options.seeds = args.seeds;
   options.first_seed = args.first_seed;
   options.steps = args.steps;
@@ -61,7 +68,9 @@ void experiment(const ExperimentArgs& args) {
                                          {"first_seed", args.first_seed},
                                          {"steps", args.steps},
                                          {"brigades", args.brigades},
-                                         {"scenario", args.scenario.value_or("default")}};
+                                         {"camera", options.base.team.camera.enabled},
+                                         {"crowd", options.base.team.crowd.enabled},
+                                         {"scenario", args.scenario.value_or("seed-regime")}};
       experiment_id = store->begin_experiment(parameters.dump(), now_stamp());
     } catch (const rt::StoreError& e) {
       fail("experiment", e.what());
@@ -138,7 +147,8 @@ void add_experiment_command(CLI::App& app) {
       "Seed 003's experiment: 3 and 10 brigades x maxAsked 0%, 100%, infinite x seeds x chiefs "
       "A, B, C; prints Tables 1-3");
   cmd->add_option("scenario", args->scenario,
-                  "Scenario file to start from (default: the embedded default scenario)");
+                  "Scenario file to start from (default: the embedded seed-regime scenario, "
+                  "plans/rescue/scenarios/seed-regime.xml)");
   cmd->add_option("--seeds", args->seeds, "Seeds per configuration and chief")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
@@ -159,6 +169,10 @@ void add_experiment_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 86400.0))
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "Print every run and the tables as JSON");
+  cmd->add_flag("--camera", args->camera,
+                "A camera over the city: the chief sees the severity of the fires in frame");
+  cmd->add_flag("--crowd", args->crowd,
+                "A crowd determines priorities: the fires it agrees on get a higher priority");
   cmd->add_option("--svg", args->svg, "Write a chart of Tables 1 and 2 to this file");
   cmd->callback([args] { experiment(*args); });
 }

@@ -168,7 +168,11 @@ void report(const ReportArgs& args) {
             c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
           }
         }
-        rows.push_back({r.summary.brigades, r.summary.max_asked, r.summary.seed, chief, r.summary});
+        // The experiment's baseline runs have no chief: their own column, as the experiment
+        // printed them.
+        const std::string max_asked =
+            chief == "none" ? std::string(rt::kNoChiefColumn) : r.summary.max_asked;
+        rows.push_back({r.summary.brigades, max_asked, r.summary.seed, chief, r.summary});
       }
     }
     std::printf("experiment %lld (%s, %zu runs%s)\n", static_cast<long long>(e.id),

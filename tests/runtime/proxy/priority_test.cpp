@@ -72,5 +72,44 @@ TEST_F(Priority, APriorityBeliefAboutThePlansBindingOverridesTheRolePriority) {
   EXPECT_DOUBLE_EQ(offered("b6"), 0.5);
 }
 
+// Every proxy that learns a priority weighs it in allocation (issue 11): an autonomous brigade
+// at capacity trades its role for one whose Priority belief makes it worth more than the swap
+// margin, and keeps its role without one.
+const char* const kBusyRoster = R"(<Roster>
+  <Team Name="Response Team" MaxAsked="100%"/>
+  <Rap Id="bob" Kind="agent" Adapter="scripted">
+    <Member Team="Response Team"/>
+    <Capability Name="FightFire" Value="1.0"/>
+    <Autonomy Policy="autonomous"/>
+  </Rap>
+  <Rap Id="observer" Kind="agent" Adapter="scripted">
+    <Member Team="Response Team"/>
+  </Rap>
+</Roster>)";
+
+TEST_F(Priority, AProxyThatLearnsAHigherPriorityTradesItsHeldRoleForTheMoreImportantOne) {
+  load(kBusyRoster, kWeightedFire);
+  sense("observer", fire("b3"));
+  settle();
+  const RoleRef b3{"Fight Fire[location=b3]", "Primary"};
+  const RoleRef b4{"Fight Fire[location=b4]", "Primary"};
+  ASSERT_TRUE(rap("bob").holds(b3));
+  team().proxy("bob").inject(priority("b4", 0.9));
+  sense("observer", fire("b4"));
+  advance(seconds(1));
+  EXPECT_TRUE(rap("bob").holds(b4));
+  EXPECT_FALSE(rap("bob").holds(b3));
+}
+
+TEST_F(Priority, WithoutAPriorityBeliefABusyProxyKeepsItsRole) {
+  load(kBusyRoster, kWeightedFire);
+  sense("observer", fire("b3"));
+  settle();
+  sense("observer", fire("b4"));
+  advance(seconds(1));
+  EXPECT_TRUE(rap("bob").holds(RoleRef{"Fight Fire[location=b3]", "Primary"}));
+  EXPECT_FALSE(rap("bob").holds(RoleRef{"Fight Fire[location=b4]", "Primary"}));
+}
+
 }  // namespace
 }  // namespace rapteam::testing

@@ -1,19 +1,92 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <rapteam/rescue_team/experiment.hpp>
+#include <rapteam/rescue_team/scenario_file.hpp>
 #include <rapteam/rescue_team/summary_json.hpp>
 
 namespace rapteam::rescue_team {
 
+namespace embedded {
+std::string_view seed_regime_xml();  // plans/rescue/scenarios/seed-regime.xml
+}  // namespace embedded
+
+ScenarioFile seed_regime_scenario() {
+  auto loaded = load_scenario_from_text(embedded::seed_regime_xml(), "seed-regime.xml");
+  if (!loaded.ok()) {
+    throw std::logic_error("the embedded seed-regime.xml does not load: " +
+                           loaded.errors.front().str());
+  }
+  return std::move(*loaded.value);
+}
+
 ExperimentOptions default_experiment() {
   ExperimentOptions o;
-  o.base.scenario = rescue::default_scenario();
+  o.base = seed_regime_scenario();
   return o;
+}
+
+std::optional<SeedCell> seed_table1(int brigades, const std::string& max_asked) {
+  // Seed 003, Table 1: "Domain-level performance scores".
+  if (brigades == 3) {
+    if (max_asked == "0%")
+      return SeedCell{58, 3.56};
+    if (max_asked == "100%")
+      return SeedCell{73, 16.97};
+    if (max_asked == "infinite")
+      return SeedCell{74, 0.71};
+  } else if (brigades == 10) {
+    if (max_asked == "0%")
+      return SeedCell{52, 19.09};
+    if (max_asked == "100%")
+      return SeedCell{42, 14.00};
+    if (max_asked == "infinite")
+      return SeedCell{73, 4.24};
+  }
+  return std::nullopt;
+}
+
+std::optional<SeedTable2Row> seed_table2(int brigades, const std::string& max_asked) {
+  // Seed 003, Table 2 (its first, unlabelled column is left out: 116, 146, 103, 98).
+  if (brigades == 3) {
+    if (max_asked == "0%")
+      return SeedTable2Row{{401, 51.81}, {27, 6.55}, {23.29, 6.51}};
+    if (max_asked == "100%")
+      return SeedTable2Row{{407, 54.45}, {24, 6.36}, {16.02, 0.63}};
+  } else if (brigades == 10) {
+    if (max_asked == "0%")
+      return SeedTable2Row{{864, 79.90}, {67, 2.83}, {14.49, 2.13}};
+    if (max_asked == "100%")
+      return SeedTable2Row{{563, 182.95}, {41, 8.38}, {48.06, 19.32}};
+  }
+  return std::nullopt;
+}
+
+std::optional<SeedTable3Row> seed_table3(const std::string& chief) {
+  if (chief == "A")
+    return SeedTable3Row{0.61, 25, 28};
+  if (chief == "B")
+    return SeedTable3Row{0.59, 40, 56};
+  if (chief == "C")
+    return SeedTable3Row{0.31, 42, 32};
+  return std::nullopt;
+}
+
+Verdict compare(const Stat& a, const Stat& b) {
+  if (a.n == 0 || b.n == 0) {
+    return Verdict::WithinNoise;
+  }
+  const double se = std::sqrt(a.sd * a.sd / a.n + b.sd * b.sd / b.n);
+  const double d = a.mean - b.mean;
+  if (std::abs(d) <= 2.0 * se) {
+    return Verdict::WithinNoise;
+  }
+  return d < 0 ? Verdict::Below : Verdict::Above;
 }
 
 Stat stat_of(const std::vector<double>& values) {
@@ -60,6 +133,16 @@ std::vector<ScenarioFile> experiment_scenarios(const ExperimentOptions& options)
         }
       }
     }
+    for (int i = 0; options.without_chief && i < options.seeds; ++i) {
+      ScenarioFile f = options.base;
+      rescue::resize_team(f.scenario, brigades, options.robots, options.paramedics);
+      f.scenario.steps = options.steps;
+      f.scenario.seed = options.first_seed + static_cast<std::uint64_t>(i);
+      f.team.max_asked = top::MaxAsked::infinite();
+      f.team.chief = ChiefSpec{ChiefMode::None, {}};
+      f.team.team_seed.reset();
+      out.push_back(std::move(f));
+    }
   }
   return out;
 }
@@ -77,9 +160,10 @@ ExperimentResult run_experiment(
     run.run_to_end();
     ExperimentRun r;
     r.brigades = scenarios[i].scenario.team.brigades;
-    r.max_asked = scenarios[i].team.max_asked->str();
+    const bool no_chief = scenarios[i].team.chief.mode == ChiefMode::None;
+    r.max_asked = no_chief ? std::string(kNoChiefColumn) : scenarios[i].team.max_asked->str();
     r.seed = scenarios[i].scenario.seed;
-    r.chief = scenarios[i].team.chief.profile.name;
+    r.chief = no_chief ? "none" : scenarios[i].team.chief.profile.name;
     r.summary = run.summary();
     if (each) {
       each(i + 1, scenarios.size(), r, run);
@@ -99,7 +183,7 @@ ExperimentResult tabulate(std::vector<ExperimentRun> runs) {
         configs.end()) {
       configs.emplace_back(r.brigades, r.max_asked);
     }
-    if (std::find(chiefs.begin(), chiefs.end(), r.chief) == chiefs.end()) {
+    if (r.chief != "none" && std::find(chiefs.begin(), chiefs.end(), r.chief) == chiefs.end()) {
       chiefs.push_back(r.chief);
     }
   }
@@ -148,6 +232,24 @@ std::string cell(const Stat& s, int decimals = 1) {
 
 }  // namespace
 
+namespace {
+
+std::string seed_cell(const std::optional<SeedCell>& c, int decimals = 0) {
+  if (!c) {
+    return "-";
+  }
+  return fmt::format("{:.{}f} ({:.2f})", c->mean, decimals, c->sd);
+}
+
+const char* verdict_text(Verdict v, Verdict expected) {
+  if (v == Verdict::WithinNoise) {
+    return "within the noise";
+  }
+  return v == expected ? "reproduces" : "reversed, outside the noise";
+}
+
+}  // namespace
+
 std::string format_tables(const ExperimentResult& result) {
   std::string out;
   std::vector<std::string> columns;
@@ -171,43 +273,100 @@ std::string format_tables(const ExperimentResult& result) {
   const int runs_per_cell =
       result.configurations.empty() ? 0 : result.configurations.front().destroyed_percent.n;
   out += fmt::format(
-      "Table 1: share of the city destroyed by fire, percent (higher is worse); mean (sd) of {} "
-      "runs\n",
+      "Table 1: share of the city destroyed by fire, 0-100 (higher is worse); mean (sd) of {} "
+      "runs here, the seed's beside\n",
       runs_per_cell);
   out += fmt::format("{:>10}", "# brigades");
   for (const auto& c : columns) {
-    out += fmt::format("  {:>20}", "maxAsked=" + c);
+    out += fmt::format("  {:>16}  {:>13}", "maxAsked=" + c, "seed");
   }
   out += "\n";
   for (int b : rows) {
     out += fmt::format("{:>10}", b);
     for (const auto& c : columns) {
       const auto* row = find(b, c);
-      out += fmt::format("  {:>20}", row != nullptr ? cell(row->destroyed_percent, 2) : "-");
+      out += fmt::format("  {:>16}  {:>13}", row != nullptr ? cell(row->destroyed_percent, 2) : "-",
+                         seed_cell(seed_table1(b, c)));
     }
     out += "\n";
   }
-  out += "\nTable 2: role and fire-chief task metrics; mean (sd)\n";
-  out += fmt::format("{:>10}  {:>10}  {:>18}  {:>18}  {:>18}\n", "# brigades", "maxAsked",
-                     "fire chief roles", "tasks performed", "% tasks performed");
+  out += "\nTable 2: role and fire-chief task metrics; mean (sd), the seed's in brackets\n";
+  out += fmt::format("{:>10}  {:>10}  {:>16}  {:>16}  {:>16}  {:>16}  {:>16}  {:>16}\n",
+                     "# brigades", "maxAsked", "fire chief roles", "[seed]", "tasks performed",
+                     "[seed]", "% performed", "[seed]");
   for (int b : rows) {
     for (const auto& c : columns) {
       const auto* row = find(b, c);
-      if (row == nullptr) {
+      if (row == nullptr || c == kNoChiefColumn) {
         continue;
       }
-      out += fmt::format("{:>10}  {:>10}  {:>18}  {:>18}  {:>18}\n", b, c, cell(row->chief_roles),
-                         cell(row->chief_performed), cell(row->performed_percent));
+      const auto seed = seed_table2(b, c);
+      out += fmt::format("{:>10}  {:>10}  {:>16}  {:>16}  {:>16}  {:>16}  {:>16}  {:>16}\n", b, c,
+                         cell(row->chief_roles), seed ? seed_cell(seed->chief_roles) : "-",
+                         cell(row->chief_performed), seed ? seed_cell(seed->performed) : "-",
+                         cell(row->performed_percent),
+                         seed ? seed_cell(seed->performed_percent, 2) : "-");
     }
   }
   out +=
-      "\nTable 3: statistics for each fire chief (runs in which he was given tasks); mean (sd)\n";
-  out += fmt::format("{:>10}  {:>5}  {:>18}  {:>18}  {:>18}\n", "fire chief", "runs", "destroyed %",
-                     "tasks performed", "% performed");
+      "\nTable 3: statistics for each fire chief (runs in which he was given tasks); mean (sd); "
+      "score = 1 - destroyed share (higher is better), the seed's in brackets\n";
+  out +=
+      fmt::format("{:>10}  {:>5}  {:>14}  {:>7}  {:>16}  {:>7}  {:>14}  {:>7}\n", "fire chief",
+                  "runs", "score", "[seed]", "tasks performed", "[seed]", "% performed", "[seed]");
   for (const auto& c : result.chiefs) {
-    out += fmt::format("{:>10}  {:>5}  {:>18}  {:>18}  {:>18}\n", c.chief, c.destroyed_percent.n,
-                       cell(c.destroyed_percent, 2), cell(c.chief_performed),
-                       cell(c.performed_percent));
+    Stat score = c.destroyed_percent;
+    score.mean = 1.0 - score.mean / 100.0;
+    score.sd /= 100.0;
+    const auto seed = seed_table3(c.chief);
+    out += fmt::format(
+        "{:>10}  {:>5}  {:>14}  {:>7}  {:>16}  {:>7}  {:>14}  {:>7}\n", c.chief,
+        c.destroyed_percent.n, cell(score, 2), seed ? fmt::format("{:.2f}", seed->score) : "-",
+        cell(c.chief_performed), seed ? fmt::format("{:.0f}", seed->performed) : "-",
+        cell(c.performed_percent), seed ? fmt::format("{:.0f}%", seed->performed_percent) : "-");
+  }
+  // The seed's findings, each against the noise (twice the standard error of the difference).
+  const auto* b3_0 = find(3, "0%");
+  const auto* b3_100 = find(3, "100%");
+  const auto* b3_inf = find(3, "infinite");
+  const auto* b10_0 = find(10, "0%");
+  const auto* b10_100 = find(10, "100%");
+  std::string findings;
+  if (b3_0 != nullptr && b3_100 != nullptr && b3_inf != nullptr) {
+    findings += fmt::format(
+        "  3 brigades, asking early best: 0% below 100%: {}; 0% below infinite: {}\n",
+        verdict_text(compare(b3_0->destroyed_percent, b3_100->destroyed_percent), Verdict::Below),
+        verdict_text(compare(b3_0->destroyed_percent, b3_inf->destroyed_percent), Verdict::Below));
+    findings +=
+        fmt::format("  3 brigades, never asking worst: infinite above 100%: {}\n",
+                    verdict_text(compare(b3_inf->destroyed_percent, b3_100->destroyed_percent),
+                                 Verdict::Above));
+  }
+  for (int b : rows) {
+    const auto* none = find(b, std::string(kNoChiefColumn));
+    const auto* inf = find(b, "infinite");
+    if (none != nullptr && inf != nullptr) {
+      findings += fmt::format(
+          "  {} brigades, the team without a chief (no headquarters) against maxAsked infinite "
+          "(headquarters' alarms, never asked): no chief above infinite: {}\n",
+          b,
+          verdict_text(compare(none->destroyed_percent, inf->destroyed_percent), Verdict::Above));
+    }
+  }
+  if (b10_0 != nullptr && b10_100 != nullptr) {
+    findings +=
+        fmt::format("  10 brigades, asking early worse than late: 0% above 100%: {}\n",
+                    verdict_text(compare(b10_0->destroyed_percent, b10_100->destroyed_percent),
+                                 Verdict::Above));
+    findings += fmt::format(
+        "  10 brigades, the chief's load rises when asked early: roles at 0% above 100%: {}\n",
+        verdict_text(compare(b10_0->chief_roles, b10_100->chief_roles), Verdict::Above));
+  }
+  if (!findings.empty()) {
+    out +=
+        "\nThe seed's findings (a difference counts when it exceeds twice its standard "
+        "error):\n" +
+        findings;
   }
   return out;
 }

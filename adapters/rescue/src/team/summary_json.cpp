@@ -31,6 +31,17 @@ std::string summary_to_json(const RunSummary& r, int indent) {
       {"messages_by_type", r.messages_by_type},
       {"messages_per_allocated_role", r.messages_per_allocated_role},
   };
+  j["chief_reassigned"] = r.chief_reassigned;
+  if (r.crowd) {
+    nlohmann::json scores = nlohmann::json::array();
+    for (const auto& c : r.crowd_scores) {
+      scores.push_back({{"voter", c.voter},
+                        {"low_pass", c.low_pass},
+                        {"moving_average", c.moving_average},
+                        {"images_voted", c.images_voted}});
+    }
+    j["crowd"] = {{"rounds", r.crowd_rounds}, {"decisions", r.crowd_decisions}, {"scores", scores}};
+  }
   return j.dump(indent);
 }
 
@@ -67,6 +78,20 @@ std::optional<RunSummary> summary_from_json(const std::string& text) {
       r.messages_by_type = j.at("messages_by_type").get<std::map<std::string, std::uint64_t>>();
     }
     r.messages_per_allocated_role = j.value("messages_per_allocated_role", 0.0);
+    r.chief_reassigned = j.value("chief_reassigned", std::uint64_t{0});
+    if (j.contains("crowd") && j.at("crowd").is_object()) {
+      const auto& c = j.at("crowd");
+      r.crowd = true;
+      r.crowd_rounds = c.value("rounds", std::uint64_t{0});
+      r.crowd_decisions = c.value("decisions", std::uint64_t{0});
+      if (c.contains("scores")) {
+        for (const auto& s : c.at("scores")) {
+          r.crowd_scores.push_back({s.value("voter", std::string()), s.value("low_pass", 0.0),
+                                    s.value("moving_average", 0.0),
+                                    s.value("images_voted", std::uint64_t{0})});
+        }
+      }
+    }
     return r;
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;

@@ -7,12 +7,14 @@
 #include <rapteam/rescue_team/chief.hpp>
 #include <rapteam/rescue_team/city_camera.hpp>
 #include <rapteam/rescue_team/crowd_priority.hpp>
+#include <rapteam/rescue_team/headquarters.hpp>
 #include <rapteam/rescue_team/names.hpp>
 #include <rapteam/rescue_team/patrol.hpp>
 #include <rapteam/rescue_team/scenario_file.hpp>
 #include <rapteam/rescue_team/team_run.hpp>
 #include <rapteam/rescue_team/team_setup.hpp>
 #include <rapteam/rescue_team/unit_adapters.hpp>
+#include <rapteam/sdv_adapter/crowd_rap.hpp>
 #include <rapteam/sdv_adapter/roster_options.hpp>
 
 namespace rapteam::rescue_team {
@@ -77,14 +79,20 @@ TeamRun::TeamRun(ScenarioFile file, TeamRunOptions options)
     switch (file_.team.chief.mode) {
       case ChiefMode::Simulated: {
         auto chief = std::make_unique<SimulatedChief>(spec.id, file_.team.chief.profile,
-                                                      team_seed(file_) + 1, journal_);
+                                                      team_seed(file_) + 1, journal_,
+                                                      file_.team.priority_rule);
         chief->set_watcher(camera_.get());
+        simulated_chief_ = chief.get();
+        // He sees what his proxy holds, nothing of the simulator (seed 003, 5.2).
+        chief->set_knowledge(
+            [this](rescue::BuildingId b) { return chief_intel(team_->proxy(kChiefId), b); });
         return chief;
       }
       case ChiefMode::Terminal: {
         auto chief = std::make_unique<TerminalChief>(
             spec.id, *options_.terminal_in, *options_.terminal_out, journal_, capabilities_);
         interactive_ = chief.get();
+        chief->set_watcher(camera_.get());
         return chief;
       }
       case ChiefMode::Autonomous:
@@ -162,8 +170,13 @@ TeamRun::TeamRun(ScenarioFile file, TeamRunOptions options)
   if (camera_) {
     camera_->attach(*team_);
   }
+  if (has_chief_ && file_.team.chief.mode != ChiefMode::None && file_.team.alarm_delay_steps >= 0) {
+    headquarters_ = std::make_unique<Headquarters>(*sim_, file_.team.alarm_delay_steps);
+    headquarters_->collect(sim_->steps_done());
+  }
   // The first observations, before the first step: the team knows where it stands.
   sense_all();
+  report_intel();
   team_->run_for(rapteam::seconds(1.0));
   record();
 }
@@ -203,6 +216,10 @@ void TeamRun::step() {
   queue_alarms();
   sense_all();
   sound_alarms();
+  if (headquarters_) {
+    headquarters_->collect(sim_->steps_done());
+  }
+  report_intel();
   if (crowd_) {
     crowd_->after_step(sim_->steps_done());
   }
@@ -251,6 +268,16 @@ void TeamRun::sound_alarms() {
     if (camera_) {
       camera_->alarm(a.building, sim_->steps_done());
     }
+  }
+}
+
+// Headquarters' reports that are old enough reach the chief's proxy as his RAP's observations.
+void TeamRun::report_intel() {
+  if (!headquarters_) {
+    return;
+  }
+  for (auto& b : headquarters_->due(sim_->steps_done())) {
+    team_->sense(kChiefId, std::move(b));
   }
 }
 
@@ -320,6 +347,19 @@ RunSummary TeamRun::summary() const {
     r.chief_performed = counters.allocations_performed;
     r.chief_performed_share =
         r.chief_roles > 0 ? static_cast<double>(r.chief_performed) / r.chief_roles : 0.0;
+  }
+  if (simulated_chief_ != nullptr) {
+    r.chief_reassigned = simulated_chief_->reassignments();
+  }
+  if (crowd_) {
+    r.crowd = true;
+    r.crowd_rounds = crowd_->rounds();
+    r.crowd_decisions = crowd_->decisions();
+    if (const auto* rap = crowd_->rap()) {
+      for (const auto& [voter, board] : rap->leadership().ranking()) {
+        r.crowd_scores.push_back({voter, board.low_pass, board.moving_average, board.images_voted});
+      }
+    }
   }
   const auto& counters = team_->transport().counters();
   r.messages = counters.total_sent();

@@ -51,9 +51,19 @@ void TerminalChief::assigned(const RoleInfo& role) {
   }
   journal_.add(role.role, id_, "chief-task", role.level);
   pending_.push_back(role);
+  // He asks the camera over the city for the fire of each task he holds, as the simulated chief
+  // does: the frames are what he then sees of its severity.
+  if (watcher_ != nullptr && role.name == capability::fight_fire) {
+    if (const auto building = bound_building(role.binding)) {
+      watcher_->watch(role.role, *building);
+    }
+  }
 }
 
 void TerminalChief::revoked(const RoleInfo& role, RevokeReason /*reason*/) {
+  if (role.kind == RoleKind::Allocation && watcher_ != nullptr) {
+    watcher_->unwatch(role.role);
+  }
   std::erase_if(pending_, [&](const RoleInfo& r) { return r.role == role.role; });
 }
 

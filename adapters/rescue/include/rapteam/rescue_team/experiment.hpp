@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,12 +26,23 @@ struct ExperimentOptions {
   int seeds = 5;
   std::uint64_t first_seed = 1;
   int steps = 100;
+  /// A baseline per team size and seed: the team without a chief (and so without headquarters),
+  /// its own column of Table 1 (kNoChiefColumn).
+  bool without_chief = true;
   int robots = 0;  ///< seed 003, 5.2: "we have omitted robots from the team"
   int paramedics = 0;
 };
 
-/// The base scenario of the experiment: the default city, its two fires, robots left out.
+/// The base scenario of the experiment: the seed's regime (seed_regime_scenario(): a small
+/// wooden city, two predetermined fires, fixed starts, trapped civilians), robots left out.
 ExperimentOptions default_experiment();
+
+/// plans/rescue/scenarios/seed-regime.xml, compiled into the library (docs/rescue.md, "The
+/// seed's experiment in the seed's regime").
+ScenarioFile seed_regime_scenario();
+
+/// The max_asked label of the baseline runs without a chief.
+inline constexpr std::string_view kNoChiefColumn = "no chief";
 
 struct ExperimentRun {
   int brigades = 0;
@@ -85,7 +97,37 @@ ExperimentResult run_experiment(
 /// Builds the tables from runs (also used by `rapteam report` on stored runs).
 ExperimentResult tabulate(std::vector<ExperimentRun> runs);
 
-/// Tables 1-3 as text, in the seed's layout ("mean (sd)").
+/// Seed 003's published values, for the tables beside ours (mean and sd; Table 3: mean only).
+struct SeedCell {
+  double mean = 0.0;
+  double sd = 0.0;
+};
+/// Table 1 (destroyed, 0-100): brigades 3 or 10, max_asked "0%", "100%", "infinite".
+std::optional<SeedCell> seed_table1(int brigades, const std::string& max_asked);
+/// Table 2 (fire chief roles, tasks performed, % tasks performed); maxAsked infinite is not in it.
+struct SeedTable2Row {
+  SeedCell chief_roles;
+  SeedCell performed;
+  SeedCell performed_percent;
+};
+std::optional<SeedTable2Row> seed_table2(int brigades, const std::string& max_asked);
+/// Table 3 (score, higher better; tasks performed; % performed) for chiefs "A", "B", "C".
+struct SeedTable3Row {
+  double score = 0.0;
+  double performed = 0.0;
+  double performed_percent = 0.0;
+};
+std::optional<SeedTable3Row> seed_table3(const std::string& chief);
+
+/// Whether `a` is below `b` by more than the noise: the difference of the means against twice
+/// its standard error, sqrt(sd_a^2 / n_a + sd_b^2 / n_b).
+enum class Verdict { Below, Above, WithinNoise };
+Verdict compare(const Stat& a, const Stat& b);
+
+/// Tables 1-3 as text, ours beside the seed's ("mean (sd)"), then the seed's three findings
+/// (3 brigades: 0% best and infinite worst; 10 brigades: 0% worse than 100%; 10 brigades: more
+/// chief roles at 0% than at 100%), each said to reproduce, to be reversed, or to be within the
+/// noise.
 std::string format_tables(const ExperimentResult& result);
 /// The rows as JSON: {"runs": [...], "table1_2": [...], "table3": [...]}.
 std::string experiment_json(const ExperimentResult& result, int indent = 2);

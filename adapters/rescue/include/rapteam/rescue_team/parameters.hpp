@@ -26,6 +26,30 @@ struct ChiefProfile {
   /// Chance that he picks the best brigade his view shows (free first, then most capable);
   /// otherwise he picks one of the capable teammates at random.
   double decision_quality = 0.8;
+  /// Overload (seed 003, section 2: "too many role allocation decisions can overload him"): each
+  /// delay is multiplied by 1 + q / overload_queue, q the tasks he holds or has yet to act on
+  /// when a task arrives; 0: no overload.
+  double overload_queue = 5.0;
+  /// Whether he moves a busy brigade to a more important fire when none is free (seed 003,
+  /// section 4.2's example); the task's p_r must exceed the brigade's current fire's by more
+  /// than `reassign_margin` (the runtime's SwapMargin, 20%).
+  bool reassign = true;
+  double reassign_margin = 0.2;
+};
+
+/// How the chief derives a fire's priority p_r (seed 003, 4.1.2) from what headquarters told
+/// him (docs/rescue.md, "The seed's experiment in the seed's regime"): an occupied building gets
+/// occupied_base + occupied_span x min(1, trapped / occupied_full); an empty one empty_base +
+/// empty_span x min(1, value / value_full_m2); with a camera, plus severity_step per fieryness
+/// class seen burning (1-3); with a crowd, the crowd's priority when higher. Clamped to [0, 1].
+struct PriorityRule {
+  double occupied_base = 0.9;
+  double occupied_span = 0.1;
+  int occupied_full = 5;
+  double empty_base = 0.2;
+  double empty_span = 0.5;
+  double value_full_m2 = 1000.0;
+  double severity_step = 0.05;
 };
 
 /// How the fire chief is played.
@@ -123,6 +147,8 @@ struct TeamParameters {
   /// Overrides the roster's maxAsked (the experiment's dimension); the roster's default is 100%.
   std::optional<top::MaxAsked> max_asked;
   ChiefSpec chief;
+  /// How the chief turns headquarters' reports into priorities.
+  PriorityRule priority_rule;
   CapabilityParams capability;
   /// A brigade tells its proxy of at most this many fires in view per step (the nearest): what it
   /// can usefully report over a radio, and what keeps a city ablaze from flooding its proxy.

@@ -28,6 +28,7 @@ class SimulatedChief;
 class CrowdPriority;
 class CityCamera;
 class InteractiveRap;
+class Headquarters;
 
 struct TeamRunOptions {
   bool keep_role_events = true;  ///< every role event (false: counts only, for very large runs)
@@ -84,11 +85,24 @@ struct RunSummary {
   std::uint64_t chief_roles = 0;       ///< role-allocation roles the fire chief took (Table 2)
   std::uint64_t chief_performed = 0;   ///< allocations he performed (Table 2 "tasks performed")
   double chief_performed_share = 0.0;  ///< performed / roles, in [0, 1]
+  std::uint64_t chief_reassigned = 0;  ///< of those, busy brigades he moved to another fire
   std::uint64_t escalations = 0;
   std::uint64_t allocation_passes = 0;
   std::uint64_t messages = 0;
   std::map<std::string, std::uint64_t> messages_by_type;
   double messages_per_allocated_role = 0.0;
+  /// With a crowd (TeamParameters::crowd): its rounds, decisions and every voter's leadership
+  /// scores (seed 000's low-pass, seed 001's moving average), best first.
+  struct CrowdScore {
+    std::string voter;
+    double low_pass = 0.0;
+    double moving_average = 0.0;
+    std::uint64_t images_voted = 0;
+  };
+  bool crowd = false;
+  std::uint64_t crowd_rounds = 0;
+  std::uint64_t crowd_decisions = 0;
+  std::vector<CrowdScore> crowd_scores;
 };
 
 class TeamRun {
@@ -138,6 +152,7 @@ class TeamRun {
   void record();
   void queue_alarms();
   void sound_alarms();
+  void report_intel();
 
   struct Alarm {
     int due_step = 0;
@@ -153,8 +168,10 @@ class TeamRun {
   std::string roster_xml_;
   std::vector<UnitAdapter*> units_;  // by UnitId, owned by their proxies
   InteractiveRap* interactive_ = nullptr;
-  std::unique_ptr<CrowdPriority> crowd_;  // before team_: outlives the crowd RAP it listens to
-  std::unique_ptr<CityCamera> camera_;    // before team_: the chief's requests outlive him
+  SimulatedChief* simulated_chief_ = nullptr;  // owned by his proxy
+  std::unique_ptr<CrowdPriority> crowd_;       // before team_: outlives the crowd RAP it listens to
+  std::unique_ptr<CityCamera> camera_;         // before team_: the chief's requests outlive him
+  std::unique_ptr<Headquarters> headquarters_;
   std::unique_ptr<proxy::SimulatedTeam> team_;
   rescue::Observation seen_;
   std::vector<StepSample> samples_;
