@@ -39,7 +39,8 @@ TEST(ReportCommand, EveryRunOfAnExperimentHasItsOwnWholeLabel) {
   std::remove(db.c_str());
   run_cli("experiment --seeds 1 --steps 1 --brigades 3 --db '" + db + "'", "experiment");
   const std::string report = run_cli("report '" + db + "'", "report");
-  // 3 maxAsked x 3 chiefs: nine runs, nine labels, each whole (runs 7-9 differ only at the end).
+  // 3 maxAsked x 3 chiefs and the baseline without a chief: ten runs, ten labels, each whole
+  // (runs 7-9 differ only at the end).
   std::set<std::string> labels;
   std::istringstream lines(report);
   for (std::string line; std::getline(lines, line);) {
@@ -47,7 +48,9 @@ TEST(ReportCommand, EveryRunOfAnExperimentHasItsOwnWholeLabel) {
       labels.insert(line.substr(at));
     }
   }
-  EXPECT_EQ(labels.size(), 9u) << report;
+  EXPECT_EQ(labels.size(), 10u) << report;
+  EXPECT_THAT(report,
+              HasSubstr("experiment 1: 3 brigades, maxAsked no chief, seed 1, chief none\n"));
   EXPECT_THAT(report, HasSubstr("experiment 1: 3 brigades, maxAsked infinite, seed 1, chief C\n"));
   // The chief column is explained.
   EXPECT_THAT(report, HasSubstr("chief roles: role-allocation roles escalated to the fire chief"));
