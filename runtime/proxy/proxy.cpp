@@ -174,6 +174,8 @@ void Proxy::start() {
   started_ = true;
   *alive_ = true;
   services_.transport.attach(config_.id, [this](Message message) { handle(message); });
+  services_.transport.on_peer_status(
+      config_.id, [this](const RapId& peer, PeerStatus status) { peer_status(peer, status); });
   if (adapter_) {
     adapter_->attach(impl_->context);
   }
@@ -209,11 +211,33 @@ void Proxy::inject(Belief belief, state::Origin origin) {
   });
 }
 
+void Proxy::leave(std::string reason) {
+  enqueue([r = std::move(reason)](Semantics& s) { s.on_leaving(r); });
+}
+
 void Proxy::handle(const Message& message) {
   if (!*alive_) {
     return;
   }
+  if (impl_->semantics.believes_failed(message.from)) {
+    // A message is a sign of life: a peer that sends again is back, whether or not the
+    // transport has said so yet (docs/role-allocation.md, "When a teammate's proxy fails").
+    impl_->semantics.on_peer_back(message.from);
+  }
   impl_->semantics.on_message(message);
+  impl_->semantics.settle();
+}
+
+// The transport calls this on the proxy's executor, between messages: an event like a message.
+void Proxy::peer_status(const RapId& peer, PeerStatus status) {
+  if (!*alive_) {
+    return;
+  }
+  if (status == PeerStatus::Failed) {
+    impl_->semantics.on_peer_failed(peer);
+  } else {
+    impl_->semantics.on_peer_back(peer);
+  }
   impl_->semantics.settle();
 }
 
@@ -269,6 +293,15 @@ std::vector<TaskView> Proxy::tasks() const {
   out.reserve(impl_->state.tasks.size());
   for (const auto& [role, task] : impl_->state.tasks) {
     out.push_back(TaskView{role, task.level, task.stage, task.round});
+  }
+  return out;
+}
+
+std::vector<RapId> Proxy::peers_believed_failed() const {
+  std::vector<RapId> out;
+  out.reserve(impl_->state.absent.size());
+  for (const auto& [peer, absent] : impl_->state.absent) {
+    out.push_back(peer);
   }
   return out;
 }

@@ -11,6 +11,7 @@ rapteam_add_library(rapteam_semantics ALIAS rapteam::semantics INSTALL SOURCES
   state/team_knowledge.cpp
   coordination/plan_rules.cpp
   coordination/communication_rules.cpp
+  coordination/peer_rules.cpp
   allocation/capability_model.cpp
   allocation/allocation_rules.cpp
   autonomy/autonomy_rules.cpp

@@ -125,9 +125,24 @@ void InProcessTransport::attach(const RapId& proxy, Handler handler) {
   endpoint.waiting.clear();
 }
 
+void InProcessTransport::on_peer_status(const RapId& proxy, PeerHandler handler) {
+  endpoints_[proxy].peer_handler = std::move(handler);
+}
+
+void InProcessTransport::report_peer_status(const RapId& proxy, const RapId& peer,
+                                            PeerStatus status) {
+  executor_.post([this, proxy, peer, status] {
+    auto it = endpoints_.find(proxy);
+    if (it != endpoints_.end() && it->second.handler && it->second.peer_handler) {
+      it->second.peer_handler(peer, status);
+    }
+  });
+}
+
 void InProcessTransport::detach(const RapId& proxy) {
   Endpoint& endpoint = endpoints_[proxy];
   endpoint.handler = nullptr;
+  endpoint.peer_handler = nullptr;
   endpoint.detached = true;
   endpoint.waiting.clear();
 }

@@ -163,6 +163,16 @@ void TeamKnowledge::resolve_pass(const RoleRef& role) {
   refresh(rap);
 }
 
+std::vector<RoleRef> TeamKnowledge::passes_to(std::size_t rap) const {
+  std::vector<RoleRef> out;
+  for (const auto& [role, pass] : passes_) {
+    if (pass.rap == rap) {
+      out.push_back(role);
+    }
+  }
+  return out;
+}
+
 void TeamKnowledge::expire_passes(TimePoint now, Duration timeout) {
   for (auto it = passes_.begin(); it != passes_.end();) {
     if (now - it->second.at > timeout) {

@@ -69,6 +69,14 @@ class InProcessTransport final : public Transport {
   void attach(const RapId& proxy, Handler handler) override;
   void detach(const RapId& proxy) override;
   void send(Message message) override;
+  void on_peer_status(const RapId& proxy, PeerHandler handler) override;
+
+  /// A test's failure detector: `proxy` is told, as its own task on the executor (after what is
+  /// already due now), that the transport believes `peer` is `status` - what a network transport
+  /// reports after missed heartbeats or a broker's last will. Nothing happens to `peer` itself
+  /// (stop it to simulate a crash). A proxy that is not attached, or registered no handler, is
+  /// told nothing.
+  void report_peer_status(const RapId& proxy, const RapId& peer, PeerStatus status);
 
   const MessageCounters& counters() const { return counters_; }
   /// Records every message from now on (off by default: large runs need no trace).
@@ -87,6 +95,7 @@ class InProcessTransport final : public Transport {
  private:
   struct Endpoint {
     Handler handler;  // empty until attached
+    PeerHandler peer_handler;
     bool detached = false;
     std::vector<Message> waiting;  // arrived before the proxy started
   };

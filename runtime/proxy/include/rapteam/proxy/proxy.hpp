@@ -59,6 +59,10 @@ class Proxy {
   void start();
   /// Detaches from the transport; later messages are dropped and pending timers do nothing.
   void stop();
+  /// A clean shutdown's first half: hands its RAP's roles and the role-allocation roles it holds
+  /// to teammates and tells the teammates it shares plans with that its RAP is gone (an event of
+  /// its own; the messages are sent when it runs). Call stop() once the transport sent them.
+  void leave(std::string reason = "its proxy is shutting down");
   bool started() const { return started_; }
 
   /// Puts a belief on the blackboard as if `origin` had posted it (a test, a scenario driver).
@@ -97,6 +101,9 @@ class Proxy {
   /// The role-allocation roles (seed 003, Algorithm 3) this proxy holds now, one per role at
   /// most, in role order; empty when it is allocating nothing.
   std::vector<TaskView> tasks() const;
+  /// The teammates whose proxies this proxy believes failed (the transport said
+  /// PeerStatus::Failed and nothing since said they are back), in id order.
+  std::vector<RapId> peers_believed_failed() const;
 
  private:
   class Context;
@@ -107,6 +114,7 @@ class Proxy {
   template <typename F>
   void enqueue(F&& event);
   void handle(const Message& message);
+  void peer_status(const RapId& peer, PeerStatus status);
 
   ProxyConfig config_;
   ProxyServices services_;

@@ -63,6 +63,8 @@ class TeamKnowledge {
   void resolve_pass(const RoleRef& role);
   /// Forgets passes older than `timeout`: the receiver passed them on and nobody told us.
   void expire_passes(TimePoint now, Duration timeout);
+  /// The roles whose role-allocation roles were passed to `rap` and not yet resolved.
+  std::vector<RoleRef> passes_to(std::size_t rap) const;
 
   std::size_t size() const { return known_.size(); }
 

@@ -76,6 +76,13 @@ struct OwnRap {
                             ///< kept in the TeamKnowledge entry of its own index)
 };
 
+/// A teammate whose proxy this proxy believes failed (its transport said PeerStatus::Failed;
+/// docs/role-allocation.md, "When a teammate's proxy fails"): what to give back when it is back.
+struct AbsentPeer {
+  bool was_available = true;    ///< KnownRap::available before the failure
+  std::set<std::string> plans;  ///< active plans it was dropped from as a member
+};
+
 struct ProxyState {
   explicit ProxyState(std::set<std::string, std::less<>> indexed_fields)
       : beliefs(std::move(indexed_fields)) {}
@@ -90,6 +97,11 @@ struct ProxyState {
   std::map<std::pair<RoleRef, std::uint32_t>, Refusal> refusals;
   OfferId next_offer = 1;
   ProxyCounters counters;
+  /// Teammates believed failed, by id (Semantics::on_peer_failed).
+  std::map<RapId, AbsentPeer> absent;
+  /// Roles a failed teammate held that another member was to reallocate (it was the plan's
+  /// repairer, not this proxy): tried here if that member fails too.
+  std::set<RoleRef> awaiting_repair;
 };
 
 }  // namespace rapteam::proxy

@@ -109,6 +109,18 @@
 //                            Instantiation.TwoProxiesThatSeeTheSameFireAtOnceEndUpWith...,
 //                            Instantiation.ManyProxiesSeeingOneFireAgreeOnOneHolderAndEach...
 //     resolve_conflict       two RAPs claim one role: the earlier claim keeps it (same tests)
+//     on_peer_failed         STEAM repair: a teammate's proxy failed (PeerStatus::Failed); its
+//                            RAP's roles go back to allocation from the plan's repairer
+//                            PeerFailure.AFailedProxysRoleIsReallocatedByTheRemainingMember,
+//                            PeerFailure.AFailedProxysRapIsNotOfferedRolesWhileFailed,
+//                            PeerFailure.AFailedProxyIsDroppedFromTheJointCommitment,
+//                            PeerFailure.ARoleAllocationRolePassedToAFailedProxyIsAllocatedAgain
+//     on_peer_back           a teammate's proxy is back (PeerStatus::Back): a member again, told
+//                            its plans' state by their repairer
+//                            PeerFailure.ARestartedProxyRejoinsAndLearnsItsPlansAndRoleHolders,
+//                            PeerFailure.AProxyThatWasAwayKeepsItsRoleOverTheLaterReplacement
+//     on_leaving             a clean shutdown: roles handed back, teammates told
+//                            PeerFailure.AProxyThatLeavesHandsItsRolesToTheTeam
 //   Adjustable autonomy (section 3.2, Algorithm 2)
 //     offer_to_rap           a role offer: ask the RAP or decide (shouldRAPbeAsked?, lines 2-9)
 //                            Autonomy.APersonIsAskedAndAccepts,
@@ -216,6 +228,20 @@ class Semantics {
   // Events from teammates and timers --------------------------------------------------------------
   void on_message(const Message& message);
   void on_timer(const Timer& timer);
+
+  // Teammates' proxies failing and coming back (peer_rules.cpp; STEAM repair) --------------------
+  /// The transport believes `peer`'s proxy failed: its RAP is offered nothing, it is dropped from
+  /// the joint commitments, and the roles it held (or role-allocation roles passed to it) go back
+  /// to allocation from one member of each plan (the plan's repairer).
+  void on_peer_failed(const RapId& peer);
+  /// `peer` answers again: a member again, and told the state of its plans by their repairer.
+  void on_peer_back(const RapId& peer);
+  /// Whether this proxy believes `peer` failed (between on_peer_failed and on_peer_back).
+  bool believes_failed(const RapId& peer) const { return state_.absent.contains(peer); }
+  /// This proxy is leaving on purpose (a clean shutdown): its RAP's roles and the allocation
+  /// roles it holds are handed to teammates, and the teammates it shares plans with are told its
+  /// RAP is no longer available.
+  void on_leaving(const std::string& reason);
 
   /// Processes queued changes until none is left (or the settle bound is hit).
   void settle();
@@ -368,6 +394,14 @@ class Semantics {
                              const RapId& from);
   void withdraw_xor_siblings(state::PlanInstance& plan, std::size_t role);
   void open_sequence_successor(state::PlanInstance& plan, std::size_t role, bool allocate_here);
+
+  // Peer failure (peer_rules.cpp) ----------------------------------------------------------------
+  /// Whether this proxy repairs `plan` for the teammates believed failed: it is the first, in id
+  /// order, of the plan's members it knows that it does not believe failed (itself included).
+  bool repairs(const state::PlanInstance& plan) const;
+  /// Tells `peer`, back, the state of `plan`: plan-established, then role-accepted per filled
+  /// role and role-progress (done) per finished one.
+  void brief_rejoined(const state::PlanInstance& plan, const RapId& peer);
 
   // Queries ------------------------------------------------------------------------------------
   const top::TeamSpec* team_of(const state::PlanInstance& plan) const;
