@@ -1,6 +1,7 @@
 // load_roster: parse and validate against roster.xsd, then read teams and RAPs and check what a
 // schema cannot: unique names, known teams, MaxAsked's forms.
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -46,6 +47,12 @@ class RosterReader {
         rap(e);
       }
     }
+    for (const Element& e : root.children) {
+      if (e.name == "Broker") {
+        broker(e);
+      }
+    }
+    check_endpoints();
     if (root.first_child("Team") == nullptr) {
       errors_.push_back({root.where,
                          "the roster has no <Team Name=\"...\"/>; plans are written "
@@ -57,10 +64,111 @@ class RosterReader {
     if (errors_.size() != before) {
       return std::nullopt;
     }
-    return Roster(std::move(teams_), std::move(raps_));
+    return Roster(std::move(teams_), std::move(raps_), std::move(broker_));
   }
 
  private:
+  /// A file named in the roster: relative paths are taken from the roster file's folder, so a
+  /// roster and its keys move together (text loaded from memory keeps the path as written).
+  static std::string beside_roster(const SourceLocation& where, const std::string& file) {
+    const std::filesystem::path path(file);
+    if (path.is_absolute() || where.file.empty() || where.file.front() == '<') {
+      return file;
+    }
+    return (std::filesystem::path(where.file).parent_path() / path).lexically_normal().string();
+  }
+
+  void broker(const Element& e) {
+    if (broker_where_) {
+      errors_.push_back({e.where, fmt::format("a second <Broker> (the first is at {}); a team "
+                                              "talks through one broker",
+                                              broker_where_->str())});
+      return;
+    }
+    broker_where_ = e.where;
+    AttributeReader a(e, errors_);
+    BrokerSpec b;
+    b.where = e.where;
+    b.host = a.string("Host").value_or(b.host);
+    if (const auto port = a.integer("Port", {.min = 1, .max = 65535})) {
+      b.port = static_cast<std::uint16_t>(*port);
+    }
+    if (const auto prefix = a.string("Prefix")) {
+      // The prefix is the start of every inbox topic: a wildcard or an empty level in it would
+      // make a proxy's subscription match other inboxes, or none.
+      const bool empty_level = prefix->empty() || prefix->front() == '/' || prefix->back() == '/' ||
+                               prefix->find("//") != std::string::npos;
+      if (empty_level || prefix->find_first_of("+#") != std::string::npos) {
+        errors_.push_back(
+            {e.attribute("Prefix")->value_where,
+             fmt::format("attribute 'Prefix' of <Broker> must be MQTT topic levels without "
+                         "wildcards ('+', '#') or empty levels, such as \"rapteam/response\"; "
+                         "found '{}'",
+                         *prefix)});
+      } else {
+        b.prefix = *prefix;
+      }
+    }
+    if (const auto ca = a.string("CaFile")) {
+      b.ca_file = beside_roster(e.where, *ca);
+    }
+    a.reject_unread();
+    if (a.ok()) {
+      broker_ = std::move(b);
+    }
+  }
+
+  /// Two proxies cannot listen on one host and port.
+  void check_endpoints() {
+    std::map<std::pair<std::string, std::uint16_t>, const RapSpec*> used;
+    for (const RapSpec& r : raps_) {
+      if (!r.endpoint) {
+        continue;
+      }
+      auto [it, fresh] = used.emplace(std::make_pair(r.endpoint->host, r.endpoint->port), &r);
+      if (!fresh) {
+        errors_.push_back(
+            {r.endpoint->where, fmt::format("RAP '{}' listens on {}:{}, where RAP '{}' listens too "
+                                            "(at {}); give each proxy its own port",
+                                            r.id, r.endpoint->host, r.endpoint->port,
+                                            it->second->id, it->second->endpoint->where.str())});
+      }
+    }
+  }
+
+  void endpoint(const Element& c, RapSpec& r) {
+    if (r.endpoint) {
+      errors_.push_back({c.where, fmt::format("RAP '{}' has a second <Endpoint> (the first is at "
+                                              "{}); its proxy listens on one",
+                                              r.id, r.endpoint->where.str())});
+      return;
+    }
+    AttributeReader a(c, errors_);
+    EndpointSpec spec;
+    spec.where = c.where;
+    spec.host = a.string("Host").value_or(spec.host);
+    const auto port = a.integer("Port", {.min = 1, .max = 65535}, Need::Required);
+    a.reject_unread();
+    if (!port) {
+      return;
+    }
+    spec.port = static_cast<std::uint16_t>(*port);
+    r.endpoint = std::move(spec);
+  }
+
+  void credentials(const Element& c, RapSpec& r) {
+    if (!r.credentials_file.empty()) {
+      errors_.push_back({c.where, fmt::format("RAP '{}' has a second <Credentials>", r.id)});
+      return;
+    }
+    AttributeReader a(c, errors_);
+    const auto file = a.string("File", Need::Required);
+    a.reject_unread();
+    if (file) {
+      r.credentials_file = beside_roster(c.where, *file);
+    }
+  }
+
   void team(const Element& e) {
     AttributeReader a(e, errors_);
     TeamSpec t;
@@ -156,6 +264,10 @@ class RosterReader {
         }
         autonomy = &c;
         r.autonomy = read_autonomy(c);
+      } else if (c.name == "Endpoint") {
+        endpoint(c, r);
+      } else if (c.name == "Credentials") {
+        credentials(c, r);
       } else if (c.name == "Parameter") {
         AttributeReader pa(c, errors_);
         const auto name = pa.string("Name", Need::Required);
@@ -247,6 +359,8 @@ class RosterReader {
   std::vector<std::string> team_names_;
   std::map<std::string, SourceLocation, std::less<>> team_where_;
   std::map<std::string, SourceLocation, std::less<>> rap_where_;
+  std::optional<BrokerSpec> broker_;
+  std::optional<SourceLocation> broker_where_;
 };
 
 Loaded<Roster> read_roster(Loaded<xml::Document> document) {

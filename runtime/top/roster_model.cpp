@@ -62,8 +62,9 @@ double RapSpec::capability(std::string_view name) const {
   return it == capabilities.end() ? 0.0 : it->second;
 }
 
-Roster::Roster(std::vector<TeamSpec> teams, std::vector<RapSpec> raps)
-    : teams_(std::move(teams)), raps_(std::move(raps)) {
+Roster::Roster(std::vector<TeamSpec> teams, std::vector<RapSpec> raps,
+               std::optional<BrokerSpec> broker)
+    : teams_(std::move(teams)), raps_(std::move(raps)), broker_(std::move(broker)) {
   for (std::size_t i = 0; i < teams_.size(); ++i) {
     team_by_name_.emplace(teams_[i].name, i);
     members_[teams_[i].name];

@@ -240,5 +240,75 @@ TEST(RosterErrors, MalformedRosters) {
                           "Roster"));
 }
 
+TEST(RosterLoader, ReadsEndpointsBrokerAndCredentials) {
+  auto loaded = load_roster_from_text(R"(<Roster>
+  <Team Name="T"/>
+  <Broker Host="10.0.0.5" Port="8883" Prefix="rapteam/response" CaFile="keys/ca.crt"/>
+  <Rap Id="a" Kind="agent"><Member Team="T"/>
+    <Endpoint Host="10.0.0.1" Port="7001"/>
+    <Credentials File="keys/a.mqtt"/>
+  </Rap>
+  <Rap Id="b" Kind="agent"><Member Team="T"/><Endpoint Port="7002"/></Rap>
+  <Rap Id="c" Kind="agent"><Member Team="T"/></Rap>
+</Roster>)",
+                                      "r.xml");
+  ASSERT_TRUE(loaded.ok()) << loaded.errors.front().str();
+  const Roster& roster = *loaded.value;
+  ASSERT_TRUE(roster.broker());
+  EXPECT_EQ(roster.broker()->host, "10.0.0.5");
+  EXPECT_EQ(roster.broker()->port, 8883);
+  EXPECT_EQ(roster.broker()->prefix, "rapteam/response");
+  EXPECT_EQ(roster.broker()->ca_file, "keys/ca.crt");
+  ASSERT_TRUE(roster.find_rap("a")->endpoint);
+  EXPECT_EQ(roster.find_rap("a")->endpoint->host, "10.0.0.1");
+  EXPECT_EQ(roster.find_rap("a")->endpoint->port, 7001);
+  EXPECT_EQ(roster.find_rap("a")->credentials_file, "keys/a.mqtt");
+  // Loopback is the default address.
+  EXPECT_EQ(roster.find_rap("b")->endpoint->host, "127.0.0.1");
+  EXPECT_FALSE(roster.find_rap("c")->endpoint);
+  EXPECT_TRUE(roster.find_rap("c")->credentials_file.empty());
+}
+
+TEST(RosterLoader, ABrokerWithoutSettingsIsLoopbackOnMqttsOwnPort) {
+  auto loaded = load_roster_from_text(
+      R"(<Roster><Team Name="T"/><Broker/><Rap Id="a" Kind="agent"><Member Team="T"/></Rap></Roster>)",
+      "r.xml");
+  ASSERT_TRUE(loaded.ok());
+  EXPECT_EQ(loaded.value->broker()->host, "127.0.0.1");
+  EXPECT_EQ(loaded.value->broker()->port, 1883);
+  EXPECT_EQ(loaded.value->broker()->prefix, "rapteam");
+  EXPECT_TRUE(loaded.value->broker()->ca_file.empty());
+}
+
+TEST(RosterErrors, BadEndpointsAndBrokerSettingsAreLocated) {
+  EXPECT_THAT(
+      errors_of(R"(<Roster>
+  <Team Name="T"/>
+  <Broker Port="0" Prefix="team/#"/>
+  <Broker/>
+  <Rap Id="a" Kind="agent"><Member Team="T"/><Endpoint Port="70000"/></Rap>
+  <Rap Id="b" Kind="agent"><Member Team="T"/><Endpoint Port="7001"/><Endpoint Port="7002"/></Rap>
+</Roster>)"),
+      ElementsAre(
+          "r.xml:3:17: error: attribute 'Port' of <Broker> must be a whole number from 1 "
+          "to 65535; found '0'",
+          "r.xml:3:28: error: attribute 'Prefix' of <Broker> must be MQTT topic levels "
+          "without wildcards ('+', '#') or empty levels, such as \"rapteam/response\"; "
+          "found 'team/#'",
+          "r.xml:4:3: error: a second <Broker> (the first is at r.xml:3:3); a team talks "
+          "through one broker",
+          "r.xml:5:62: error: attribute 'Port' of <Endpoint> must be a whole number from "
+          "1 to 65535; found '70000'",
+          "r.xml:6:69: error: RAP 'b' has a second <Endpoint> (the first is at r.xml:6:46); "
+          "its proxy listens on one"));
+  EXPECT_THAT(errors_of(R"(<Roster>
+  <Team Name="T"/>
+  <Rap Id="b" Kind="agent"><Member Team="T"/><Endpoint Port="7001"/></Rap>
+  <Rap Id="c" Kind="agent"><Member Team="T"/><Endpoint Host="127.0.0.1" Port="7001"/></Rap>
+</Roster>)"),
+              ElementsAre("r.xml:4:46: error: RAP 'c' listens on 127.0.0.1:7001, where RAP 'b' "
+                          "listens too (at r.xml:3:46); give each proxy its own port"));
+}
+
 }  // namespace
 }  // namespace rapteam::top

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -75,6 +76,27 @@ struct TeamSpec {
   SourceLocation where;
 };
 
+/// <Endpoint Host="127.0.0.1" Port="7001"/> in a <Rap>: where its proxy listens for its
+/// teammates over direct TCP (`rapteam proxy --transport tcp`).
+struct EndpointSpec {
+  std::string host = "127.0.0.1";  ///< loopback unless the roster says otherwise
+  std::uint16_t port = 0;          ///< 1 to 65535
+  SourceLocation where;
+};
+
+/// <Broker Host="127.0.0.1" Port="1883" Prefix="rapteam" CaFile="ca.crt"/> in the <Roster>: the
+/// MQTT broker a team talks through (`rapteam proxy --transport mqtt`). Each proxy's inbox is the
+/// topic PREFIX/PROXY-ID; its user name and password are in its own <Credentials File="..."/>.
+struct BrokerSpec {
+  std::string host = "127.0.0.1";  ///< loopback unless the roster says otherwise
+  std::uint16_t port = 1883;       ///< 1 to 65535; MQTT's own port by default
+  std::string prefix = "rapteam";  ///< the team's topics are under it; no '+', '#' or empty level
+  /// The CA certificate (PEM) the broker's certificate must be signed by: TLS to the broker when
+  /// given, plain MQTT when empty. A relative path is taken from the roster file's folder.
+  std::string ca_file;
+  SourceLocation where;
+};
+
 /// <Rap Id="brigade-1" Kind="agent" Adapter="rescue.brigade" Capacity="1">.
 struct RapSpec {
   std::string id;
@@ -90,6 +112,11 @@ struct RapSpec {
   std::map<std::string, SourceLocation, std::less<>> parameter_where;
   /// Where each <Capability> is written (absent for a RapSpec made in code).
   std::map<std::string, SourceLocation, std::less<>> capability_where;
+  /// Where its proxy listens over TCP (<Endpoint>); empty: loopback on a port the transport picks.
+  std::optional<EndpointSpec> endpoint;
+  /// <Credentials File="..."/>: the file with its proxy's MQTT user name and password (first line
+  /// the user, second the password), relative paths from the roster file's folder; empty: none.
+  std::string credentials_file;
   SourceLocation where;
 
   /// c_i for a capability name, from the roster alone (0 when absent).
@@ -100,10 +127,13 @@ struct RapSpec {
 class Roster {
  public:
   Roster() = default;
-  Roster(std::vector<TeamSpec> teams, std::vector<RapSpec> raps);
+  Roster(std::vector<TeamSpec> teams, std::vector<RapSpec> raps,
+         std::optional<BrokerSpec> broker = std::nullopt);
 
   const std::vector<TeamSpec>& teams() const { return teams_; }
   const std::vector<RapSpec>& raps() const { return raps_; }
+  /// The team's MQTT broker (<Broker>), if the roster names one.
+  const std::optional<BrokerSpec>& broker() const { return broker_; }
   const TeamSpec* find_team(std::string_view name) const;
   const RapSpec* find_rap(std::string_view id) const;
   /// The index of a RAP in raps(), the order it was written in.
@@ -114,6 +144,7 @@ class Roster {
  private:
   std::vector<TeamSpec> teams_;
   std::vector<RapSpec> raps_;
+  std::optional<BrokerSpec> broker_;
   std::map<std::string, std::size_t, std::less<>> team_by_name_;
   std::map<std::string, std::size_t, std::less<>> rap_by_id_;
   std::map<std::string, std::vector<std::size_t>, std::less<>> members_;
