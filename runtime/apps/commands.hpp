@@ -22,6 +22,9 @@ void add_validate_command(CLI::App& app, std::vector<command::DocumentType> more
 void add_adapters_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegistry> registry);
 void add_test_command(CLI::App& app);   // test_command.cpp
 void add_bench_command(CLI::App& app);  // bench_command.cpp
+/// `rapteam proxy`: proxies on the real clock, their RAPs made through `adapters`
+/// (proxy_command.cpp).
+void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegistry> adapters);
 
 /// The options of `rapteam run` for a team of one's own (--roster, --plans, --script;
 /// run_team_command.cpp), on the run subcommand of whichever component owns it (the rescue

@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
   const auto adapters = adapters_of_this_build();
   rapteam::cli::add_validate_command(app, std::move(documents), adapters);
   rapteam::cli::add_adapters_command(app, adapters);
+  rapteam::cli::add_proxy_command(app, adapters);
   rapteam::cli::add_test_command(app);
   rapteam::cli::add_bench_command(app);
 #if RAPTEAM_WITH_SDV

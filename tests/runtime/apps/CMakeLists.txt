@@ -6,3 +6,11 @@ rapteam_add_test(cli_tests
 target_compile_definitions(cli_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>"
                            RAPTEAM_WITH_RESCUE=$<BOOL:${RAPTEAM_WITH_RESCUE}>)
 add_dependencies(cli_tests rapteam)
+
+# `rapteam proxy` as child processes on loopback, every wait bounded (proxy_processes_test.py
+# says which checks run for which transport).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME proxy.processes
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/proxy_processes_test.py
+                 $<TARGET_FILE:rapteam>)
+set_tests_properties(proxy.processes PROPERTIES TIMEOUT 180)

@@ -1,0 +1,468 @@
+// `rapteam proxy --roster TEAM.xml --plans DIR --proxy ID [--proxy ID]... --transport KIND`: runs
+// proxies on the real clock (net::AsioExecutor), each with the RAP its roster entry names
+// attached through the adapter registry (scripted RAPs by default, as in plan tests), until
+// SIGINT or SIGTERM, --duration or --until-idle. A shutdown is clean: every proxy hands its RAP's
+// roles back to the team and tells its teammates (Proxy::leave), the transport gets a moment to
+// send that, and the proxies stop. Logs go to stderr as JSON lines; --json prints a status line
+// per second on stdout. docs/deployment.md says how a team across machines is run with it.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <rapteam/comm/in_process_transport.hpp>
+#include <rapteam/net/asio_executor.hpp>
+#include <rapteam/proxy/proxy.hpp>
+#include <rapteam/testing/plan_test_model.hpp>
+#include <rapteam/testing/scripted_rap.hpp>
+#include <rapteam/top/loader.hpp>
+
+#include "commands.hpp"
+
+namespace rapteam::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct ProxyCommandOptions {
+  std::string roster;
+  std::vector<std::string> plans;
+  std::vector<std::string> proxies;
+  std::string transport = "memory";
+  std::vector<std::string> senses;
+  bool json = false;
+  double duration = 0.0;    // 0: until a signal
+  double until_idle = 0.0;  // 0: off
+  double grace = 0.5;
+  std::string log_level = "info";
+};
+
+[[noreturn]] void usage(const std::string& message) {
+  std::fprintf(stderr, "rapteam proxy: %s\n", message.c_str());
+  throw CLI::RuntimeError(command::kExitUsage);
+}
+
+/// The plan files named: files as they are, folders by their *.xml plan files in name order.
+std::vector<fs::path> plan_files(const std::vector<std::string>& named) {
+  std::vector<fs::path> files;
+  for (const auto& name : named) {
+    std::error_code ec;
+    if (!fs::is_directory(name, ec)) {
+      files.emplace_back(name);
+      continue;
+    }
+    std::vector<fs::path> inside;
+    for (const auto& entry : fs::directory_iterator(name, ec)) {
+      if (entry.path().extension() == ".xml" &&
+          top::sniff_document_kind(entry.path()) == top::DocumentKind::Plans) {
+        inside.push_back(entry.path());
+      }
+    }
+    std::sort(inside.begin(), inside.end());
+    files.insert(files.end(), inside.begin(), inside.end());
+  }
+  return files;
+}
+
+/// --sense AT:RAP:CLASS:ID[:FIELD=VALUE,...]: at AT seconds, RAP (run here) senses the belief.
+struct Sensing {
+  double at = 0.0;
+  RapId rap;
+  Belief belief;
+};
+
+Sensing parse_sense(const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (int i = 0; i < 4; ++i) {
+    const auto colon = text.find(':', start);
+    if (colon == std::string::npos) {
+      if (i == 3) {
+        parts.push_back(text.substr(start));
+        start = text.size() + 1;
+        break;
+      }
+      usage(fmt::format("--sense '{}': expected AT:RAP:CLASS:ID[:FIELD=VALUE,...]", text));
+    }
+    parts.push_back(text.substr(start, colon - start));
+    start = colon + 1;
+  }
+  Sensing s;
+  try {
+    std::size_t used = 0;
+    s.at = std::stod(parts[0], &used);
+    if (used != parts[0].size() || !(s.at >= 0.0 && s.at <= kMaxInputSeconds)) {
+      throw std::invalid_argument("not a time");
+    }
+  } catch (const std::exception&) {
+    usage(fmt::format("--sense '{}': '{}' is not a time in seconds from 0", text, parts[0]));
+  }
+  s.rap = parts[1];
+  s.belief = Belief(parts[2], parts[3]);
+  if (start <= text.size()) {
+    const std::string fields = text.substr(start);
+    std::size_t from = 0;
+    while (from <= fields.size()) {
+      const auto comma = std::min(fields.find(',', from), fields.size());
+      const std::string field = fields.substr(from, comma - from);
+      const auto eq = field.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        usage(fmt::format("--sense '{}': '{}' is not FIELD=VALUE", text, field));
+      }
+      s.belief.set(field.substr(0, eq), *testing::field_value(field.substr(eq + 1), ""));
+      from = comma + 1;
+    }
+  }
+  return s;
+}
+
+/// Log lines as JSON objects on stderr, one per line: {"time", "level", "proxy", "message"}.
+class JsonLog final : public LogSink {
+ public:
+  JsonLog(const Executor& clock, LogLevel least) : clock_(clock), least_(least) {}
+  void write(LogLevel level, std::string_view proxy, std::string_view text) override {
+    if (level < least_) {
+      return;
+    }
+    static constexpr const char* names[] = {"debug", "info", "warning", "error"};
+    const json line = {{"time", to_seconds(clock_.now())},
+                       {"level", names[static_cast<int>(level)]},
+                       {"proxy", proxy},
+                       {"message", text}};
+    std::fprintf(stderr, "%s\n", line.dump().c_str());
+    std::fflush(stderr);
+  }
+
+ private:
+  const Executor& clock_;
+  LogLevel least_;
+};
+
+/// A transport seen through one proxy's eyes: what it sent and received, counted, and what its
+/// transport said of its peers, passed on. Every proxy of the process gets its own.
+class CountingTransport final : public Transport {
+ public:
+  explicit CountingTransport(Transport& inner) : inner_(inner) {}
+  void attach(const RapId& proxy, Handler handler) override {
+    inner_.attach(proxy, [this, h = std::move(handler)](Message message) {
+      ++received_;
+      h(std::move(message));
+    });
+  }
+  void detach(const RapId& proxy) override { inner_.detach(proxy); }
+  void send(Message message) override {
+    ++sent_;
+    inner_.send(std::move(message));
+  }
+  void on_peer_status(const RapId& proxy, PeerHandler handler) override {
+    inner_.on_peer_status(proxy, std::move(handler));
+  }
+  std::uint64_t sent() const { return sent_; }
+  std::uint64_t received() const { return received_; }
+
+ private:
+  Transport& inner_;
+  std::uint64_t sent_ = 0;
+  std::uint64_t received_ = 0;
+};
+
+struct Running {
+  std::unique_ptr<CountingTransport> transport;
+  std::unique_ptr<proxy::Proxy> proxy;
+};
+
+json status_of(const Running& r) {
+  json plans = json::array();
+  for (const auto& [id, plan] : r.proxy->plans()) {
+    plans.push_back({{"plan", id},
+                     {"state", plan.active() ? std::string("active")
+                                             : std::string(to_string(*plan.ended))}});
+  }
+  json roles = json::array();
+  for (const RoleRef& role : r.proxy->roles_held()) {
+    roles.push_back(role.str());
+  }
+  return {{"id", r.proxy->id()},
+          {"plans_active", r.proxy->active_plan_count()},
+          {"plans", plans},
+          {"roles_held", roles},
+          {"messages_sent", r.transport->sent()},
+          {"messages_received", r.transport->received()},
+          {"peers_failed", r.proxy->peers_believed_failed()}};
+}
+
+int run_proxies(const ProxyCommandOptions& o,
+                const std::shared_ptr<const proxy::AdapterRegistry>& registry) {
+  // Usage first (exit 2), then the files' contents (exit 1).
+  if (o.proxies.empty()) {
+    usage("name the proxies to run: --proxy ID (repeat it for several)");
+  }
+  if (o.transport != "memory") {
+    usage(fmt::format("--transport {}: this build has no {} transport yet (pending: the network "
+                      "links and the reliable transport over them; docs/deployment.md); use "
+                      "--transport memory",
+                      o.transport, o.transport));
+  }
+  std::vector<std::string> files = {o.roster};
+  for (const auto& p : o.plans) {
+    if (!fs::is_directory(p)) {
+      files.push_back(p);
+    }
+  }
+  command::require_readable_files(files);
+  std::vector<Sensing> senses;
+  for (const auto& text : o.senses) {
+    senses.push_back(parse_sense(text));
+  }
+  const std::map<std::string, LogLevel> levels = {{"debug", LogLevel::Debug},
+                                                  {"info", LogLevel::Info},
+                                                  {"warning", LogLevel::Warning},
+                                                  {"error", LogLevel::Error}};
+
+  auto roster = top::load_roster(o.roster);
+  std::vector<Diagnostic> errors = roster.errors;
+  const auto plan_paths = plan_files(o.plans);
+  Loaded<top::PlanLibrary> library;
+  if (plan_paths.empty()) {
+    errors.push_back({SourceLocation{o.plans.empty() ? "--plans" : o.plans.front(), 0, 0},
+                      "no plan file (<TeamPlanTemplate> or <TeamPlans>) to run"});
+  } else {
+    library = top::load_plans(plan_paths);
+    errors.insert(errors.end(), library.errors.begin(), library.errors.end());
+  }
+  if (errors.empty()) {
+    errors = top::check_plans_against_roster(*library.value, *roster.value);
+    const auto adapter_errors = registry->check(*roster.value);
+    errors.insert(errors.end(), adapter_errors.begin(), adapter_errors.end());
+  }
+  if (!errors.empty()) {
+    for (const auto& e : errors) {
+      std::fprintf(stderr, "%s\n", e.str().c_str());
+    }
+    std::fprintf(stderr, "rapteam proxy: %zu error%s; nothing ran\n", errors.size(),
+                 errors.size() == 1 ? "" : "s");
+    return command::kExitFailed;
+  }
+  auto roster_ptr = std::make_shared<const top::Roster>(std::move(*roster.value));
+  auto team = std::make_shared<const state::TeamContext>(
+      std::make_shared<const top::PlanLibrary>(std::move(*library.value)), roster_ptr);
+  std::vector<std::string> ids;
+  for (const auto& rap : roster_ptr->raps()) {
+    ids.push_back(rap.id);
+  }
+  std::set<std::string> mine;
+  for (const auto& id : o.proxies) {
+    if (roster_ptr->find_rap(id) == nullptr) {
+      const auto best = did_you_mean(id, ids);
+      usage(fmt::format("--proxy '{}' is not a RAP of {}{}", id, o.roster,
+                        best ? fmt::format("; did you mean '{}'?", *best) : std::string()));
+    }
+    if (!mine.insert(id).second) {
+      usage(fmt::format("--proxy '{}' is named twice", id));
+    }
+  }
+  for (const auto& s : senses) {
+    if (!mine.contains(s.rap)) {
+      usage(fmt::format("--sense: '{}' is not a proxy run here (--proxy)", s.rap));
+    }
+  }
+
+  boost::asio::io_context io;
+  net::AsioExecutor executor(io);
+  JsonLog log(executor, levels.at(o.log_level));
+  // --transport memory: the proxies of this process, on the real clock, through the in-process
+  // transport (a millisecond per message, nothing lost).
+  comm::InProcessTransport network(executor, 1, comm::LinkConfig{std::chrono::milliseconds(1), 0.0});
+
+  std::vector<Running> running;
+  for (const auto& id : o.proxies) {
+    const top::RapSpec& spec = *roster_ptr->find_rap(id);
+    Running r;
+    r.transport = std::make_unique<CountingTransport>(network);
+    std::unique_ptr<RapAdapter> adapter;
+    try {
+      adapter = spec.adapter.empty() ? std::make_unique<testing::ScriptedRap>()
+                                     : registry->make(spec, roster_ptr);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: error: RAP '%s': %s\n", spec.where.str().c_str(), id.c_str(),
+                   e.what());
+      return command::kExitFailed;
+    }
+    proxy::ProxyConfig config;
+    config.id = id;
+    config.team = team;
+    r.proxy = std::make_unique<proxy::Proxy>(
+        std::move(config), proxy::ProxyServices{executor, *r.transport, log}, std::move(adapter));
+    running.push_back(std::move(r));
+  }
+
+  auto print_status = [&](bool final) {
+    if (!o.json) {
+      return;
+    }
+    json line = {{"time", to_seconds(executor.now())}, {"proxies", json::array()}};
+    if (final) {
+      line["final"] = true;
+    }
+    for (const auto& r : running) {
+      line["proxies"].push_back(status_of(r));
+    }
+    std::printf("%s\n", line.dump().c_str());
+    std::fflush(stdout);
+  };
+  auto messages = [&] {
+    std::uint64_t n = 0;
+    for (const auto& r : running) {
+      n += r.transport->sent() + r.transport->received();
+    }
+    return n;
+  };
+
+  bool shutting_down = false;
+  auto shutdown = [&](const std::string& why) {
+    if (shutting_down) {
+      return;
+    }
+    shutting_down = true;
+    log.write(LogLevel::Info, "", fmt::format("shutting down ({})", why));
+    for (auto& r : running) {
+      r.proxy->leave(why);
+    }
+    executor.schedule_after(seconds(o.grace), [&] {
+      for (auto& r : running) {
+        r.proxy->stop();
+      }
+      print_status(true);
+      io.stop();
+    });
+  };
+
+  boost::asio::signal_set signals(io, SIGINT, SIGTERM);
+  signals.async_wait([&](const boost::system::error_code& ec, int signal) {
+    if (!ec) {
+      shutdown(signal == SIGINT ? "SIGINT" : "SIGTERM");
+    }
+  });
+
+  for (auto& r : running) {
+    r.proxy->start();
+    log.write(LogLevel::Info, r.proxy->id(), "started");
+  }
+  double last_sense = 0.0;
+  for (auto& s : senses) {
+    last_sense = std::max(last_sense, s.at);
+    proxy::Proxy* target = nullptr;
+    for (auto& r : running) {
+      if (r.proxy->id() == s.rap) {
+        target = r.proxy.get();
+      }
+    }
+    executor.schedule_at(TimePoint(seconds(s.at)), [target, belief = s.belief] {
+      target->inject(belief, state::Origin::Rap);
+    });
+  }
+  // The status line each second, and the bounds.
+  std::function<void()> tick;
+  std::uint64_t seen = 0;
+  TimePoint quiet_since{};
+  int ticks = 0;
+  tick = [&] {
+    if (shutting_down) {
+      return;
+    }
+    ++ticks;
+    if (ticks % 10 == 0) {
+      print_status(false);
+    }
+    const TimePoint now = executor.now();
+    if (const std::uint64_t n = messages(); n != seen) {
+      seen = n;
+      quiet_since = now;
+    }
+    if (o.duration > 0 && now >= TimePoint(seconds(o.duration))) {
+      shutdown("--duration");
+      return;
+    }
+    if (o.until_idle > 0 && now >= TimePoint(seconds(last_sense)) &&
+        now - quiet_since >= seconds(o.until_idle)) {
+      shutdown("--until-idle");
+      return;
+    }
+    executor.schedule_after(std::chrono::milliseconds(100), tick);
+  };
+  executor.schedule_after(std::chrono::milliseconds(100), tick);
+  io.run();
+  if (!o.json) {
+    for (const auto& r : running) {
+      std::printf("%s: %zu plan(s) known, %llu message(s) sent, %llu received\n",
+                  r.proxy->id().c_str(), r.proxy->plans().size(),
+                  static_cast<unsigned long long>(r.transport->sent()),
+                  static_cast<unsigned long long>(r.transport->received()));
+    }
+  }
+  return command::kExitOk;
+}
+
+}  // namespace
+
+void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegistry> adapters) {
+  auto options = std::make_shared<ProxyCommandOptions>();
+  auto* cmd = app.add_subcommand(
+      "proxy",
+      "Run one or more proxies on the real clock, each with its RAP attached through the "
+      "adapter registry, until SIGINT/SIGTERM, --duration or --until-idle");
+  cmd->add_option("--roster", options->roster, "The team's roster (<Roster>)")->required();
+  cmd->add_option("--plans", options->plans,
+                  "Plan files, or folders whose *.xml plan files are all loaded")
+      ->required();
+  cmd->add_option("--proxy", options->proxies,
+                  "A RAP of the roster whose proxy runs here (repeat for several)")
+      ->required();
+  cmd->add_option("--transport", options->transport,
+                  "memory: the proxies of this process through the in-process transport on the "
+                  "real clock; tcp, mqtt: pending (docs/deployment.md)")
+      ->check(CLI::IsMember({"memory", "tcp", "mqtt"}));
+  cmd->add_option("--sense", options->senses,
+                  "AT:RAP:CLASS:ID[:FIELD=VALUE,...]: at AT seconds the RAP (run here) senses "
+                  "the belief, e.g. 0.5:brigade-1:Fire:b3:location=b3,extinguished=false");
+  cmd->add_flag("--json", options->json,
+                "Print a status line per second on stdout (plans, roles held, messages, peers "
+                "believed failed), and a last one with \"final\": true");
+  cmd->add_option("--duration", options->duration, "Stop after this many seconds (0: never)")
+      ->check(CLI::Range(0.0, kMaxInputSeconds));
+  cmd->add_option("--until-idle", options->until_idle,
+                  "Stop once the last --sense is done and no message was sent or received for "
+                  "this many seconds (0: off)")
+      ->check(CLI::Range(0.0, kMaxInputSeconds));
+  cmd->add_option("--grace", options->grace,
+                  "Seconds a shutdown waits for the proxies' last messages (default 0.5)")
+      ->check(CLI::Range(0.0, 60.0));
+  cmd->add_option("--log-level", options->log_level,
+                  "Least level logged on stderr (JSON lines): debug, info, warning, error")
+      ->check(CLI::IsMember({"debug", "info", "warning", "error"}));
+  cmd->footer("A shutdown (SIGINT, SIGTERM, --duration, --until-idle) hands every role back to "
+              "the team and tells the teammates before the proxies stop; it exits 0.\nSee "
+              "docs/deployment.md.");
+  cmd->callback([options, adapters] {
+    const int status = run_proxies(*options, adapters);
+    if (status != command::kExitOk) {
+      throw CLI::RuntimeError(status);
+    }
+  });
+}
+
+}  // namespace rapteam::cli
