@@ -188,9 +188,9 @@ struct Running {
 json status_of(const Running& r) {
   json plans = json::array();
   for (const auto& [id, plan] : r.proxy->plans()) {
-    plans.push_back({{"plan", id},
-                     {"state", plan.active() ? std::string("active")
-                                             : std::string(to_string(*plan.ended))}});
+    plans.push_back(
+        {{"plan", id},
+         {"state", plan.active() ? std::string("active") : std::string(to_string(*plan.ended))}});
   }
   json roles = json::array();
   for (const RoleRef& role : r.proxy->roles_held()) {
@@ -212,10 +212,11 @@ int run_proxies(const ProxyCommandOptions& o,
     usage("name the proxies to run: --proxy ID (repeat it for several)");
   }
   if (o.transport != "memory") {
-    usage(fmt::format("--transport {}: this build has no {} transport yet (pending: the network "
-                      "links and the reliable transport over them; docs/deployment.md); use "
-                      "--transport memory",
-                      o.transport, o.transport));
+    usage(
+        fmt::format("--transport {}: this build has no {} transport yet (pending: the network "
+                    "links and the reliable transport over them; docs/deployment.md); use "
+                    "--transport memory",
+                    o.transport, o.transport));
   }
   std::vector<std::string> files = {o.roster};
   for (const auto& p : o.plans) {
@@ -286,7 +287,8 @@ int run_proxies(const ProxyCommandOptions& o,
   JsonLog log(executor, levels.at(o.log_level));
   // --transport memory: the proxies of this process, on the real clock, through the in-process
   // transport (a millisecond per message, nothing lost).
-  comm::InProcessTransport network(executor, 1, comm::LinkConfig{std::chrono::milliseconds(1), 0.0});
+  comm::InProcessTransport network(executor, 1,
+                                   comm::LinkConfig{std::chrono::milliseconds(1), 0.0});
 
   std::vector<Running> running;
   for (const auto& id : o.proxies) {
@@ -340,7 +342,7 @@ int run_proxies(const ProxyCommandOptions& o,
     shutting_down = true;
     log.write(LogLevel::Info, "", fmt::format("shutting down ({})", why));
     for (auto& r : running) {
-      r.proxy->leave(why);
+      r.proxy->leave(fmt::format("its proxy is shutting down ({})", why));
     }
     executor.schedule_after(seconds(o.grace), [&] {
       for (auto& r : running) {
@@ -454,9 +456,10 @@ void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegist
   cmd->add_option("--log-level", options->log_level,
                   "Least level logged on stderr (JSON lines): debug, info, warning, error")
       ->check(CLI::IsMember({"debug", "info", "warning", "error"}));
-  cmd->footer("A shutdown (SIGINT, SIGTERM, --duration, --until-idle) hands every role back to "
-              "the team and tells the teammates before the proxies stop; it exits 0.\nSee "
-              "docs/deployment.md.");
+  cmd->footer(
+      "A shutdown (SIGINT, SIGTERM, --duration, --until-idle) hands every role back to "
+      "the team and tells the teammates before the proxies stop; it exits 0.\nSee "
+      "docs/deployment.md.");
   cmd->callback([options, adapters] {
     const int status = run_proxies(*options, adapters);
     if (status != command::kExitOk) {

@@ -110,7 +110,7 @@ def offered(work, transport):
 def two_proxies_commit_allocate_and_end(work, transport):
     r = run(["--roster", work["roster"], "--plans", work["plans"], "--proxy", "brigade-1",
              "--proxy", "brigade-2", "--transport", transport, "--json", "--until-idle", "1",
-             "--sense", f"0.2:brigade-2:{FIRE}", "--sense", f"1.5:brigade-2:{OUT}"])
+             "--sense", f"0.2:brigade-1:{FIRE}", "--sense", f"1.5:brigade-1:{OUT}"])
     if not check(r.returncode == 0, f"{transport}: two proxies exit 0 (got {r.returncode}: "
                                     f"{r.stderr[-500:]})"):
         return
@@ -120,10 +120,17 @@ def two_proxies_commit_allocate_and_end(work, transport):
     for rap in ("brigade-1", "brigade-2"):
         check(plan_state(proxy_status(final, rap), PLAN) == "achieved",
               f"{transport}: {rap} knows the plan ended achieved")
+    # The proxy that sensed the fire offers the role to its own RAP first (Algorithm 3, lines
+    # 5-7); the other proxy learns who holds it.
     check(any("Fight Fire[location=b3]/Primary" in proxy_status(l, "brigade-1")["roles_held"]
-              for l in lines[:-1]) or "role" in r.stderr,
-          f"{transport}: brigade-1, the most capable, held the role")
-    check(proxy_status(final, "brigade-2")["messages_sent"] > 0, f"{transport}: messages sent")
+              for l in lines[:-1]),
+          f"{transport}: brigade-1 held the role")
+    check(not any(proxy_status(l, "brigade-2")["roles_held"] for l in lines),
+          f"{transport}: brigade-2 never held it as well")
+    for rap in ("brigade-1", "brigade-2"):
+        check(proxy_status(final, rap)["messages_sent"] > 0, f"{transport}: {rap} sent messages")
+        check(proxy_status(final, rap)["messages_received"] > 0,
+              f"{transport}: {rap} received messages")
     for line in r.stderr.splitlines():
         json.loads(line)  # every log line is a JSON object
 
@@ -131,7 +138,7 @@ def two_proxies_commit_allocate_and_end(work, transport):
 def sigterm_is_a_clean_shutdown(work, transport):
     p = subprocess.Popen([RAPTEAM, "proxy", "--roster", work["roster"], "--plans", work["plans"],
                           "--proxy", "brigade-1", "--proxy", "brigade-2", "--transport",
-                          transport, "--json", "--sense", f"0.1:brigade-2:{FIRE}"],
+                          transport, "--json", "--sense", f"0.1:brigade-1:{FIRE}"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     held = False
     start = time.monotonic()
