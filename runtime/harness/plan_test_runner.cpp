@@ -140,6 +140,16 @@ class TestRun {
       team.rap(s.text("Rap")).fail(s.text("Reason", "failed"));
     } else if (n == "FailProxy") {
       team.proxy(s.text("Proxy")).stop();
+    } else if (n == "PeerStatus") {
+      // The failure detector of the teammates' transports (heartbeats, a broker's last will).
+      const RapId peer = s.text("Proxy");
+      const PeerStatus status = s.text("Status") == "back" ? PeerStatus::Back : PeerStatus::Failed;
+      for (const auto& proxy : team.team().proxies()) {
+        const bool told = s.text("To").empty() ? proxy->id() != peer : proxy->id() == s.text("To");
+        if (told) {
+          team.team().transport().report_peer_status(proxy->id(), peer, status);
+        }
+      }
     } else if (n == "GiveUp") {
       team.rap(s.text("Rap")).give_up(role_of(s), s.text("Reason", "gave up"));
     } else if (n == "Done") {

@@ -273,6 +273,22 @@ TEST(PlanTestNetwork, AFailedProxyNeitherHearsNorAnswers) {
             "passed");
 }
 
+TEST(PlanTestNetwork, AProxyItsTeammatesBelieveFailedIsPassedNoRoleAndLosesItsRoles) {
+  EXPECT_EQ(run("peer-status", files::fire("b3") + R"(    <Settle/>
+    <ExpectHolder Proxy="observer" Plan="Fight Fire[location=b3]" Role="Primary" Rap="brigade-1"/>
+    <FailProxy Proxy="brigade-1"/>
+    <PeerStatus Proxy="brigade-1" Status="failed"/>
+    <Settle/>
+    <ExpectHolder Proxy="observer" Plan="Fight Fire[location=b3]" Role="Primary" Rap="brigade-2"/>
+    <ExpectHolder Proxy="chief" Plan="Fight Fire[location=b3]" Role="Primary" Rap="brigade-2"/>)"),
+            "passed");
+}
+
+TEST(PlanTestNetwork, APeerStatusStepNamesAProxyOfTheRoster) {
+  EXPECT_THAT(run("peer-status-bad", R"(    <PeerStatus Proxy="brigade-9" Status="failed"/>)"),
+              HasSubstr("brigade-9"));
+}
+
 TEST(PlanTestNetwork, ALinkThatLosesEverythingCutsOneDirection) {
   EXPECT_EQ(run("link", R"(    <Link From="observer" To="brigade-1" Loss="1"/>
 )" + files::fire("b3") + R"(    <Settle/>

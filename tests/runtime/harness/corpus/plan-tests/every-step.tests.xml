@@ -9,6 +9,8 @@
     <Settle/>
     <Fail Rap="brigade-1" Reason="x"/>
     <FailProxy Proxy="brigade-2"/>
+    <PeerStatus Proxy="brigade-2" Status="failed"/>
+    <PeerStatus Proxy="brigade-2" Status="back" To="chief"/>
     <GiveUp Rap="a" Plan="P[k=v]" Role="R" Reason="y"/>
     <Done Rap="a" Plan="P[k=v]" Role="R"/>
     <Progress Rap="a" Plan="P[k=v]" Role="R" Fraction="0.25"/>
