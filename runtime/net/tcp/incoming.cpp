@@ -1,0 +1,144 @@
+// An incoming connection: TLS as a server (the chain is verified by OpenSSL against the team CA
+// during the handshake), then a Hello that must name the proxy the certificate names and the
+// proxy this listener belongs to, then frames, each from that peer to this proxy. Anything else
+// closes this connection alone, logged with the reason.
+#include <boost/asio/ssl/stream_base.hpp>
+
+#include "link_impl.hpp"
+#include "tls_context.hpp"
+
+namespace rapteam::net::tcp_detail {
+
+namespace {
+
+std::string_view kind_name(wire::FrameKind kind) {
+  switch (kind) {
+    case wire::FrameKind::Hello:
+      return "Hello";
+    case wire::FrameKind::Data:
+      return "Data";
+    case wire::FrameKind::Ack:
+      return "Ack";
+    case wire::FrameKind::Heartbeat:
+      return "Heartbeat";
+    case wire::FrameKind::Bye:
+      return "Bye";
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+Incoming::Incoming(Impl& link, std::shared_ptr<Local> local, tcp::socket socket)
+    : link_(&link), local_(std::move(local)), decoder_(link.config.limits), deadline_(link.io) {
+  error_code error;
+  const auto remote = socket.remote_endpoint(error);
+  peer_address_ = error ? std::string("an unknown address")
+                        : remote.address().to_string() + ":" + std::to_string(remote.port());
+  socket.set_option(tcp::no_delay(true), error);
+  stream_ = std::make_shared<Stream>(std::move(socket), local_->tls.get());
+}
+
+void Incoming::start() {
+  auto self = shared_from_this();
+  // A peer gets this long to prove who it is; one that never does frees its place.
+  deadline_.expires_after(link_->config.handshake_timeout);
+  deadline_.async_wait([self](const error_code& error) {
+    if (!error && self->link_ != nullptr && !self->claimed_)
+      self->refuse("no TLS handshake and Hello within the handshake timeout");
+  });
+  auto* tls = stream_->tls();
+  if (tls == nullptr)
+    return read_more();
+  tls->async_handshake(
+      asio::ssl::stream_base::server, [self, stream = stream_](const error_code& error) {
+        if (self->link_ == nullptr)
+          return;
+        SSL* ssl = stream->tls()->native_handle();
+        if (error)
+          return self->refuse("TLS handshake failed: " + handshake_failure(error, ssl));
+        std::string why_not;
+        self->certified_ = peer_proxy_name(ssl, why_not);
+        if (!self->certified_)
+          return self->refuse(why_not);
+        self->read_more();
+      });
+}
+
+void Incoming::read_more() {
+  auto self = shared_from_this();
+  stream_->async_read_some(asio::buffer(buffer_),
+                           [self, stream = stream_](const error_code& error, std::size_t count) {
+                             if (self->link_ == nullptr)
+                               return;
+                             if (error) {
+                               if (error != asio::error::eof && !self->claimed_)
+                                 return self->refuse("closed before its Hello: " + error.message());
+                               return self->drop();
+                             }
+                             self->on_bytes(count);
+                           });
+}
+
+void Incoming::on_bytes(std::size_t count) {
+  std::vector<wire::Frame> frames;
+  try {
+    frames = decoder_.feed(std::string_view(buffer_.data(), count));
+  } catch (const wire::DecodeError& error) {
+    return refuse(std::string("malformed frame: ") + error.what());
+  }
+  // The handler may close the proxy (or the link) while we deliver: keep what it needs alive
+  // and stop as soon as this connection is detached.
+  const std::shared_ptr<Local> local = local_;
+  const auto self = shared_from_this();
+  for (wire::Frame& frame : frames) {
+    if (link_ == nullptr || !local->open)
+      return;
+    if (!claimed_) {
+      if (frame.kind != wire::FrameKind::Hello)
+        return refuse("its first frame is a " + std::string(kind_name(frame.kind)) +
+                      ", not a Hello");
+      if (frame.to != local->id)
+        return refuse("its Hello from '" + frame.from + "' is for '" + frame.to + "', not '" +
+                      local->id + "'");
+      if (certified_ && *certified_ != frame.from)
+        return refuse("its certificate names '" + *certified_ + "' but its Hello claims '" +
+                      frame.from + "'");
+      claimed_ = frame.from;
+      deadline_.cancel();
+    } else if (frame.from != *claimed_ || frame.to != local->id) {
+      return refuse("a " + std::string(kind_name(frame.kind)) + " frame from '" + frame.from +
+                    "' to '" + frame.to + "' on the connection of '" + *claimed_ + "' to '" +
+                    local->id + "'");
+    }
+    ++link_->counters.frames_received;
+    local->on_frame(std::move(frame));
+  }
+  if (link_ != nullptr && local->open)
+    read_more();
+}
+
+void Incoming::refuse(const std::string& why) {
+  if (link_ == nullptr)
+    return;
+  ++link_->counters.connections_refused;
+  const std::string who = claimed_ ? "'" + *claimed_ + "' at " + peer_address_ : peer_address_;
+  link_->log(LogLevel::Warning, local_->id, "refused the connection from " + who + ": " + why);
+  drop();
+}
+
+void Incoming::drop() {
+  if (link_ == nullptr)
+    return;
+  Impl* link = link_;
+  detach();
+  link->forget(shared_from_this(), *local_);
+}
+
+void Incoming::detach() {
+  link_ = nullptr;
+  deadline_.cancel();
+  stream_->close();
+}
+
+}  // namespace rapteam::net::tcp_detail

@@ -1,0 +1,242 @@
+// An outgoing connection: connect on demand, TLS as a client (the peer must be the proxy we
+// meant), a Hello first, then the queued frames in order, batched into as few writes as the
+// socket allows. On failure it waits (exponential back-off) and connects again while frames wait.
+#include <algorithm>
+
+#include <boost/asio/ssl/stream_base.hpp>
+
+#include "link_impl.hpp"
+#include "tls_context.hpp"
+
+namespace rapteam::net::tcp_detail {
+
+namespace {
+
+// A connection that lasted this long was a good one: the next failure starts the back-off again.
+constexpr auto kStable = std::chrono::seconds(1);
+
+}  // namespace
+
+Outgoing::Outgoing(Impl& link, RapId from, RapId to, Endpoint where, asio::ssl::context* tls)
+    : link_(&link),
+      from_(std::move(from)),
+      to_(std::move(to)),
+      where_(std::move(where)),
+      tls_(tls),
+      resolver_(link.io),
+      deadline_(link.io),
+      backoff_(link.io),
+      delay_(link.config.reconnect_initial) {}
+
+bool Outgoing::send(std::string_view bytes, std::uint64_t incarnation) {
+  if (link_ == nullptr || finishing_)
+    return false;
+  const TcpLinkConfig& config = link_->config;
+  if (pending_frames_ >= config.max_queued_frames ||
+      pending_.size() + bytes.size() > config.max_queued_bytes)
+    return false;
+  incarnation_ = incarnation;
+  pending_.append(bytes);
+  ++pending_frames_;
+  if (state_ == State::Idle)
+    connect();
+  else if (state_ == State::Ready)
+    write_more();
+  return true;
+}
+
+void Outgoing::connect() {
+  state_ = State::Connecting;
+  const std::uint64_t generation = ++generation_;
+  auto self = shared_from_this();
+  deadline_.expires_after(link_->config.handshake_timeout);
+  deadline_.async_wait([self, generation](const error_code& error) {
+    if (!error && self->generation_ == generation && self->state_ == State::Connecting)
+      self->fail(generation, "no connection within the handshake timeout");
+  });
+  resolver_.async_resolve(
+      where_.host, std::to_string(where_.port),
+      [self, generation](const error_code& error, const tcp::resolver::results_type& results) {
+        if (self->link_ == nullptr || self->generation_ != generation)
+          return;
+        if (error)
+          return self->fail(generation,
+                            "cannot resolve " + self->where_.str() + ": " + error.message());
+        self->stream_ = std::make_shared<Stream>(tcp::socket(self->link_->io), self->tls_);
+        asio::async_connect(
+            self->stream_->socket(), results,
+            [self, generation, stream = self->stream_](const error_code& connect_error,
+                                                       const tcp::endpoint&) {
+              if (self->link_ == nullptr || self->generation_ != generation)
+                return;
+              if (connect_error)
+                return self->fail(generation, "cannot connect: " + connect_error.message());
+              error_code ignored;
+              self->stream_->socket().set_option(tcp::no_delay(true), ignored);
+              auto* tls = self->stream_->tls();
+              if (tls == nullptr)
+                return self->on_handshaken(generation);
+              tls->async_handshake(
+                  asio::ssl::stream_base::client, [self, generation, stream](const error_code& e) {
+                    if (self->link_ == nullptr || self->generation_ != generation)
+                      return;
+                    SSL* ssl = stream->tls()->native_handle();
+                    if (e)
+                      return self->fail(generation,
+                                        "TLS handshake failed: " + handshake_failure(e, ssl));
+                    // The chain verified against the team CA; it must also be the proxy we
+                    // meant, not another member of the team listening there.
+                    std::string why_not;
+                    const auto name = peer_proxy_name(ssl, why_not);
+                    if (!name)
+                      return self->fail(generation, "refused the peer: " + why_not);
+                    if (*name != self->to_)
+                      return self->fail(generation, "refused the peer: its certificate names '" +
+                                                        *name + "', not '" + self->to_ + "'");
+                    self->on_handshaken(generation);
+                  });
+            });
+      });
+}
+
+void Outgoing::on_handshaken(std::uint64_t generation) {
+  deadline_.cancel();
+  state_ = State::Ready;
+  connected_at_ = std::chrono::steady_clock::now();
+  if (failures_ > 0) {
+    link_->log(LogLevel::Info, from_,
+               "connected to '" + to_ + "' at " + where_.str() + " after " +
+                   std::to_string(failures_) + " failed attempt(s)");
+  }
+  failures_ = 0;
+  // The Hello goes first on every connection: it names who is sending (checked against the
+  // certificate by the receiver) and for whom.
+  wire::Frame hello;
+  hello.kind = wire::FrameKind::Hello;
+  hello.from = from_;
+  hello.to = to_;
+  hello.incarnation = incarnation_;
+  std::string first;
+  try {
+    first = wire::encode_for_stream(hello, link_->config.limits);
+  } catch (const wire::DecodeError& error) {
+    return fail(generation, std::string("cannot encode the Hello: ") + error.what());
+  }
+  pending_.insert(0, first);
+  ++pending_frames_;
+  read_more(generation);
+  write_more();
+}
+
+void Outgoing::write_more() {
+  if (write_in_flight_ || state_ != State::Ready)
+    return;
+  if (pending_.empty()) {
+    if (finishing_)
+      detach();
+    return;
+  }
+  // The batch is the write's own: a connection that fails and is replaced while the write is
+  // pending cannot have its buffer reused under it.
+  auto batch = std::make_shared<std::string>();
+  batch->swap(pending_);
+  pending_.reserve(batch->capacity());
+  const std::size_t frames = std::exchange(pending_frames_, 0);
+  write_in_flight_ = true;
+  const std::uint64_t generation = generation_;
+  auto self = shared_from_this();
+  stream_->async_write(asio::buffer(*batch), [self, generation, batch, frames, stream = stream_](
+                                                 const error_code& error, std::size_t) {
+    if (self->link_ == nullptr || self->generation_ != generation)
+      return;
+    self->write_in_flight_ = false;
+    if (error)
+      return self->fail(generation, "cannot write: " + error.message());
+    self->link_->counters.frames_sent += frames;
+    self->write_more();
+  });
+}
+
+void Outgoing::read_more(std::uint64_t generation) {
+  auto self = shared_from_this();
+  stream_->async_read_some(asio::buffer(discard_), [self, generation, stream = stream_](
+                                                       const error_code& error, std::size_t) {
+    if (self->link_ == nullptr || self->generation_ != generation)
+      return;
+    if (error)
+      return self->fail(generation, error == asio::error::eof ? std::string("closed by the peer")
+                                                              : "closed: " + error.message());
+    self->read_more(generation);
+  });
+}
+
+void Outgoing::fail(std::uint64_t generation, const std::string& why) {
+  if (link_ == nullptr || generation != generation_)
+    return;
+  ++generation_;  // every handler of this connection now does nothing
+  const bool was_ready = state_ == State::Ready;
+  close_stream();
+  ++link_->counters.connects_failed;
+  // What was being written may or may not have arrived: lost, as on any best-effort link.
+  write_in_flight_ = false;
+  if (finishing_) {
+    detach();
+    return;
+  }
+  if (was_ready && std::chrono::steady_clock::now() - connected_at_ >= kStable)
+    delay_ = link_->config.reconnect_initial;
+  // The first failure of a run is worth a warning; the retries after it are not.
+  link_->log(failures_ == 0 ? LogLevel::Warning : LogLevel::Debug, from_,
+             "connection to '" + to_ + "' at " + where_.str() + ": " + why + "; retrying in " +
+                 std::to_string(delay_.count()) + " ms while frames wait");
+  ++failures_;
+  state_ = State::Waiting;
+  auto self = shared_from_this();
+  backoff_.expires_after(delay_);
+  delay_ = std::min(delay_ * 2, link_->config.reconnect_max);
+  backoff_.async_wait([self](const error_code& error) {
+    if (error || self->link_ == nullptr || self->state_ != State::Waiting)
+      return;
+    self->state_ = State::Idle;
+    if (!self->pending_.empty())
+      self->connect();
+  });
+}
+
+void Outgoing::finish() {
+  finishing_ = true;
+  if (state_ != State::Ready || (pending_.empty() && !write_in_flight_)) {
+    detach();
+    return;
+  }
+  // Bounded: a peer that does not read within the handshake timeout loses the rest.
+  auto self = shared_from_this();
+  deadline_.expires_after(link_->config.handshake_timeout);
+  deadline_.async_wait([self](const error_code& error) {
+    if (!error)
+      self->detach();
+  });
+}
+
+void Outgoing::close_stream() {
+  deadline_.cancel();
+  error_code ignored;
+  resolver_.cancel();
+  if (stream_)
+    stream_->close();
+}
+
+void Outgoing::detach() {
+  if (link_ == nullptr)
+    return;
+  ++generation_;
+  close_stream();
+  backoff_.cancel();
+  pending_.clear();
+  pending_frames_ = 0;
+  Impl* link = link_;
+  link_ = nullptr;
+  link->finishing.erase(shared_from_this());
+}
+
+}  // namespace rapteam::net::tcp_detail
