@@ -16,6 +16,8 @@ packages=(
   libfmt-dev                # text formatting
   libgtest-dev libgmock-dev # tests
   libbenchmark-dev      # bench/
+  libssl-dev            # rapteam::net_tcp: mutual TLS between proxies, `rapteam keys` (OpenSSL)
+  openssl               # inspecting the team's keys (openssl x509 -text); docs/deployment.md
 )
 
 missing=()

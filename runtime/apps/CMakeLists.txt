@@ -7,8 +7,9 @@ add_executable(rapteam
   validate_command.cpp
   adapters_command.cpp
   test_command.cpp
-  bench_command.cpp)
-target_link_libraries(rapteam PRIVATE rapteam::command rapteam::harness fmt::fmt
+  bench_command.cpp
+  keys_command.cpp)
+target_link_libraries(rapteam PRIVATE rapteam::command rapteam::harness rapteam::net_tcp fmt::fmt
                                       nlohmann_json::nlohmann_json)
 target_compile_definitions(rapteam PRIVATE RAPTEAM_VERSION="${PROJECT_VERSION}")
 foreach(component IN ITEMS sdv camera rescue)

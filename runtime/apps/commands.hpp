@@ -22,6 +22,8 @@ void add_validate_command(CLI::App& app, std::vector<command::DocumentType> more
 void add_adapters_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegistry> registry);
 void add_test_command(CLI::App& app);   // test_command.cpp
 void add_bench_command(CLI::App& app);  // bench_command.cpp
+/// `rapteam keys`: the team CA and a TLS certificate per proxy (keys_command.cpp).
+void add_keys_command(CLI::App& app);
 
 /// The options of `rapteam run` for a team of one's own (--roster, --plans, --script;
 /// run_team_command.cpp), on the run subcommand of whichever component owns it (the rescue

@@ -1,6 +1,6 @@
 # rapteam::net_tcp: the Link over direct TCP connections with mutual TLS (OpenSSL), and the
 # team's keys (`rapteam keys`). A deployment over MQTT does not link it, nor OpenSSL.
-find_package(OpenSSL REQUIRED)
+find_package(OpenSSL REQUIRED GLOBAL)  # GLOBAL: the tests use OpenSSL::Crypto too
 rapteam_add_library(rapteam_net_tcp ALIAS rapteam::net_tcp INSTALL SOURCES
   endpoint.cpp
   tls_config.cpp

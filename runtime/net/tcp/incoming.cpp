@@ -122,7 +122,12 @@ void Incoming::refuse(const std::string& why) {
   if (link_ == nullptr)
     return;
   ++link_->counters.connections_refused;
-  const std::string who = claimed_ ? "'" + *claimed_ + "' at " + peer_address_ : peer_address_;
+  // Who it is as far as we know: its Hello, else its certificate, else only its address.
+  std::string who = peer_address_;
+  if (claimed_)
+    who = "'" + *claimed_ + "' at " + peer_address_;
+  else if (certified_)
+    who = "'" + *certified_ + "' (by its certificate) at " + peer_address_;
   link_->log(LogLevel::Warning, local_->id, "refused the connection from " + who + ": " + why);
   drop();
 }

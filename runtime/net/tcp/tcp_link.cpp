@@ -183,6 +183,10 @@ void TcpLink::send(const wire::Frame& frame) {
   }
 }
 
+void TcpLink::set_peer(const RapId& peer, Endpoint where) {
+  impl_->config.peers[peer] = std::move(where);
+}
+
 std::optional<Endpoint> TcpLink::local_endpoint(const RapId& local) const {
   const auto it = impl_->locals.find(local);
   if (it == impl_->locals.end())

@@ -99,6 +99,10 @@ class TcpLink final : public Link {
   void close(const RapId& local) override;
   void send(const wire::Frame& frame) override;
 
+  /// Adds or changes where `peer` listens (config.peers); a connection open to it already
+  /// keeps its endpoint until it breaks.
+  void set_peer(const RapId& peer, Endpoint where);
+
   /// The endpoint `local` listens on (its bound port when 0 was asked); empty if not open.
   std::optional<Endpoint> local_endpoint(const RapId& local) const;
 
