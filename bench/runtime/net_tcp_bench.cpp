@@ -1,0 +1,324 @@
+// Two proxies on loopback (issue 12): messages per second one way, and round-trip latency
+// percentiles (p50, p99), over TcpLink plain and with mutual TLS, beside the in-process
+// transport on the simulated executor in the same run. Each proxy's link runs on its own
+// io_context and thread, as two processes would; the in-process pair runs on one simulated
+// executor with zero latency (its wall time is the cost of the transport itself).
+//
+//   build/release/bench/runtime/net_tcp_bench --benchmark_out=net.json --benchmark_out_format=json
+//
+// Counters: items_per_second (messages/s), p50_us and p99_us (round trip, microseconds).
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <boost/asio/executor_work_guard.hpp>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/post.hpp>
+#include <pthread.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <rapteam/comm/in_process_transport.hpp>
+#include <rapteam/comm/simulated_executor.hpp>
+#include <rapteam/net/tcp_link.hpp>
+#include <rapteam/net/team_keys.hpp>
+
+namespace {
+
+using namespace rapteam;
+using Clock = std::chrono::steady_clock;
+
+Message progress_message(const RapId& from, const RapId& to, std::uint64_t n) {
+  msg::RoleProgress progress;
+  progress.plan = "Fight Fire[location=b3]";
+  progress.label = "Primary";
+  progress.holder = from;
+  progress.progress = static_cast<double>(n % 100) / 100.0;
+  return Message{from, to, progress};
+}
+
+wire::Frame data_frame(const RapId& from, const RapId& to, std::uint64_t seq) {
+  wire::Frame frame;
+  frame.kind = wire::FrameKind::Data;
+  frame.from = from;
+  frame.to = to;
+  frame.incarnation = 1;
+  frame.seq = seq;
+  frame.message = progress_message(from, to, seq);
+  return frame;
+}
+
+// The team's keys for the TLS runs, made once per run in a folder of its own.
+const net::TlsConfig& bench_keys() {
+  static const net::TlsConfig tls = [] {
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("rapteam_net_bench_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    net::make_team_keys(dir, {"a", "b"});
+    return net::TlsConfig::from_directory(dir);
+  }();
+  return tls;
+}
+
+// A proxy's link on its own io_context and thread.
+struct Side {
+  explicit Side(bool tls) {
+    net::TcpLinkConfig config;
+    if (tls)
+      config.tls = bench_keys();
+    else
+      config.security = net::TcpLinkConfig::Security::PlainForLoopbackBenchmarks;
+    // The throughput run hands the link a whole batch at once.
+    config.max_queued_frames = std::size_t{1} << 20;
+    config.max_queued_bytes = std::size_t{1} << 30;
+    link = std::make_unique<net::TcpLink>(io, config);
+  }
+  ~Side() { stop(); }
+  void start() {
+    thread = std::thread([this] { io.run(); });
+  }
+  /// CPU time this side's thread has used: on a shared machine, what the work cost, whatever
+  /// the wall clock says.
+  double cpu_seconds() {
+    clockid_t clock{};
+    timespec t{};
+    if (pthread_getcpuclockid(thread.native_handle(), &clock) != 0 || clock_gettime(clock, &t) != 0)
+      return 0.0;
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+  }
+  void stop() {
+    if (thread.joinable()) {
+      boost::asio::post(io, [this] { link.reset(); });
+      work.reset();
+      thread.join();
+    }
+  }
+  boost::asio::io_context io;
+  boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work{io.get_executor()};
+  std::unique_ptr<net::TcpLink> link;
+  std::thread thread;
+};
+
+// Two proxies, a and b, each on its Side, connected both ways.
+struct Pair {
+  explicit Pair(bool tls) : a(tls), b(tls) {}
+  void open(net::Link::FrameHandler at_a, net::Link::FrameHandler at_b) {
+    a.link->open("a", std::move(at_a), nullptr);
+    b.link->open("b", std::move(at_b), nullptr);
+    a.link->set_peer("b", *b.link->local_endpoint("b"));
+    b.link->set_peer("a", *a.link->local_endpoint("a"));
+    a.start();
+    b.start();
+  }
+  Side a, b;
+};
+
+class Latch {
+ public:
+  void reset(std::uint64_t target) {
+    std::lock_guard lock(mutex_);
+    target_ = target;
+    count_ = 0;
+  }
+  void add() {
+    std::lock_guard lock(mutex_);
+    if (++count_ == target_)
+      done_.notify_all();
+  }
+  bool wait(std::chrono::seconds limit) {
+    std::unique_lock lock(mutex_);
+    return done_.wait_for(lock, limit, [&] { return count_ >= target_; });
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable done_;
+  std::uint64_t target_ = 0, count_ = 0;
+};
+
+// Each proxy's thread CPU per message, and the rate the busier one would allow on a core of its
+// own: the figure to read when the machine is shared and the wall clock is not ours.
+void report_cpu(benchmark::State& state, double messages, double a_seconds, double b_seconds) {
+  if (messages <= 0)
+    return;
+  state.counters["a_cpu_us_per_msg"] = a_seconds * 1e6 / messages;
+  state.counters["b_cpu_us_per_msg"] = b_seconds * 1e6 / messages;
+  const double busier = std::max(a_seconds, b_seconds);
+  if (busier > 0)
+    state.counters["cpu_bound_msgs_per_s"] = messages / busier;
+}
+
+constexpr std::uint64_t kBatch = 20000;  // messages per throughput iteration
+constexpr int kRoundTrips = 2000;        // round trips per latency iteration
+
+void tcp_throughput(benchmark::State& state, bool tls) {
+  Pair pair(tls);
+  Latch latch;
+  pair.open([](wire::Frame) {},
+            [&](wire::Frame frame) {
+              if (frame.kind == wire::FrameKind::Data)
+                latch.add();
+            });
+  std::uint64_t seq = 0;
+  const double a_cpu = pair.a.cpu_seconds(), b_cpu = pair.b.cpu_seconds();
+  for (auto _ : state) {
+    latch.reset(kBatch);
+    boost::asio::post(pair.a.io, [&] {
+      for (std::uint64_t i = 0; i < kBatch; ++i)
+        pair.a.link->send(data_frame("a", "b", ++seq));
+    });
+    if (!latch.wait(std::chrono::seconds(60))) {
+      state.SkipWithError("frames lost on loopback");
+      break;
+    }
+  }
+  const auto messages = static_cast<double>(state.iterations() * kBatch);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kBatch));
+  report_cpu(state, messages, pair.a.cpu_seconds() - a_cpu, pair.b.cpu_seconds() - b_cpu);
+}
+
+void report_percentiles(benchmark::State& state, std::vector<double>& micros) {
+  if (micros.empty())
+    return;
+  std::sort(micros.begin(), micros.end());
+  const auto at = [&](double q) {
+    return micros[std::min(micros.size() - 1, static_cast<std::size_t>(q * micros.size()))];
+  };
+  state.counters["p50_us"] = at(0.50);
+  state.counters["p99_us"] = at(0.99);
+  state.counters["max_us"] = micros.back();
+}
+
+void tcp_round_trip(benchmark::State& state, bool tls) {
+  Pair pair(tls);
+  Latch latch;
+  std::vector<double> micros;
+  micros.reserve(1 << 20);
+  Clock::time_point sent_at;
+  int left = 0;
+  std::uint64_t seq = 0;
+  pair.open(
+      [&](wire::Frame frame) {  // a: the reply came back
+        if (frame.kind != wire::FrameKind::Data)
+          return;
+        micros.push_back(std::chrono::duration<double, std::micro>(Clock::now() - sent_at).count());
+        if (--left > 0) {
+          sent_at = Clock::now();
+          pair.a.link->send(data_frame("a", "b", ++seq));
+        } else {
+          latch.add();
+        }
+      },
+      [&](wire::Frame frame) {  // b: answers every Data frame at once
+        if (frame.kind == wire::FrameKind::Data)
+          pair.b.link->send(data_frame("b", "a", frame.seq));
+      });
+  // One round trip first, so that connecting and the TLS handshakes are not measured.
+  const auto one_run = [&](int trips) {
+    latch.reset(1);
+    boost::asio::post(pair.a.io, [&, trips] {
+      left = trips;
+      sent_at = Clock::now();
+      pair.a.link->send(data_frame("a", "b", ++seq));
+    });
+    return latch.wait(std::chrono::seconds(60));
+  };
+  if (!one_run(1)) {
+    state.SkipWithError("no round trip on loopback");
+    return;
+  }
+  micros.clear();
+  const double a_cpu = pair.a.cpu_seconds(), b_cpu = pair.b.cpu_seconds();
+  for (auto _ : state) {
+    if (!one_run(kRoundTrips)) {
+      state.SkipWithError("frames lost on loopback");
+      break;
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * kRoundTrips);
+  report_percentiles(state, micros);
+  // Two messages per round trip.
+  report_cpu(state, 2.0 * static_cast<double>(state.iterations() * kRoundTrips),
+             pair.a.cpu_seconds() - a_cpu, pair.b.cpu_seconds() - b_cpu);
+}
+
+// The in-process transport on the simulated executor, zero latency: what the transport itself
+// costs, for comparison.
+void in_process_throughput(benchmark::State& state) {
+  comm::SimulatedExecutor executor;
+  comm::InProcessTransport transport(executor, 1, comm::LinkConfig{Duration::zero(), 0.0});
+  std::uint64_t received = 0;
+  transport.attach("a", [](Message) {});
+  transport.attach("b", [&](Message) { ++received; });
+  std::uint64_t n = 0;
+  for (auto _ : state) {
+    for (std::uint64_t i = 0; i < kBatch; ++i)
+      transport.send(progress_message("a", "b", ++n));
+    executor.run_until_idle();
+  }
+  if (received != n)
+    state.SkipWithError("messages lost in process");
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kBatch));
+}
+
+void in_process_round_trip(benchmark::State& state) {
+  comm::SimulatedExecutor executor;
+  comm::InProcessTransport transport(executor, 1, comm::LinkConfig{Duration::zero(), 0.0});
+  std::vector<double> micros;
+  Clock::time_point sent_at;
+  int left = 0;
+  std::uint64_t n = 0;
+  transport.attach("a", [&](Message) {
+    micros.push_back(std::chrono::duration<double, std::micro>(Clock::now() - sent_at).count());
+    if (--left > 0) {
+      sent_at = Clock::now();
+      transport.send(progress_message("a", "b", ++n));
+    }
+  });
+  transport.attach("b", [&](Message m) {
+    transport.send(progress_message("b", "a", n));
+    (void)m;
+  });
+  for (auto _ : state) {
+    left = kRoundTrips;
+    sent_at = Clock::now();
+    transport.send(progress_message("a", "b", ++n));
+    executor.run_until_idle();
+  }
+  state.SetItemsProcessed(state.iterations() * kRoundTrips);
+  report_percentiles(state, micros);
+}
+
+BENCHMARK(in_process_throughput)
+    ->Name("throughput/in_process")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(tcp_throughput, plain, false)
+    ->Name("throughput/tcp_plain")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(tcp_throughput, tls, true)
+    ->Name("throughput/tcp_tls")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(in_process_round_trip)
+    ->Name("round_trip/in_process")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(tcp_round_trip, plain, false)
+    ->Name("round_trip/tcp_plain")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(tcp_round_trip, tls, true)
+    ->Name("round_trip/tcp_tls")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
