@@ -1,4 +1,11 @@
 # Tests of the net layer: the real-time executor, the wire codec, links and the transports over them.
 rapteam_add_test(net_test SOURCES
   asio_executor_test.cpp
-  LIBS rapteam::net)
+  codec_rejection_test.cpp
+  codec_roundtrip_test.cpp
+  LIBS rapteam::net nlohmann_json::nlohmann_json)
+
+rapteam_add_fuzz_target(fuzz_wire_decode
+  SOURCES fuzz_wire_decode.cpp
+  LIBS rapteam::net
+  CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/wire_decode)

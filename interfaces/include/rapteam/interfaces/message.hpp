@@ -1,7 +1,8 @@
 // The messages proxies exchange (seed 003: joint commitments, role allocation, capability and
-// progress information). They travel as these structs, through a Transport; the one transport
-// there is runs in process, so no wire encoding exists yet. Each message type is a plain struct, so
-// a handler is an overload and a new type is a compile error wherever it is not handled.
+// progress information). They travel as these structs, through a Transport; between processes, in
+// the wire format of interfaces/wire-format.md (rapteam/wire/codec.hpp). Each message type is a
+// plain struct, so a handler is an overload and a new type is a compile error wherever it is not
+// handled.
 #pragma once
 
 #include <array>
@@ -41,6 +42,7 @@ struct PlanDescriptor {
   std::string parent;          ///< the parent instance of a sub-plan; empty at top level
   std::vector<RapId> members;  ///< known members of the joint commitment, sorted
   TimePoint started_at{};      ///< when it was instantiated (beliefs older than this cannot end it)
+  friend bool operator==(const PlanDescriptor&, const PlanDescriptor&) = default;
 };
 
 /// A RAP's capability information (seed 003, Algorithm 1: CapabilityInformation): what it can do
@@ -52,6 +54,7 @@ struct CapabilityReport {
   std::uint32_t capacity = 0;                                ///< domain roles it can hold at once
   bool available = true;     ///< false once the RAP has failed or left
   std::vector<Field> state;  ///< e.g. x, y, water
+  friend bool operator==(const CapabilityReport&, const CapabilityReport&) = default;
 };
 
 /// A belief with the time it was observed, as evidence travels: the receiver keeps that time, so
@@ -59,6 +62,7 @@ struct CapabilityReport {
 struct Evidence {
   Belief belief;
   TimePoint observed_at{};
+  friend bool operator==(const Evidence&, const Evidence&) = default;
 };
 
 namespace msg {
@@ -66,6 +70,7 @@ namespace msg {
 /// establishJointCommitment (Algorithm 1, line 6): the plan exists and the receiver may join it.
 struct PlanEstablished {
   PlanDescriptor plan;
+  friend bool operator==(const PlanEstablished&, const PlanEstablished&) = default;
 };
 
 /// endJointCommitment (Algorithm 1, line 9): the plan ended. `told` lists every proxy the
@@ -75,6 +80,7 @@ struct PlanEnded {
   Termination how = Termination::Achieved;
   std::vector<RapId> told;
   std::vector<Evidence> evidence;  ///< what made the postcondition hold (STEAM: say why)
+  friend bool operator==(const PlanEnded&, const PlanEnded&) = default;
 };
 
 /// Algorithm 3, line 12: responsibility for a role-allocation role of `level` (1 allocates the
@@ -85,6 +91,7 @@ struct AllocationPass {
   std::uint32_t level = 1;
   std::vector<RapId> asked;  ///< asked(r) at this level, in the order asked
   std::uint32_t round = 0;  ///< maxAsked = infinite: how many times the capable RAPs were all asked
+  friend bool operator==(const AllocationPass&, const AllocationPass&) = default;
 };
 
 /// A RAP took a role. Sent to the plan's members; relayed, like PlanEnded, to members the sender
@@ -95,6 +102,7 @@ struct RoleAccepted {
   RapId holder;
   TimePoint at{};
   std::vector<RapId> told;
+  friend bool operator==(const RoleAccepted&, const RoleAccepted&) = default;
 };
 
 /// A RAP gave a role up (rejected it later, failed, left, was displaced by a more important
@@ -104,6 +112,7 @@ struct RoleReleased {
   std::string label;
   RapId holder;
   std::string reason;
+  friend bool operator==(const RoleReleased&, const RoleReleased&) = default;
 };
 
 /// An allocation expert performed a role-allocation role: the receiver's RAP now has the role
@@ -112,6 +121,7 @@ struct RoleAssigned {
   PlanDescriptor plan;
   std::string label;
   RapId assigner;
+  friend bool operator==(const RoleAssigned&, const RoleAssigned&) = default;
 };
 
 /// The receiver of a RoleAssigned could not take the role (its RAP failed, or the role is not one
@@ -121,11 +131,13 @@ struct AssignmentRefused {
   std::string label;
   RapId rap;
   std::string reason;
+  friend bool operator==(const AssignmentRefused&, const AssignmentRefused&) = default;
 };
 
 /// CapabilityInformation (Algorithm 1, line 2), sent when communicate? says so.
 struct CapabilityInfo {
   CapabilityReport report;
+  friend bool operator==(const CapabilityInfo&, const CapabilityInfo&) = default;
 };
 
 /// RoleProgress (Algorithm 1, line 2), sent when communicate? says so; `done` is always sent,
@@ -136,6 +148,7 @@ struct RoleProgress {
   RapId holder;
   double progress = 0.0;
   bool done = false;
+  friend bool operator==(const RoleProgress&, const RoleProgress&) = default;
 };
 
 /// A time-limited plan's meta-reasoning question was answered (continue, or end it).
@@ -143,6 +156,7 @@ struct PlanDecision {
   std::string plan;
   std::optional<Termination> end;  ///< empty: go on (the time limit starts again); set: end it
   RapId decider;
+  friend bool operator==(const PlanDecision&, const PlanDecision&) = default;
 };
 
 }  // namespace msg
@@ -182,6 +196,7 @@ struct Message {
   MessageBody body;
 
   MessageType type() const { return static_cast<MessageType>(body.index()); }
+  friend bool operator==(const Message&, const Message&) = default;
 };
 
 }  // namespace rapteam

@@ -12,6 +12,9 @@
 
 namespace rapteam::wire {
 
+/// The wire name of a frame kind ("hello", "data", "ack", "heartbeat", "bye"), for logs.
+std::string_view to_string(FrameKind kind);
+
 /// The bytes of one frame (no length prefix). Throws DecodeError if the frame could not be
 /// decoded within `limits` (too large), so that nothing is sent that a receiver must refuse.
 std::string encode(const Frame& frame, const Limits& limits = {});
