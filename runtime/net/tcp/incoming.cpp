@@ -106,6 +106,8 @@ void Incoming::on_bytes(std::size_t count) {
                       frame.from + "'");
       claimed_ = frame.from;
       deadline_.cancel();
+      // The connection's own Hello: the layer above has its own, with its numbering.
+      continue;
     } else if (frame.from != *claimed_ || frame.to != local->id) {
       return refuse("a " + std::string(kind_name(frame.kind)) + " frame from '" + frame.from +
                     "' to '" + frame.to + "' on the connection of '" + *claimed_ + "' to '" +

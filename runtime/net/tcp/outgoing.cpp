@@ -47,6 +47,9 @@ bool Outgoing::send(std::string_view bytes, std::uint64_t incarnation) {
 
 void Outgoing::connect() {
   state_ = State::Connecting;
+  // The peer may have moved (set_peer): a restarted proxy listening on another port.
+  if (auto where = link_->endpoint_of(to_))
+    where_ = std::move(*where);
   const std::uint64_t generation = ++generation_;
   auto self = shared_from_this();
   deadline_.expires_after(link_->config.handshake_timeout);

@@ -59,15 +59,31 @@ TEST(TcpLink, FramesFlowBothWaysBetweenTwoLinks) {
   right.send(data_frame("b", "a", 1));
   left.send(data_frame("a", "b", 1));
   ASSERT_TRUE(run_until(io, [&] { return at_a.data() == 1 && at_b.data() == 1; })) << log.all();
-  // Each connection opens with a Hello naming its sender, delivered before its frames.
-  ASSERT_EQ(at_a.frames.size(), 2u);
-  EXPECT_EQ(at_a.frames[0].kind, wire::FrameKind::Hello);
-  EXPECT_EQ(at_a.frames[0].from, "b");
-  EXPECT_EQ(at_a.frames[0].to, "a");
-  EXPECT_EQ(at_a.frames[0].incarnation, 7u);
-  EXPECT_TRUE(is_data_frame(at_a.frames[1], "b", "a", 1));
+  // The connection's own Hello is the link's business: only the frames sent are delivered.
+  ASSERT_EQ(at_a.frames.size(), 1u);
+  EXPECT_TRUE(is_data_frame(at_a.frames[0], "b", "a", 1));
+  ASSERT_EQ(at_b.frames.size(), 1u);
+  EXPECT_TRUE(is_data_frame(at_b.frames[0], "a", "b", 1));
+}
+
+TEST(TcpLink, AHelloSentByTheLayerAboveIsDeliveredLikeAnyFrame) {
+  boost::asio::io_context io;
+  KeptLog log;
+  TcpLink link(io, plain_config(&log));
+  Received at_b, unused;
+  link.open("a", keep(unused), nullptr);
+  link.open("b", keep(at_b), nullptr);
+  wire::Frame hello;
+  hello.kind = wire::FrameKind::Hello;
+  hello.from = "a";
+  hello.to = "b";
+  hello.incarnation = 9;
+  link.send(hello);
+  link.send(data_frame("a", "b", 1));
+  ASSERT_TRUE(run_until(io, [&] { return at_b.data() == 1; })) << log.all();
   ASSERT_EQ(at_b.frames.size(), 2u);
-  EXPECT_TRUE(is_data_frame(at_b.frames[1], "a", "b", 1));
+  EXPECT_EQ(at_b.frames[0].kind, wire::FrameKind::Hello);
+  EXPECT_EQ(at_b.frames[0].incarnation, 9u);
 }
 
 TEST(TcpLink, TwoProxiesOfOneLinkReachEachOtherWithoutListingEachOther) {

@@ -7,7 +7,8 @@
 // pair, so frames from a to b arrive in the order sent for as long as that connection lives.
 // Every connection starts with a Hello frame naming the proxy that opened it (and the proxy it is
 // for); the receiver checks, over TLS, that the peer's certificate was issued by the team CA and
-// names (subject CN) the proxy its Hello claims, and refuses the connection otherwise. The byte
+// names (subject CN) the proxy its Hello claims, and refuses the connection otherwise. That Hello
+// belongs to the connection and is not delivered (Hellos the layer above sends are). The byte
 // stream is framed by wire::encode_for_stream / wire::StreamDecoder; a frame that does not decode,
 // is over the limits, or names a sender or receiver other than the Hello's closes that connection
 // alone, with the reason logged. Every refusal is logged as a Warning on the LogSink; nothing in
@@ -69,7 +70,7 @@ struct TcpLinkConfig {
   std::size_t max_queued_frames = 8192;
   std::size_t max_queued_bytes = std::size_t{16} << 20;
   /// Back-off of reconnection while frames wait: the first retry after `reconnect_initial`,
-  /// doubling up to `reconnect_max`; reset by a connection that completes its Hello.
+  /// doubling up to `reconnect_max`; reset when a connection that had lasted a second breaks.
   std::chrono::milliseconds reconnect_initial{50};
   std::chrono::milliseconds reconnect_max{5000};
   /// Time a connection has to connect and complete TLS (outgoing) or to complete TLS and its
@@ -109,7 +110,7 @@ class TcpLink final : public Link {
   /// What the link counted, for tests and status lines.
   struct Counters {
     std::size_t frames_sent = 0;          ///< written to a socket
-    std::size_t frames_received = 0;      ///< delivered to a handler (Hellos included)
+    std::size_t frames_received = 0;      ///< delivered to a handler
     std::size_t frames_dropped = 0;       ///< refused by send (queue full, unknown peer, too large)
     std::size_t connections_refused = 0;  ///< incoming connections closed for a reason logged
     std::size_t connects_failed = 0;      ///< outgoing connections that failed or broke
