@@ -4,6 +4,11 @@
 find_package(Boost 1.74 REQUIRED GLOBAL)
 rapteam_add_library(rapteam_net ALIAS rapteam::net INSTALL SOURCES
   clock/asio_executor.cpp
+  link/fault_injecting_link.cpp
+  link/memory_link.cpp
+  reliable/liveness.cpp
+  reliable/receive.cpp
+  reliable/reliable_transport.cpp
   wire/frame_codec.cpp
   wire/limited_parse.cpp
   wire/message_decode.cpp
@@ -11,4 +16,4 @@ rapteam_add_library(rapteam_net ALIAS rapteam::net INSTALL SOURCES
   wire/reader.cpp
   wire/stream.cpp)
 target_link_libraries(rapteam_net PUBLIC rapteam::proxy Boost::headers Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json fmt::fmt)

@@ -19,7 +19,7 @@ constexpr std::array<std::string_view, 5> kKindNames = {"hello", "data", "ack", 
 
 // What a frame must be besides well-typed, checked alike on both sides, so that an encoder never
 // sends what a decoder refuses: a Data frame carries a message from the frame's sender to its
-// receiver and is numbered from 1; no other kind carries a message or a number.
+// receiver and is numbered from 1; no other kind carries a message, and Ack and Bye no number.
 void check_shape(const Frame& f, const char* side) {
   auto refuse = [side](const std::string& why) { throw DecodeError(side + why); };
   if (f.kind == FrameKind::Data) {
@@ -37,9 +37,9 @@ void check_shape(const Frame& f, const char* side) {
     if (f.message) {
       refuse("a " + std::string(to_string(f.kind)) + " frame with a message (only data has one)");
     }
-    if (f.seq != 0) {
+    if (f.seq != 0 && (f.kind == FrameKind::Ack || f.kind == FrameKind::Bye)) {
       refuse("a " + std::string(to_string(f.kind)) + " frame with seq " + std::to_string(f.seq) +
-             " (only data frames are numbered)");
+             " (only data, hello and heartbeat frames carry one)");
     }
   }
 }

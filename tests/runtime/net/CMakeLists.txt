@@ -3,6 +3,7 @@ rapteam_add_test(net_test SOURCES
   asio_executor_test.cpp
   codec_rejection_test.cpp
   codec_roundtrip_test.cpp
+  reliable_transport_test.cpp
   LIBS rapteam::net nlohmann_json::nlohmann_json)
 
 rapteam_add_fuzz_target(fuzz_wire_decode

@@ -173,6 +173,9 @@ class RandomFrames {
     f.to = text();
     f.incarnation = u64();
     f.ack = u64();
+    if (kind == FrameKind::Hello || kind == FrameKind::Heartbeat) {
+      f.seq = u64();
+    }
     if (kind == FrameKind::Data) {
       f.seq = std::max<std::uint64_t>(1, u64());
       f.message = Message{f.from, f.to, body(type)};

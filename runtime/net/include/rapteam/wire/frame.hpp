@@ -18,10 +18,11 @@ namespace rapteam::wire {
 inline constexpr std::uint32_t kVersion = 1;
 
 enum class FrameKind : std::uint8_t {
-  Hello,      ///< opens a link: `from` names the sending proxy, `incarnation` its current run
+  Hello,      ///< opens a link: `from` names the sending proxy, `incarnation` its current run,
+              ///< `seq` where its numbering on the link stands
   Data,       ///< carries `message`, numbered `seq` on the link from `from` to `to`
   Ack,        ///< `ack`: every Data frame with seq <= ack on the link to the sender arrived
-  Heartbeat,  ///< a sign of life; also carries the latest `ack`
+  Heartbeat,  ///< a sign of life; also carries the latest `ack` and, like Hello, `seq`
   Bye,        ///< the sender is leaving on purpose (not a failure)
 };
 
@@ -40,7 +41,11 @@ struct Frame {
   /// Which run of `from` sent it: a proxy that restarts picks a new incarnation, so that its
   /// receivers start its sequence numbers again instead of taking them for duplicates.
   std::uint64_t incarnation = 0;
-  std::uint64_t seq = 0;  ///< Data: 1, 2, 3, ... per (from, to, incarnation); 0 otherwise
+  /// Data: 1, 2, 3, ... per (from, to, incarnation). Hello and Heartbeat: the first number on the
+  /// link from `from` to `to` not yet acknowledged (the next to be sent if all were), so that a
+  /// receiver that has no state for this incarnation (it restarted) knows where to start. Ack and
+  /// Bye: 0.
+  std::uint64_t seq = 0;
   std::uint64_t ack = 0;  ///< cumulative acknowledgement of the reverse direction; 0: none yet
   std::optional<Message> message;  ///< Data only
 

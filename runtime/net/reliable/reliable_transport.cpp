@@ -1,0 +1,202 @@
+// The reliability protocol of interfaces/wire-format.md ("Reliability"), over any Link.
+#include <algorithm>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include <rapteam/net/reliable_transport.hpp>
+#include <rapteam/wire/codec.hpp>
+
+#include "link_state.hpp"
+
+namespace rapteam::net {
+
+using wire::Frame;
+using wire::FrameKind;
+
+ReliableTransport::ReliableTransport(Executor& executor, Link& link, LogSink& log,
+                                     ReliableParams params)
+    : executor_(executor), link_(link), log_(log), params_(params) {}
+
+ReliableTransport::~ReliableTransport() {
+  for (auto& [id, local] : locals_) {
+    executor_.cancel(local->heartbeat_timer);
+    for (auto& [peer_id, peer] : local->peers) {
+      executor_.cancel(peer.ack_timer);
+      executor_.cancel(peer.silence_timer);
+      for (auto& [seq, pending] : peer.unacked) {
+        executor_.cancel(pending.timer);
+      }
+    }
+    link_.close(id);
+  }
+}
+
+void ReliableTransport::log(LogLevel level, const RapId& proxy, const std::string& text) {
+  log_.write(level, proxy, text);
+}
+
+void ReliableTransport::attach(const RapId& proxy, Handler handler) {
+  auto& local = locals_[proxy];
+  if (local) {
+    local->handler = std::move(handler);
+    return;
+  }
+  local = std::make_unique<Local>();
+  local->handler = std::move(handler);
+  link_.open(
+      proxy, [this, proxy](Frame frame) { on_frame(proxy, std::move(frame)); },
+      [this, proxy](const RapId& peer, PeerStatus status) { on_link_peer(proxy, peer, status); });
+  if (params_.detect_failures) {
+    local->heartbeat_timer =
+        executor_.schedule_after(params_.heartbeat_interval, [this, proxy] { heartbeat(proxy); });
+  }
+}
+
+void ReliableTransport::detach(const RapId& proxy) {
+  auto it = locals_.find(proxy);
+  if (it == locals_.end()) {
+    return;
+  }
+  Local& local = *it->second;
+  executor_.cancel(local.heartbeat_timer);
+  for (auto& [peer_id, peer] : local.peers) {
+    send_control(proxy, peer_id, peer, FrameKind::Bye);
+    executor_.cancel(peer.ack_timer);
+    executor_.cancel(peer.silence_timer);
+    for (auto& [seq, pending] : peer.unacked) {
+      executor_.cancel(pending.timer);
+    }
+  }
+  link_.close(proxy);
+  locals_.erase(it);
+}
+
+void ReliableTransport::on_peer_status(const RapId& proxy, PeerHandler handler) {
+  peer_handlers_[proxy] = std::move(handler);
+}
+
+ReliableTransport::Peer& ReliableTransport::peer_of(Local& local, const RapId& local_id,
+                                                    const RapId& peer_id) {
+  auto [it, inserted] = local.peers.try_emplace(peer_id);
+  Peer& peer = it->second;
+  if (inserted) {
+    peer.last_heard = executor_.now();  // silence is counted from first contact
+    if (params_.detect_failures) {
+      peer.silence_timer = executor_.schedule_after(
+          params_.failure_time, [this, local_id, peer_id] { check_silence(local_id, peer_id); });
+    }
+  }
+  return peer;
+}
+
+void ReliableTransport::watch(const RapId& proxy, const RapId& peer_id) {
+  auto it = locals_.find(proxy);
+  if (it == locals_.end() || peer_id == proxy) {
+    return;
+  }
+  Peer& peer = peer_of(*it->second, proxy, peer_id);
+  if (!peer.hello_sent) {
+    send_control(proxy, peer_id, peer, FrameKind::Hello);
+  }
+}
+
+void ReliableTransport::send(Message message) {
+  auto type = static_cast<std::size_t>(message.type());
+  auto it = locals_.find(message.from);
+  if (it == locals_.end()) {
+    ++counters_.messages.lost[type];
+    log(LogLevel::Warning, message.from,
+        fmt::format("dropped a {} to {}: {} is not attached to this transport",
+                    to_string(message.type()), message.to, message.from));
+    return;
+  }
+  ++counters_.messages.sent[type];
+  const RapId& local_id = it->first;
+  RapId peer_id = message.to;
+  Peer& peer = peer_of(*it->second, local_id, peer_id);
+  if (peer.unacked.size() >= params_.send_window) {
+    ++counters_.messages.lost[type];
+    log(LogLevel::Error, local_id,
+        fmt::format("dropped a {} to {}: {} messages already wait for its acknowledgement",
+                    to_string(message.type()), peer_id, peer.unacked.size()));
+    return;
+  }
+  if (!peer.hello_sent) {
+    send_control(local_id, peer_id, peer, FrameKind::Hello);
+  }
+  std::uint64_t seq = peer.next_seq++;
+  Frame frame{FrameKind::Data, local_id, peer_id, params_.incarnation, seq, 0, std::move(message)};
+  auto& pending = peer.unacked[seq];
+  pending.frame = std::move(frame);
+  pending.backoff = params_.retry_initial;
+  pending.timer = executor_.schedule_after(
+      pending.backoff, [this, local_id, peer_id, seq] { retry(local_id, peer_id, seq); });
+  ++counters_.data_frames;
+  transmit(local_id, peer_id, peer, pending.frame);
+}
+
+void ReliableTransport::transmit(const RapId&, const RapId&, Peer& peer, Frame& frame) {
+  frame.ack = peer.ack();  // piggybacked: the peer needs no separate Ack
+  peer.ack_due = false;
+  link_.send(frame);
+}
+
+void ReliableTransport::send_control(const RapId& local_id, const RapId& peer_id, Peer& peer,
+                                     FrameKind kind) {
+  Frame frame{kind, local_id, peer_id, params_.incarnation, 0, 0, std::nullopt};
+  if (kind == FrameKind::Hello || kind == FrameKind::Heartbeat) {
+    frame.seq = peer.base();
+  }
+  if (kind == FrameKind::Hello) {
+    peer.hello_sent = true;
+    peer.last_hello = executor_.now();
+    ++counters_.hellos;
+  } else if (kind == FrameKind::Heartbeat) {
+    ++counters_.heartbeats;
+  } else if (kind == FrameKind::Ack) {
+    ++counters_.acks;
+  }
+  transmit(local_id, peer_id, peer, frame);
+}
+
+void ReliableTransport::retry(const RapId& local_id, const RapId& peer_id, std::uint64_t seq) {
+  auto lit = locals_.find(local_id);
+  if (lit == locals_.end()) {
+    return;
+  }
+  auto pit = lit->second->peers.find(peer_id);
+  if (pit == lit->second->peers.end()) {
+    return;
+  }
+  Peer& peer = pit->second;
+  auto it = peer.unacked.find(seq);
+  if (it == peer.unacked.end()) {
+    return;
+  }
+  // A peer that restarted knows nothing of this link: a Hello (at most one per retry_initial)
+  // tells it where the numbering stands, so that it can deliver the frames sent again.
+  if (executor_.now() - peer.last_hello >= params_.retry_initial) {
+    send_control(local_id, peer_id, peer, FrameKind::Hello);
+  }
+  auto& pending = it->second;
+  pending.backoff = std::min(
+      params_.retry_max, Duration(static_cast<Duration::rep>(
+                             static_cast<double>(pending.backoff.count()) * params_.retry_factor)));
+  pending.timer = executor_.schedule_after(
+      pending.backoff, [this, local_id, peer_id, seq] { retry(local_id, peer_id, seq); });
+  ++counters_.retransmissions;
+  transmit(local_id, peer_id, peer, pending.frame);
+}
+
+void ReliableTransport::apply_ack(Peer& peer, std::uint64_t ack) {
+  if (ack >= peer.next_seq) {
+    return;  // acknowledges what this run never sent: a late frame about a previous run
+  }
+  while (!peer.unacked.empty() && peer.unacked.begin()->first <= ack) {
+    executor_.cancel(peer.unacked.begin()->second.timer);
+    peer.unacked.erase(peer.unacked.begin());
+  }
+}
+
+}  // namespace rapteam::net
