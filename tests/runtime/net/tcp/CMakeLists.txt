@@ -4,6 +4,7 @@ rapteam_add_test(net_tcp_test SOURCES
   tcp_link_test.cpp
   tls_link_test.cpp
   team_keys_test.cpp
+  reliable_over_tcp_test.cpp
   LIBS rapteam::net_tcp OpenSSL::Crypto)
 
 # `rapteam keys`, run as a user runs it.
