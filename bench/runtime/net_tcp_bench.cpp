@@ -6,7 +6,11 @@
 //
 //   build/release/bench/runtime/net_tcp_bench --benchmark_out=net.json --benchmark_out_format=json
 //
-// Counters: items_per_second (messages/s), p50_us and p99_us (round trip, microseconds).
+// Counters: items_per_second (messages/s), p50_us and p99_us (round trip, microseconds), and
+// each proxy thread's CPU per message with the rate the busier would allow on a core of its own
+// (cpu_bound_msgs_per_s): on a shared machine the wall-clock figures say more about the load.
+// link-level runs (throughput/, round_trip/) measure TcpLink alone; transport_ runs add
+// ReliableTransport over it, on the real-time executor, as proxies use it.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -27,6 +31,8 @@
 
 #include <rapteam/comm/in_process_transport.hpp>
 #include <rapteam/comm/simulated_executor.hpp>
+#include <rapteam/net/asio_executor.hpp>
+#include <rapteam/net/reliable_transport.hpp>
 #include <rapteam/net/tcp_link.hpp>
 #include <rapteam/net/team_keys.hpp>
 
@@ -80,6 +86,13 @@ struct Side {
     config.max_queued_bytes = std::size_t{1} << 30;
     link = std::make_unique<net::TcpLink>(io, config);
   }
+  /// ReliableTransport over the link, on the real-time executor (the proxies' Transport).
+  net::ReliableTransport& transport(std::uint64_t incarnation) {
+    net::ReliableParams params;
+    params.incarnation = incarnation;
+    reliable = std::make_unique<net::ReliableTransport>(executor, *link, log, params);
+    return *reliable;
+  }
   ~Side() { stop(); }
   void start() {
     thread = std::thread([this] { io.run(); });
@@ -95,14 +108,20 @@ struct Side {
   }
   void stop() {
     if (thread.joinable()) {
-      boost::asio::post(io, [this] { link.reset(); });
+      boost::asio::post(io, [this] {
+        reliable.reset();
+        link.reset();
+      });
       work.reset();
       thread.join();
     }
   }
   boost::asio::io_context io;
   boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work{io.get_executor()};
+  net::AsioExecutor executor{io};
+  NullLogSink log;
   std::unique_ptr<net::TcpLink> link;
+  std::unique_ptr<net::ReliableTransport> reliable;
   std::thread thread;
 };
 
@@ -159,8 +178,8 @@ constexpr std::uint64_t kBatch = 20000;  // messages per throughput iteration
 constexpr int kRoundTrips = 2000;        // round trips per latency iteration
 
 void tcp_throughput(benchmark::State& state, bool tls) {
+  Latch latch;  // before the threads that use it, so that it outlives them
   Pair pair(tls);
-  Latch latch;
   pair.open([](wire::Frame) {},
             [&](wire::Frame frame) {
               if (frame.kind == wire::FrameKind::Data)
@@ -197,13 +216,14 @@ void report_percentiles(benchmark::State& state, std::vector<double>& micros) {
 }
 
 void tcp_round_trip(benchmark::State& state, bool tls) {
-  Pair pair(tls);
+  // Declared before the threads that use them, so that they outlive them.
   Latch latch;
   std::vector<double> micros;
   micros.reserve(1 << 20);
   Clock::time_point sent_at;
   int left = 0;
   std::uint64_t seq = 0;
+  Pair pair(tls);
   pair.open(
       [&](wire::Frame frame) {  // a: the reply came back
         if (frame.kind != wire::FrameKind::Data)
@@ -247,6 +267,89 @@ void tcp_round_trip(benchmark::State& state, bool tls) {
   // Two messages per round trip.
   report_cpu(state, 2.0 * static_cast<double>(state.iterations() * kRoundTrips),
              pair.a.cpu_seconds() - a_cpu, pair.b.cpu_seconds() - b_cpu);
+}
+
+// The same two proxies one layer up: ReliableTransport over each TcpLink (numbering, acks,
+// heartbeats), what proxies use.
+void transport_throughput(benchmark::State& state, bool tls) {
+  Latch latch;  // before the threads that use it, so that it outlives them
+  Side a(tls), b(tls);
+  net::ReliableTransport& ta = a.transport(1);
+  net::ReliableTransport& tb = b.transport(2);
+  ta.attach("a", [](Message) {});
+  tb.attach("b", [&](Message) { latch.add(); });
+  a.link->set_peer("b", *b.link->local_endpoint("b"));
+  b.link->set_peer("a", *a.link->local_endpoint("a"));
+  a.start();
+  b.start();
+  std::uint64_t n = 0;
+  const double a_cpu = a.cpu_seconds(), b_cpu = b.cpu_seconds();
+  for (auto _ : state) {
+    latch.reset(kBatch);
+    boost::asio::post(a.io, [&] {
+      for (std::uint64_t i = 0; i < kBatch; ++i)
+        ta.send(progress_message("a", "b", ++n));
+    });
+    if (!latch.wait(std::chrono::seconds(60))) {
+      state.SkipWithError("messages lost on loopback");
+      break;
+    }
+  }
+  const auto messages = static_cast<double>(state.iterations() * kBatch);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kBatch));
+  report_cpu(state, messages, a.cpu_seconds() - a_cpu, b.cpu_seconds() - b_cpu);
+}
+
+void transport_round_trip(benchmark::State& state, bool tls) {
+  // Declared before the threads that use them, so that they outlive them.
+  Latch latch;
+  std::vector<double> micros;
+  micros.reserve(1 << 20);
+  Clock::time_point sent_at;
+  int left = 0;
+  std::uint64_t n = 0;
+  Side a(tls), b(tls);
+  net::ReliableTransport& ta = a.transport(1);
+  net::ReliableTransport& tb = b.transport(2);
+  ta.attach("a", [&](Message) {
+    micros.push_back(std::chrono::duration<double, std::micro>(Clock::now() - sent_at).count());
+    if (--left > 0) {
+      sent_at = Clock::now();
+      ta.send(progress_message("a", "b", ++n));
+    } else {
+      latch.add();
+    }
+  });
+  tb.attach("b", [&](Message) { tb.send(progress_message("b", "a", 0)); });
+  a.link->set_peer("b", *b.link->local_endpoint("b"));
+  b.link->set_peer("a", *a.link->local_endpoint("a"));
+  a.start();
+  b.start();
+  const auto one_run = [&](int trips) {
+    latch.reset(1);
+    boost::asio::post(a.io, [&, trips] {
+      left = trips;
+      sent_at = Clock::now();
+      ta.send(progress_message("a", "b", ++n));
+    });
+    return latch.wait(std::chrono::seconds(60));
+  };
+  if (!one_run(1)) {
+    state.SkipWithError("no round trip on loopback");
+    return;
+  }
+  micros.clear();
+  const double a_cpu = a.cpu_seconds(), b_cpu = b.cpu_seconds();
+  for (auto _ : state) {
+    if (!one_run(kRoundTrips)) {
+      state.SkipWithError("messages lost on loopback");
+      break;
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * kRoundTrips);
+  report_percentiles(state, micros);
+  report_cpu(state, 2.0 * static_cast<double>(state.iterations() * kRoundTrips),
+             a.cpu_seconds() - a_cpu, b.cpu_seconds() - b_cpu);
 }
 
 // The in-process transport on the simulated executor, zero latency: what the transport itself
@@ -306,6 +409,22 @@ BENCHMARK_CAPTURE(tcp_throughput, plain, false)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(tcp_throughput, tls, true)
     ->Name("throughput/tcp_tls")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(transport_throughput, plain, false)
+    ->Name("transport_throughput/tcp_plain")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(transport_throughput, tls, true)
+    ->Name("transport_throughput/tcp_tls")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(transport_round_trip, plain, false)
+    ->Name("transport_round_trip/tcp_plain")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(transport_round_trip, tls, true)
+    ->Name("transport_round_trip/tcp_tls")
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(in_process_round_trip)
