@@ -8,8 +8,10 @@ add_executable(rapteam
   adapters_command.cpp
   test_command.cpp
   bench_command.cpp
-  proxy_command.cpp)
-target_link_libraries(rapteam PRIVATE rapteam::command rapteam::harness rapteam::net fmt::fmt
+  proxy_command.cpp
+  keys_command.cpp)
+target_link_libraries(rapteam PRIVATE rapteam::command rapteam::harness rapteam::net
+                                      rapteam::net_tcp fmt::fmt
                                       nlohmann_json::nlohmann_json)
 target_compile_definitions(rapteam PRIVATE RAPTEAM_VERSION="${PROJECT_VERSION}")
 foreach(component IN ITEMS sdv camera rescue)
