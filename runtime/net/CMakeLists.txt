@@ -7,3 +7,5 @@ rapteam_add_library(rapteam_net ALIAS rapteam::net INSTALL SOURCES
   wire/codec.cpp)
 target_link_libraries(rapteam_net PUBLIC rapteam::proxy Boost::headers Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
+
+add_subdirectory(mqtt)

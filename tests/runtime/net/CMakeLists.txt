@@ -2,3 +2,4 @@
 rapteam_add_test(net_test SOURCES
   asio_executor_test.cpp
   LIBS rapteam::net)
+add_subdirectory(mqtt)
