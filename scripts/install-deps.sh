@@ -16,6 +16,9 @@ packages=(
   libfmt-dev                # text formatting
   libgtest-dev libgmock-dev # tests
   libbenchmark-dev      # bench/
+  libmosquitto-dev      # rapteam::net_mqtt: the MQTT link (libmosquitto)
+  mosquitto             # the broker the MQTT tests and benchmarks start on loopback
+  openssl               # the MQTT TLS test makes its certificates with the openssl command
 )
 
 missing=()
