@@ -136,10 +136,11 @@ void MqttLink::open(const RapId& local, FrameHandler on_frame, PeerHandler on_pe
                  "', client id '" + client_id + "'");
 }
 
-void MqttLink::close(const RapId& local) {
-  const auto it = sessions_.find(local);
+void MqttLink::close(const RapId& proxy) {
+  const auto it = sessions_.find(proxy);
   if (it == sessions_.end())
     return;
+  const RapId local = proxy;  // `proxy` may be the key erased below
   std::shared_ptr<Session> session = it->second;
   sessions_.erase(it);
   session->open = false;

@@ -171,7 +171,8 @@ void MosquittoBroker::start() {
   write_text(conf, config);
 
   process_ = std::make_unique<ChildProcess>(
-      std::vector<std::string>{find_program(options_.program).string(), "-c", conf.string()});
+      std::vector<std::string>{find_program(options_.program).string(), "-c", conf.string()},
+      ChildOutput::Discard);  // it logs to its file
   const auto deadline = Clock::now() + options_.start_timeout;
   while (!accepts_connections(port_)) {
     if (!process_->running() || Clock::now() >= deadline) {

@@ -2,6 +2,7 @@
 // configuration (examples/deployment/mosquitto/). Every wait is bounded (kPatience); nothing
 // asserts how long anything took.
 #include <csignal>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -117,6 +118,31 @@ TEST_F(MqttLinkTest, ACleanLeaveIsNotAFailureNorIsComingBackAfterIt) {
   EXPECT_TRUE(seen.empty()) << seen.size() << " peer reports";
 }
 
+TEST_F(MqttLinkTest, DestroyingALinkLeavesCleanlyForEveryProxyStillOpen) {
+  MqttLink alpha_link(io_, config(), log_);
+  std::vector<std::pair<RapId, PeerStatus>> seen;
+  alpha_link.open("alpha", {},
+                  [&](const RapId& peer, PeerStatus s) { seen.emplace_back(peer, s); });
+  ASSERT_TRUE(connected(alpha_link, "alpha")) << log_.all();
+  {
+    MqttLink bravo_link(io_, config(), log_);
+    bravo_link.open("bravo", {}, {});
+    bravo_link.open("charlie", {}, {});
+    ASSERT_TRUE(connected(bravo_link, "bravo")) << log_.all();
+    ASSERT_TRUE(connected(bravo_link, "charlie")) << log_.all();
+  }  // the destructor closes both
+  RawClient watcher(broker_->port(), "watcher", "alpha", "alpha-secret");
+  ASSERT_EQ(watcher.wait_connected(), 0);
+  ASSERT_TRUE(watcher.subscribe("rapteam/+/status"));
+  const auto statuses = watcher.wait_received(3);  // retained: alpha, bravo, charlie
+  std::map<std::string, std::string> by_topic(statuses.begin(), statuses.end());
+  EXPECT_EQ(by_topic["rapteam/bravo/status"], "left");
+  EXPECT_EQ(by_topic["rapteam/charlie/status"], "left");
+  EXPECT_EQ(by_topic["rapteam/alpha/status"], "online");
+  EXPECT_NE(log_.find("charlie", "mqtt: left"), nullptr) << log_.all();
+  EXPECT_TRUE(seen.empty());
+}
+
 TEST_F(MqttLinkTest, AProxyKilledWithoutDisconnectingIsReportedFailedByItsLastWill) {
   MqttLink alpha_link(io_, config(), log_);
   std::vector<std::pair<RapId, PeerStatus>> seen;
@@ -126,7 +152,7 @@ TEST_F(MqttLinkTest, AProxyKilledWithoutDisconnectingIsReportedFailedByItsLastWi
 
   ChildProcess bravo(
       {RAPTEAM_MQTT_TEST_PEER, std::to_string(broker_->port()), "bravo", "bravo-secret"},
-      /*capture_stdout=*/true);
+      testing::ChildOutput::Capture);
   ASSERT_EQ(bravo.read_line(kPatience), "connected");
 
   bravo.kill(SIGKILL);  // no DISCONNECT: the broker publishes bravo's will
@@ -146,7 +172,7 @@ TEST_F(MqttLinkTest, AKilledProxyIsBackWhenItReconnectsAndReceivesWhatWasSentMea
   const std::vector<std::string> bravo_command = {
       RAPTEAM_MQTT_TEST_PEER, std::to_string(broker_->port()), "bravo", "bravo-secret"};
   {
-    ChildProcess bravo(bravo_command, true);
+    ChildProcess bravo(bravo_command, testing::ChildOutput::Capture);
     ASSERT_EQ(bravo.read_line(kPatience), "connected");
     bravo.kill(SIGKILL);
     ASSERT_TRUE(bravo.wait(kPatience));
@@ -156,7 +182,7 @@ TEST_F(MqttLinkTest, AKilledProxyIsBackWhenItReconnectsAndReceivesWhatWasSentMea
     alpha_link.send(data_frame("alpha", "bravo", seq));
   ASSERT_TRUE(run_until(io_, [&] { return alpha_link.unacknowledged("alpha") == 0; }));
 
-  ChildProcess bravo(bravo_command, true);
+  ChildProcess bravo(bravo_command, testing::ChildOutput::Capture);
   std::vector<std::string> lines;
   while (lines.size() < 4) {  // "connected" and three frames, in whichever order they come
     auto line = bravo.read_line(kPatience);
@@ -177,7 +203,8 @@ TEST_F(MqttLinkTest, AKilledProxyIsBackWhenItReconnectsAndReceivesWhatWasSentMea
 TEST_F(MqttLinkTest, ATeammateAlreadyFailedWhenAProxyStartsIsReportedFailed) {
   {
     ChildProcess bravo(
-        {RAPTEAM_MQTT_TEST_PEER, std::to_string(broker_->port()), "bravo", "bravo-secret"}, true);
+        {RAPTEAM_MQTT_TEST_PEER, std::to_string(broker_->port()), "bravo", "bravo-secret"},
+        testing::ChildOutput::Capture);
     ASSERT_EQ(bravo.read_line(kPatience), "connected");
     bravo.kill(SIGKILL);
     ASSERT_TRUE(bravo.wait(kPatience));

@@ -12,12 +12,21 @@
 
 namespace rapteam::net::testing {
 
+/// Where a child's standard output and error go.
+enum class ChildOutput {
+  Inherit,  ///< this process's
+  Capture,  ///< standard output to a pipe read by read_line(); standard error this process's
+  Discard,  ///< both to /dev/null (a program that logs to a file)
+};
+
 class ChildProcess {
  public:
-  /// Starts `argv[0]` (a path, or a name looked up on PATH) with `argv`. Its standard output is
-  /// a pipe read by read_line() when `capture_stdout`, else this process's; its standard error
-  /// is this process's. Throws std::runtime_error if it cannot be started.
-  explicit ChildProcess(std::vector<std::string> argv, bool capture_stdout = false);
+  /// Starts `argv[0]` (a path, or a name looked up on PATH) with `argv`, and no file descriptors
+  /// of this process but the standard ones. It is killed (SIGKILL) when the thread that started it
+  /// ends (PR_SET_PDEATHSIG), so that a crashed test leaves no broker behind: start children from
+  /// a thread that outlives them. Throws std::runtime_error if it cannot be
+  /// started.
+  explicit ChildProcess(std::vector<std::string> argv, ChildOutput output = ChildOutput::Inherit);
   /// stop()s it if it is still running.
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
