@@ -4,7 +4,8 @@ rapteam_add_test(net_test SOURCES
   codec_rejection_test.cpp
   codec_roundtrip_test.cpp
   reliable_transport_test.cpp
-  LIBS rapteam::net nlohmann_json::nlohmann_json)
+  two_proxies_test.cpp
+  LIBS rapteam::net rapteam::harness nlohmann_json::nlohmann_json fmt::fmt)
 
 rapteam_add_fuzz_target(fuzz_wire_decode
   SOURCES fuzz_wire_decode.cpp
