@@ -2,3 +2,8 @@
 rapteam_add_benchmark(runtime_bench
   SOURCES belief_processing_bench.cpp allocation_bench.cpp
   LIBS rapteam::harness)
+
+# The wire codec per message, and ReliableTransport over a MemoryLink beside the in-process one.
+rapteam_add_benchmark(net_bench
+  SOURCES net_bench.cpp
+  LIBS rapteam::net)
