@@ -3,7 +3,9 @@ rapteam_add_test(net_test SOURCES
   asio_executor_test.cpp
   codec_rejection_test.cpp
   codec_roundtrip_test.cpp
-  LIBS rapteam::net nlohmann_json::nlohmann_json)
+  reliable_transport_test.cpp
+  two_proxies_test.cpp
+  LIBS rapteam::net rapteam::harness nlohmann_json::nlohmann_json fmt::fmt)
 
 rapteam_add_fuzz_target(fuzz_wire_decode
   SOURCES fuzz_wire_decode.cpp
