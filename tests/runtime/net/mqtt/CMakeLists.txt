@@ -8,6 +8,7 @@ rapteam_set_compile_options(mqtt_test_peer)
 rapteam_add_test(net_mqtt_test SOURCES
   mqtt_link_test.cpp
   mqtt_tls_test.cpp
+  mqtt_transport_test.cpp
   LIBS rapteam::net_mqtt rapteam::net_mqtt_testing PkgConfig::MOSQUITTO)
 target_compile_definitions(net_mqtt_test PRIVATE
   RAPTEAM_MQTT_TEST_PEER="$<TARGET_FILE:mqtt_test_peer>")
