@@ -7,3 +7,9 @@ rapteam_add_benchmark(runtime_bench
 rapteam_add_benchmark(net_bench
   SOURCES net_bench.cpp
   LIBS rapteam::net)
+
+# Two proxies through a Mosquitto broker on loopback (ReliableTransport over MqttLink), beside the
+# in-process transport: messages per second and round-trip percentiles.
+rapteam_add_benchmark(net_mqtt_bench
+  SOURCES mqtt_bench.cpp
+  LIBS rapteam::net_mqtt rapteam::net_mqtt_testing)

@@ -105,6 +105,12 @@ void MqttLink::open(const RapId& local, FrameHandler on_frame, PeerHandler on_pe
   session->mosq = mosq;  // destroyed with the session
   session->install_callbacks();
   mosquitto_int_option(mosq, MOSQ_OPT_PROTOCOL_VERSION, MQTT_PROTOCOL_V311);
+  // Frames are small and answered at once: Nagle's algorithm would hold each for the peer's
+  // delayed acknowledgement (tens of milliseconds per hop).
+  mosquitto_int_option(mosq, MOSQ_OPT_TCP_NODELAY, 1);
+  // QoS 1 messages on their way to the broker before libmosquitto waits for acknowledgements
+  // (its default is 20): as many as the broker's max_inflight_messages (the shipped 100).
+  mosquitto_int_option(mosq, MOSQ_OPT_SEND_MAXIMUM, 100);
 
   const auto credentials = config_.credentials.find(local);
   const std::string username =
