@@ -1,10 +1,9 @@
 // A Link through an MQTT broker (libmosquitto; the Mosquitto broker), for teams spread over
 // machines that share a broker. Each proxy opened here is one MQTT client of its own:
 //
-//   client id   <client_id_prefix><proxy>             (client_id_prefix defaults to "<prefix>/")
-//   inbox       <prefix>/<proxy>/inbox/<sender>       one encoded frame (wire::encode) per message
-//   status      <prefix>/<proxy>/status               retained: "online", "failed" (the will),
-//   "left"
+//   client id  <client_id_prefix><proxy>        (client_id_prefix defaults to "<prefix>/")
+//   inbox      <prefix>/<proxy>/inbox/<sender>  one encoded frame (wire::encode) per message
+//   status     <prefix>/<proxy>/status          retained: "online", "failed" (the will), "left"
 //
 // Frames go with QoS 1 on a persistent session (clean_session false), so a proxy that is briefly
 // away receives what was sent meanwhile once it is back. The sender's name is the last level of
@@ -16,10 +15,10 @@
 // publishes "online" once connected, and every client subscribes to the team's status topics. A
 // teammate whose status becomes "failed" (it dropped off without disconnecting: killed, crashed,
 // its network gone for 1.5 keep-alive periods) is reported PeerStatus::Failed to each proxy opened
-// here; Back when it is "online" again. close() is the clean leave: it publishes "left", which is
-// no failure, and waits (bounded) until the broker acknowledged it and every frame sent before. A
-// status seen at start-up counts too: a teammate already "failed" is reported Failed; one "online"
-// or "left" is reported nothing.
+// here; Back when it is "online" again (only after Failed). close() is the clean leave: it
+// publishes "left", which is no failure, and waits (bounded) until the broker acknowledged it and
+// every frame sent before. A status seen at start-up counts too: a teammate already "failed" is
+// reported Failed; one "online" or "left" is reported nothing.
 //
 // Threads: each client's network loop (libmosquitto's mosquitto_loop, reconnecting with back-off)
 // runs on a thread of its own; everything it learns is handed to the io_context with
@@ -28,6 +27,10 @@
 // that thread too (or before it runs). The io_context must outlive the link, and something must
 // keep it running (a work guard): an io_context that ran out of work stops, and handlers posted
 // to a stopped io_context wait until it is restarted.
+//
+// Over ReliableTransport, turn its heartbeats off (ReliableParams::detect_failures = false: the
+// will is the failure detector) and give it a first retry no sooner than a burst takes to cross
+// the broker (QoS 1 already redelivers what the broker took; early retries only add load).
 #pragma once
 
 #include <chrono>
