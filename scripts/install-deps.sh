@@ -17,7 +17,9 @@ packages=(
   libgtest-dev libgmock-dev # tests
   libbenchmark-dev      # bench/
   libssl-dev            # rapteam::net_tcp: mutual TLS between proxies, `rapteam keys` (OpenSSL)
-  openssl               # inspecting the team's keys (openssl x509 -text); docs/deployment.md
+  openssl               # inspecting the team's keys; the MQTT TLS test makes its certificates
+  libmosquitto-dev      # rapteam::net_mqtt: the MQTT link (libmosquitto)
+  mosquitto             # the broker the MQTT tests and benchmarks start on loopback
 )
 
 missing=()

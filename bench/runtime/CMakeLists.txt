@@ -5,3 +5,14 @@ rapteam_add_benchmark(runtime_bench
 
 # Two proxies over TCP (plain and mutual TLS) on loopback, beside the in-process transport.
 rapteam_add_benchmark(net_tcp_bench SOURCES net_tcp_bench.cpp LIBS rapteam::net_tcp)
+
+# The wire codec per message, and ReliableTransport over a MemoryLink beside the in-process one.
+rapteam_add_benchmark(net_bench
+  SOURCES net_bench.cpp
+  LIBS rapteam::net)
+
+# Two proxies through a Mosquitto broker on loopback (ReliableTransport over MqttLink), beside the
+# in-process transport: messages per second and round-trip percentiles.
+rapteam_add_benchmark(net_mqtt_bench
+  SOURCES mqtt_bench.cpp
+  LIBS rapteam::net_mqtt rapteam::net_mqtt_testing)

@@ -18,3 +18,4 @@ rapteam_add_library(rapteam_net ALIAS rapteam::net INSTALL SOURCES
 target_link_libraries(rapteam_net PUBLIC rapteam::proxy Boost::headers Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 add_subdirectory(tcp)
+add_subdirectory(mqtt)
