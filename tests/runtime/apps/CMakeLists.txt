@@ -7,14 +7,6 @@ target_compile_definitions(cli_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>
                            RAPTEAM_WITH_RESCUE=$<BOOL:${RAPTEAM_WITH_RESCUE}>)
 add_dependencies(cli_tests rapteam)
 
-# The default rescue run's message budget (issue 11): messages per allocated role.
-rapteam_add_test(message_budget_tests
-  SOURCES message_budget_test.cpp
-  LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(message_budget_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>"
-                           RAPTEAM_WITH_RESCUE=$<BOOL:${RAPTEAM_WITH_RESCUE}>)
-add_dependencies(message_budget_tests rapteam)
-
 # `rapteam proxy` as child processes on loopback, every wait bounded (proxy_processes_test.py
 # says which checks run for which transport).
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

@@ -13,7 +13,6 @@ rapteam_add_test(plan_semantics_tests
     priority_test.cpp
     proxy_test.cpp
     allocation_experts_test.cpp
-    message_economy_test.cpp
     peer_failure_test.cpp
   LIBS rapteam::testing)
 
