@@ -122,7 +122,10 @@ TEST(RescueTeamCamera, TheFrameFollowsTheFiresAndTheChiefSeesTheirSeverityInIt) 
 TEST(RescueTeamCamera, AFireOutOfSightIsSeenOnceTheOthersAreOut) {
   FarApartFires t = far_apart_fires();
   t.file.scenario.steps = 60;
-  add_unit(t.file.scenario, UnitKind::FireBrigade, {1, 0});  // at A's doors
+  // Two brigades at A's doors: the chief holds B's task until one is free (seed 003's chief),
+  // so one brigade alone would be sent to B before A2 is out.
+  add_unit(t.file.scenario, UnitKind::FireBrigade, {1, 0});
+  add_unit(t.file.scenario, UnitKind::FireBrigade, {1, 0});
   TeamRun run(t.file);
   const auto& sim = run.simulation();
   const BuildingId a1 = *sim.city().building_at(t.a1);
