@@ -5,11 +5,19 @@
 // roles back to the team and tells its teammates (Proxy::leave), the transport gets a moment to
 // send that, and the proxies stop. Logs go to stderr as JSON lines; --json prints a status line
 // per second on stdout. docs/deployment.md says how a team across machines is run with it.
+//
+// The transports: memory (the proxies of this process through the in-process transport), tcp
+// (net::TcpLink between the roster's <Endpoint>s, mutual TLS with the keys of `rapteam keys`) and
+// mqtt (net::MqttLink through the roster's <Broker>, each proxy with its <Credentials>); a network
+// link is wrapped in net::ReliableTransport, one per process, which watches every teammate.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -17,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <fmt/format.h>
@@ -24,6 +33,10 @@
 
 #include <rapteam/comm/in_process_transport.hpp>
 #include <rapteam/net/asio_executor.hpp>
+#include <rapteam/net/mqtt_link.hpp>
+#include <rapteam/net/reliable_transport.hpp>
+#include <rapteam/net/tcp_link.hpp>
+#include <rapteam/net/tls_config.hpp>
 #include <rapteam/proxy/proxy.hpp>
 #include <rapteam/testing/plan_test_model.hpp>
 #include <rapteam/testing/scripted_rap.hpp>
@@ -49,6 +62,9 @@ struct ProxyCommandOptions {
   double until_idle = 0.0;  // 0: off
   double grace = 0.5;
   std::string log_level = "info";
+  std::string keys;        // --transport tcp: the folder `rapteam keys` wrote
+  bool plain_tcp = false;  // --plain-tcp-for-loopback-benchmarks
+  double failure_time = to_seconds(net::ReliableParams{}.failure_time);
 };
 
 [[noreturn]] void usage(const std::string& message) {
@@ -185,6 +201,232 @@ struct Running {
   std::unique_ptr<proxy::Proxy> proxy;
 };
 
+/// The transport the proxies of this process share and what it is built on: the in-process
+/// transport (memory), or a network link (tcp, mqtt) under one net::ReliableTransport. Members are
+/// destroyed in reverse order: the reliable transport before the link it sends through.
+struct Network {
+  std::string kind;
+  std::unique_ptr<comm::InProcessTransport> memory;
+  std::unique_ptr<net::TcpLink> tcp;
+  std::unique_ptr<net::MqttLink> mqtt;
+  std::unique_ptr<net::ReliableTransport> reliable;
+
+  Transport& transport() {
+    if (reliable) {
+      return *reliable;
+    }
+    return *memory;
+  }
+};
+
+/// Why the network could not be set up from the roster and the options: printed, exit 1.
+struct NetworkError {
+  std::vector<Diagnostic> errors;
+};
+
+/// The teammates of `id`: every other RAP that shares a team with it, in roster order.
+std::vector<RapId> teammates_of(const top::Roster& roster, const RapId& id) {
+  std::set<std::size_t> seen;
+  std::vector<RapId> out;
+  const top::RapSpec& spec = *roster.find_rap(id);
+  for (const auto& team : spec.teams) {
+    for (const std::size_t i : roster.members(team)) {
+      if (roster.raps()[i].id != id && seen.insert(i).second) {
+        out.push_back(roster.raps()[i].id);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(), [&](const RapId& a, const RapId& b) {
+    return *roster.rap_index(a) < *roster.rap_index(b);
+  });
+  return out;
+}
+
+/// A proxy's MQTT user name (first line) and password (second line) from its <Credentials File>.
+/// A trailing carriage return is not part of either (a file written on Windows).
+net::MqttCredentials read_credentials(const top::RapSpec& spec) {
+  std::ifstream in(spec.credentials_file);
+  net::MqttCredentials c;
+  auto error = [&](const std::string& why) {
+    return NetworkError{{{spec.where, fmt::format("RAP '{}': its credentials file '{}' {}", spec.id,
+                                                  spec.credentials_file, why)}}};
+  };
+  if (!in) {
+    throw error("cannot be read");
+  }
+  if (!std::getline(in, c.username) || !std::getline(in, c.password)) {
+    throw error("must hold the user name on its first line and the password on its second");
+  }
+  for (std::string* s : {&c.username, &c.password}) {
+    if (!s->empty() && s->back() == '\r') {
+      s->pop_back();
+    }
+  }
+  if (c.username.empty()) {
+    throw error("has an empty user name on its first line");
+  }
+  return c;
+}
+
+/// net::ReliableParams for this run: the incarnation from the system clock in microseconds (it
+/// grows from one run of a proxy to the next, so that teammates tell a restart from a late frame);
+/// over TCP heartbeats detect failures after --failure-time (heartbeats every third of it, at
+/// most every second); over MQTT the broker's last will does, and the first retry waits for a
+/// burst to cross the broker (QoS 1 redelivers what the broker took already).
+net::ReliableParams reliable_params(const ProxyCommandOptions& o) {
+  net::ReliableParams p;
+  p.incarnation =
+      static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
+                                     std::chrono::system_clock::now().time_since_epoch())
+                                     .count());
+  p.failure_time = seconds(o.failure_time);
+  p.heartbeat_interval = std::min<Duration>(p.heartbeat_interval, p.failure_time / 3);
+  if (o.transport == "mqtt") {
+    p.detect_failures = false;
+    p.retry_initial = std::chrono::seconds(2);
+  }
+  return p;
+}
+
+/// The MQTT keep-alive for --failure-time: the broker believes a silent client gone after 1.5
+/// keep-alive periods; libmosquitto's smallest is 5 s. (A killed process's connection closes at
+/// once, and its will goes out then, whatever the keep-alive.)
+std::chrono::seconds mqtt_keepalive(double failure_time) {
+  const auto wanted = static_cast<std::int64_t>(std::ceil(failure_time / 1.5));
+  return std::chrono::seconds(std::max<std::int64_t>(5, wanted));
+}
+
+/// Builds the network of --transport from the roster: throws NetworkError for what the roster or
+/// the files lack; usage() for options that do not fit.
+Network make_network(const ProxyCommandOptions& o, const top::Roster& roster,
+                     boost::asio::io_context& io, Executor& executor, LogSink& log) {
+  Network n;
+  n.kind = o.transport;
+  if (o.transport == "memory") {
+    // The proxies of this process, on the real clock, through the in-process transport (a
+    // millisecond per message, nothing lost).
+    n.memory = std::make_unique<comm::InProcessTransport>(
+        executor, 1, comm::LinkConfig{std::chrono::milliseconds(1), 0.0});
+    return n;
+  }
+  if (o.transport == "tcp") {
+    net::TcpLinkConfig config;
+    for (const auto& rap : roster.raps()) {
+      if (!rap.endpoint) {
+        continue;
+      }
+      const net::Endpoint where{rap.endpoint->host, rap.endpoint->port};
+      config.peers[rap.id] = where;
+      if (std::find(o.proxies.begin(), o.proxies.end(), rap.id) != o.proxies.end()) {
+        config.listen[rap.id] = where;
+      }
+    }
+    for (const auto& id : o.proxies) {
+      if (!config.listen.contains(id)) {
+        log.write(LogLevel::Warning, id,
+                  "its RAP has no <Endpoint> in the roster: it listens on loopback on a port "
+                  "the system picks, which only the proxies of this process can find");
+      }
+    }
+    if (o.plain_tcp) {
+      config.security = net::TcpLinkConfig::Security::PlainForLoopbackBenchmarks;
+    } else {
+      if (o.keys.empty()) {
+        usage(
+            "--transport tcp needs the team's keys: --keys DIR (made by `rapteam keys --out "
+            "DIR`), or --plain-tcp-for-loopback-benchmarks for unauthenticated loopback only");
+      }
+      std::error_code ec;
+      if (!fs::is_directory(o.keys, ec)) {
+        usage(fmt::format("--keys {}: no such folder (make it with `rapteam keys --out {}`)",
+                          o.keys, o.keys));
+      }
+      config.tls = net::TlsConfig::from_directory(o.keys);
+    }
+    config.log = &log;
+    n.tcp = std::make_unique<net::TcpLink>(io, std::move(config));
+    n.reliable =
+        std::make_unique<net::ReliableTransport>(executor, *n.tcp, log, reliable_params(o));
+    return n;
+  }
+  // mqtt
+  if (o.plain_tcp || !o.keys.empty()) {
+    usage(
+        "--keys and --plain-tcp-for-loopback-benchmarks are for --transport tcp; over MQTT the "
+        "roster's <Broker CaFile> and each RAP's <Credentials> say how to reach the broker");
+  }
+  const auto& broker = roster.broker();
+  if (!broker) {
+    throw NetworkError{{{SourceLocation{o.roster, 0, 0},
+                         "--transport mqtt needs the team's broker: the roster names no <Broker "
+                         "Host=\"...\" Port=\"...\"/> (docs/roster.md)"}}};
+  }
+  net::MqttConfig config;
+  config.host = broker->host;
+  config.port = broker->port;
+  config.prefix = broker->prefix;
+  if (!broker->ca_file.empty()) {
+    config.tls = net::MqttTls{broker->ca_file, "", "", false};
+  }
+  config.keepalive = mqtt_keepalive(o.failure_time);
+  NetworkError missing;
+  for (const auto& id : o.proxies) {
+    const top::RapSpec& spec = *roster.find_rap(id);
+    if (spec.credentials_file.empty()) {
+      missing.errors.push_back(
+          {spec.where, fmt::format("RAP '{}' has no <Credentials File=\"...\"/>: --transport "
+                                   "mqtt needs its user name and password at the broker",
+                                   id)});
+      continue;
+    }
+    try {
+      config.credentials[id] = read_credentials(spec);
+    } catch (const NetworkError& e) {
+      missing.errors.insert(missing.errors.end(), e.errors.begin(), e.errors.end());
+    }
+  }
+  if (!missing.errors.empty()) {
+    throw missing;
+  }
+  n.mqtt = std::make_unique<net::MqttLink>(io, std::move(config), log);
+  n.reliable = std::make_unique<net::ReliableTransport>(executor, *n.mqtt, log, reliable_params(o));
+  return n;
+}
+
+/// What the network did, for the status line: the reliable protocol's counters and the link's.
+json network_status(const Network& n, const std::vector<RapId>& proxies) {
+  json out = {{"kind", n.kind}};
+  if (!n.reliable) {
+    return out;
+  }
+  const net::ReliableCounters& c = n.reliable->counters();
+  out["data_frames"] = c.data_frames;
+  out["retransmissions"] = c.retransmissions;
+  out["duplicates"] = c.duplicates;
+  out["held"] = c.held;
+  out["acks"] = c.acks;
+  out["heartbeats"] = c.heartbeats;
+  out["hellos"] = c.hellos;
+  out["refused"] = c.refused;
+  if (n.tcp) {
+    const net::TcpLink::Counters& t = n.tcp->counters();
+    out["frames_sent"] = t.frames_sent;
+    out["frames_received"] = t.frames_received;
+    out["frames_dropped"] = t.frames_dropped;
+    out["connections_refused"] = t.connections_refused;
+    out["connects_failed"] = t.connects_failed;
+  }
+  if (n.mqtt) {
+    out["frames_dropped"] = n.mqtt->dropped();
+    json broker = json::object();
+    for (const auto& id : proxies) {
+      broker[id] = net::to_string(n.mqtt->connection(id).state);
+    }
+    out["broker"] = broker;
+  }
+  return out;
+}
+
 json status_of(const Running& r) {
   json plans = json::array();
   for (const auto& [id, plan] : r.proxy->plans()) {
@@ -210,13 +452,6 @@ int run_proxies(const ProxyCommandOptions& o,
   // Usage first (exit 2), then the files' contents (exit 1).
   if (o.proxies.empty()) {
     usage("name the proxies to run: --proxy ID (repeat it for several)");
-  }
-  if (o.transport != "memory") {
-    usage(
-        fmt::format("--transport {}: this build has no {} transport yet (pending: the network "
-                    "links and the reliable transport over them; docs/deployment.md); use "
-                    "--transport memory",
-                    o.transport, o.transport));
   }
   std::vector<std::string> files = {o.roster};
   for (const auto& p : o.plans) {
@@ -283,18 +518,34 @@ int run_proxies(const ProxyCommandOptions& o,
   }
 
   boost::asio::io_context io;
+  // The io_context stops when it runs out of work; the links' threads (MQTT) post to it, and a
+  // moment without a timer must not end the run: kept until the shutdown is done.
+  auto work = boost::asio::make_work_guard(io);
   net::AsioExecutor executor(io);
   JsonLog log(executor, levels.at(o.log_level));
-  // --transport memory: the proxies of this process, on the real clock, through the in-process
-  // transport (a millisecond per message, nothing lost).
-  comm::InProcessTransport network(executor, 1,
-                                   comm::LinkConfig{std::chrono::milliseconds(1), 0.0});
+  Network network;
+  try {
+    network = make_network(o, *roster_ptr, io, executor, log);
+  } catch (const CLI::RuntimeError&) {
+    throw;  // usage(): exit 2
+  } catch (const NetworkError& e) {
+    for (const auto& d : e.errors) {
+      std::fprintf(stderr, "%s\n", d.str().c_str());
+    }
+    std::fprintf(stderr, "rapteam proxy: %zu error%s; nothing ran\n", e.errors.size(),
+                 e.errors.size() == 1 ? "" : "s");
+    return command::kExitFailed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rapteam proxy: error: --transport %s: %s\n", o.transport.c_str(),
+                 e.what());
+    return command::kExitFailed;
+  }
 
   std::vector<Running> running;
   for (const auto& id : o.proxies) {
     const top::RapSpec& spec = *roster_ptr->find_rap(id);
     Running r;
-    r.transport = std::make_unique<CountingTransport>(network);
+    r.transport = std::make_unique<CountingTransport>(network.transport());
     std::unique_ptr<RapAdapter> adapter;
     try {
       adapter = spec.adapter.empty() ? std::make_unique<testing::ScriptedRap>()
@@ -323,6 +574,7 @@ int run_proxies(const ProxyCommandOptions& o,
     for (const auto& r : running) {
       line["proxies"].push_back(status_of(r));
     }
+    line["transport"] = network_status(network, o.proxies);
     std::printf("%s\n", line.dump().c_str());
     std::fflush(stdout);
   };
@@ -335,6 +587,7 @@ int run_proxies(const ProxyCommandOptions& o,
   };
 
   bool shutting_down = false;
+  int exit_status = command::kExitOk;
   auto shutdown = [&](const std::string& why) {
     if (shutting_down) {
       return;
@@ -346,12 +599,31 @@ int run_proxies(const ProxyCommandOptions& o,
     }
     executor.schedule_after(seconds(o.grace), [&] {
       for (auto& r : running) {
-        r.proxy->stop();
+        r.proxy->stop();  // over a network: a Bye to every peer, and the link closed
       }
       print_status(true);
-      io.stop();
+      // A moment for the link to write the Byes before the io_context stops (TCP writes what
+      // was queued on close; MQTT's close waited for the broker already).
+      work.reset();
+      executor.schedule_after(network.tcp ? std::chrono::milliseconds(200) : Duration::zero(),
+                              [&] { io.stop(); });
     });
   };
+  if (network.mqtt) {
+    // A broker that refuses a proxy (credentials, the ACL, TLS) will not change its mind: say
+    // so and stop, exit 1. A broker not reachable yet is retried by the link.
+    network.mqtt->on_connection([&](const RapId& id, const net::MqttConnection& c) {
+      if (c.state == net::MqttConnection::State::Refused) {
+        log.write(LogLevel::Error, id,
+                  fmt::format("the broker {}:{} refused it: {}", network.mqtt->config().host,
+                              network.mqtt->config().port, c.reason));
+        exit_status = command::kExitFailed;
+        shutdown("the broker refused " + id);
+      } else if (c.state == net::MqttConnection::State::Connected) {
+        log.write(LogLevel::Info, id, "connected to the broker");
+      }
+    });
+  }
 
   boost::asio::signal_set signals(io, SIGINT, SIGTERM);
   signals.async_wait([&](const boost::system::error_code& ec, int signal) {
@@ -361,8 +633,28 @@ int run_proxies(const ProxyCommandOptions& o,
   });
 
   for (auto& r : running) {
-    r.proxy->start();
-    log.write(LogLevel::Info, r.proxy->id(), "started");
+    try {
+      r.proxy->start();
+    } catch (const std::exception& e) {
+      // TcpLink::open: the endpoint cannot be listened on, or a key cannot be loaded.
+      std::fprintf(stderr, "%s: error: RAP '%s': its proxy cannot start over %s: %s\n",
+                   roster_ptr->find_rap(r.proxy->id())->where.str().c_str(), r.proxy->id().c_str(),
+                   o.transport.c_str(), e.what());
+      return command::kExitFailed;
+    }
+    if (network.reliable) {
+      // Hello now and heartbeats from now on to every teammate, so that one that never answers
+      // (or stops answering) is believed failed after the failure time.
+      for (const auto& mate : teammates_of(*roster_ptr, r.proxy->id())) {
+        network.reliable->watch(r.proxy->id(), mate);
+      }
+    }
+    log.write(
+        LogLevel::Info, r.proxy->id(),
+        fmt::format("started (transport {}{})", o.transport,
+                    network.tcp ? fmt::format(", listening on {}",
+                                              network.tcp->local_endpoint(r.proxy->id())->str())
+                                : std::string()));
   }
   double last_sense = 0.0;
   for (auto& s : senses) {
@@ -416,7 +708,7 @@ int run_proxies(const ProxyCommandOptions& o,
                   static_cast<unsigned long long>(r.transport->received()));
     }
   }
-  return command::kExitOk;
+  return exit_status;
 }
 
 }  // namespace
@@ -435,9 +727,24 @@ void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegist
                   "A RAP of the roster whose proxy runs here (repeat for several)")
       ->required();
   cmd->add_option("--transport", options->transport,
-                  "memory: the proxies of this process through the in-process transport on the "
-                  "real clock; tcp, mqtt: pending (docs/deployment.md)")
+                  "memory: the proxies of this process through the in-process transport; tcp: "
+                  "direct TCP with mutual TLS between the roster's <Endpoint>s (--keys); mqtt: "
+                  "through the roster's <Broker>, each RAP with its <Credentials> "
+                  "(docs/deployment.md)")
       ->check(CLI::IsMember({"memory", "tcp", "mqtt"}));
+  cmd->add_option("--keys", options->keys,
+                  "--transport tcp: the folder `rapteam keys --out DIR` wrote (ca.crt and "
+                  "proxies/<id>.crt, .key for the proxies run here)");
+  cmd->add_flag("--plain-tcp-for-loopback-benchmarks", options->plain_tcp,
+                "--transport tcp without TLS: unencrypted and unauthenticated, for loopback "
+                "benchmarks and tests only, never a team");
+  cmd->add_option(
+         "--failure-time", options->failure_time,
+         "Seconds a teammate's proxy may be silent before it is believed failed and its "
+         "RAP's roles are reallocated (tcp: heartbeats; mqtt: the broker's keep-alive is "
+         "set to two thirds of it, at least 5 s, and a killed proxy's last will goes at once)")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
   cmd->add_option("--sense", options->senses,
                   "AT:RAP:CLASS:ID[:FIELD=VALUE,...]: at AT seconds the RAP (run here) senses "
                   "the belief, e.g. 0.5:brigade-1:Fire:b3:location=b3,extinguished=false");

@@ -7,10 +7,13 @@ target_compile_definitions(cli_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>
                            RAPTEAM_WITH_RESCUE=$<BOOL:${RAPTEAM_WITH_RESCUE}>)
 add_dependencies(cli_tests rapteam)
 
-# `rapteam proxy` as child processes on loopback, every wait bounded (proxy_processes_test.py
-# says which checks run for which transport).
+# `rapteam proxy` as child processes on loopback, every wait bounded, one test per transport
+# (proxy_processes_test.py says which checks run for which; mqtt starts its own Mosquitto and is
+# skipped, exit 77, where it is not installed).
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
-add_test(NAME proxy.processes
-         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/proxy_processes_test.py
-                 $<TARGET_FILE:rapteam>)
-set_tests_properties(proxy.processes PROPERTIES TIMEOUT 180)
+foreach(transport IN ITEMS memory tcp mqtt)
+  add_test(NAME proxy.processes.${transport}
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/proxy_processes_test.py
+                   $<TARGET_FILE:rapteam> ${transport})
+  set_tests_properties(proxy.processes.${transport} PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
+endforeach()
