@@ -448,17 +448,22 @@ def killed_proxy_is_replaced_and_rejoins(team):
         killed = time.monotonic()
         b1.signal(signal.SIGKILL)
         b1.wait()
+        # Failure detection takes the failure time at most (MQTT: the will goes at once); a status
+        # line comes once a second, and the allocation after it takes a moment more.
         failed = b2.wait_for(lambda s: "brigade-1" in proxy_status(s, "brigade-2")["peers_failed"])
-        check(failed, "brigade-2 believes the killed brigade-1 failed")
+        if check(failed, "brigade-2 believes the killed brigade-1 failed"):
+            elapsed = time.monotonic() - killed
+            print(f"{TRANSPORT}: brigade-1 believed failed {elapsed:.1f} s after SIGKILL "
+                  f"(failure time {FAILURE_TIME} s)", flush=True)
+            check(elapsed < FAILURE_TIME + 1.5,
+                  f"believed failed within the failure time (+ 1.5 s for the status line): "
+                  f"{elapsed:.1f} s")
         took = b2.wait_for(lambda s: ROLE in proxy_status(s, "brigade-2")["roles_held"])
         if check(took, "brigade-2 takes the killed proxy's role"):
             elapsed = time.monotonic() - killed
-            print(f"{TRANSPORT}: role reallocated {elapsed:.1f} s after SIGKILL "
-                  f"(failure time {FAILURE_TIME} s)", flush=True)
-            # Failure detection takes the failure time at most (MQTT: the will, at once); the
-            # status line comes once a second and the allocation takes a moment: 2 s of slack.
-            check(elapsed < FAILURE_TIME + 2.0,
-                  f"reallocated within the failure time (+ 2 s for the status line and the "
+            print(f"{TRANSPORT}: role reallocated {elapsed:.1f} s after SIGKILL", flush=True)
+            check(elapsed < FAILURE_TIME + 3.0,
+                  f"reallocated within the failure time (+ 3 s for the status line and the "
                   f"allocation): {elapsed:.1f} s")
         b1 = team.start("brigade-1", *ft)
         rejoined = time.monotonic()
