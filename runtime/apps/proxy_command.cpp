@@ -328,6 +328,11 @@ Network make_network(const ProxyCommandOptions& o, const top::Roster& roster,
                   "the system picks, which only the proxies of this process can find");
       }
     }
+    if (o.plain_tcp && !o.keys.empty()) {
+      usage(
+          "--keys and --plain-tcp-for-loopback-benchmarks: choose one (TLS with the keys, or "
+          "no TLS at all)");
+    }
     if (o.plain_tcp) {
       config.security = net::TcpLinkConfig::Security::PlainForLoopbackBenchmarks;
     } else {

@@ -389,6 +389,9 @@ def bad_input_exit_statuses(team):
         r = team.run(args)
         check(r.returncode == 2 and "--keys" in r.stderr,
               f"tcp without --keys is bad usage, naming --keys ({r.stderr})")
+        r = team.run(team.args("brigade-1") + ["--plain-tcp-for-loopback-benchmarks"])
+        check(r.returncode == 2 and "choose one" in r.stderr,
+              f"--keys with --plain-tcp-for-loopback-benchmarks is bad usage ({r.stderr})")
     if TRANSPORT == "mqtt":
         nobroker = os.path.join(team.dir, "nobroker.xml")
         with open(nobroker, "w") as f:
