@@ -66,6 +66,8 @@ TcpLink::~TcpLink() {
     local->acceptor.close(ignored);
     for (const auto& connection : local->incoming)
       connection->detach();
+    // An Incoming holds its Local: the set must go, or the two keep each other alive.
+    local->incoming.clear();
   }
   for (auto& [pair, connection] : impl_->outgoing)
     connection->detach();
