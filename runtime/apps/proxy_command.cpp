@@ -72,28 +72,6 @@ struct ProxyCommandOptions {
   throw CLI::RuntimeError(command::kExitUsage);
 }
 
-/// The plan files named: files as they are, folders by their *.xml plan files in name order.
-std::vector<fs::path> plan_files(const std::vector<std::string>& named) {
-  std::vector<fs::path> files;
-  for (const auto& name : named) {
-    std::error_code ec;
-    if (!fs::is_directory(name, ec)) {
-      files.emplace_back(name);
-      continue;
-    }
-    std::vector<fs::path> inside;
-    for (const auto& entry : fs::directory_iterator(name, ec)) {
-      if (entry.path().extension() == ".xml" &&
-          top::sniff_document_kind(entry.path()) == top::DocumentKind::Plans) {
-        inside.push_back(entry.path());
-      }
-    }
-    std::sort(inside.begin(), inside.end());
-    files.insert(files.end(), inside.begin(), inside.end());
-  }
-  return files;
-}
-
 /// --sense AT:RAP:CLASS:ID[:FIELD=VALUE,...]: at AT seconds, RAP (run here) senses the belief.
 struct Sensing {
   double at = 0.0;
@@ -476,7 +454,7 @@ int run_proxies(const ProxyCommandOptions& o,
 
   auto roster = top::load_roster(o.roster);
   std::vector<Diagnostic> errors = roster.errors;
-  const auto plan_paths = plan_files(o.plans);
+  const auto plan_paths = top::plan_files({o.plans.begin(), o.plans.end()});
   Loaded<top::PlanLibrary> library;
   if (plan_paths.empty()) {
     errors.push_back({SourceLocation{o.plans.empty() ? "--plans" : o.plans.front(), 0, 0},

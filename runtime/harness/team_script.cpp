@@ -63,28 +63,6 @@ std::optional<Duration> seconds_of(const Element& e, std::string_view name) {
   return xml::AttributeReader(e, checked_at_load).seconds(name);
 }
 
-/// The plan files named: files as they are, folders by their *.xml plan files in name order.
-std::vector<fs::path> plan_files(const std::vector<fs::path>& named) {
-  std::vector<fs::path> files;
-  for (const auto& path : named) {
-    std::error_code ec;
-    if (!fs::is_directory(path, ec)) {
-      files.push_back(path);
-      continue;
-    }
-    std::vector<fs::path> inside;
-    for (const auto& entry : fs::directory_iterator(path, ec)) {
-      if (entry.path().extension() == ".xml" &&
-          top::sniff_document_kind(entry.path()) == top::DocumentKind::Plans) {
-        inside.push_back(entry.path());
-      }
-    }
-    std::sort(inside.begin(), inside.end());
-    files.insert(files.end(), inside.begin(), inside.end());
-  }
-  return files;
-}
-
 /// The names a script uses, against the roster and plans it runs with: a RAP that does not exist,
 /// a plan template or a role label that is not there, each at the attribute, with a did-you-mean.
 void check_names(const Element& root, const top::Roster& roster, const top::PlanLibrary& plans,
@@ -505,7 +483,7 @@ TeamScriptResult run_team_script(const fs::path& roster_file, const std::vector<
   if (!roster.ok()) {
     result.errors = std::move(roster.errors);
   }
-  const auto files = plan_files(plans);
+  const auto files = top::plan_files(plans);
   if (files.empty()) {
     result.errors.push_back(
         {SourceLocation{plans.empty() ? std::string("--plans") : plans.front().string(), 0, 0},

@@ -1,4 +1,6 @@
 // sniff_document_kind: which loader a file is for, from its root element alone.
+#include <algorithm>
+
 #include <rapteam/top/loader.hpp>
 #include <rapteam/xml/parser.hpp>
 
@@ -19,6 +21,28 @@ DocumentKind sniff_document_kind(const std::filesystem::path& file) {
     return DocumentKind::PlanTests;
   }
   return DocumentKind::Other;
+}
+
+std::vector<std::filesystem::path> plan_files(const std::vector<std::filesystem::path>& named) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> files;
+  for (const auto& path : named) {
+    std::error_code ec;
+    if (!fs::is_directory(path, ec)) {
+      files.push_back(path);
+      continue;
+    }
+    std::vector<fs::path> inside;
+    for (const auto& entry : fs::directory_iterator(path, ec)) {
+      if (entry.path().extension() == ".xml" &&
+          sniff_document_kind(entry.path()) == DocumentKind::Plans) {
+        inside.push_back(entry.path());
+      }
+    }
+    std::sort(inside.begin(), inside.end());
+    files.insert(files.end(), inside.begin(), inside.end());
+  }
+  return files;
 }
 
 }  // namespace rapteam::top

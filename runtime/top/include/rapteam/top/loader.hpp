@@ -46,4 +46,8 @@ std::vector<Diagnostic> check_capabilities_used(const PlanLibrary& plans, const 
 enum class DocumentKind { Plans, Roster, PlanTests, Other, Unknown };
 DocumentKind sniff_document_kind(const std::filesystem::path& file);
 
+/// The plan files `named` stands for: a file as it is; a folder by its *.xml files that are plan
+/// libraries (sniff_document_kind), in name order. What --plans FILE|DIR means in every command.
+std::vector<std::filesystem::path> plan_files(const std::vector<std::filesystem::path>& named);
+
 }  // namespace rapteam::top
