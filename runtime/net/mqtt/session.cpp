@@ -36,6 +36,9 @@ bool fatal(int rc, int error) {
 // How long one mosquitto_loop waits for the socket; a publish or stop() wakes it sooner.
 constexpr int kLoopTimeoutMs = 500;
 
+// How long stop() lets the network thread send the DISCONNECT before it ends the thread anyway.
+constexpr std::chrono::seconds kLeaveWait{2};
+
 }  // namespace
 
 MqttLink::Session::~Session() {
@@ -61,12 +64,24 @@ void MqttLink::Session::start() {
 }
 
 void MqttLink::Session::stop() {
+  // A clean leave is the network thread's to finish: it writes the queued DISCONNECT, the
+  // broker then drops the will, and the loop ends on the closed socket. Raising `stopping`
+  // first would let the thread return between two loops with the DISCONNECT still queued; the
+  // broker would see the socket close uncleanly and publish the will ("failed") for a proxy
+  // that left.
+  {
+    std::lock_guard lock(mutex);
+    leaving = true;
+  }
+  if (mosquitto_disconnect(mosq) == MOSQ_ERR_SUCCESS) {
+    std::unique_lock lock(mutex);
+    changed.wait_for(lock, kLeaveWait, [&] { return ended; });
+  }
   {
     std::lock_guard lock(mutex);
     stopping = true;
   }
   changed.notify_all();
-  mosquitto_disconnect(mosq);  // wakes mosquitto_loop; a clean DISCONNECT: no will
   if (network.joinable())
     network.join();
 }
@@ -93,6 +108,15 @@ std::uint64_t MqttLink::Session::unacknowledged() {
 // --- the network thread ----------------------------------------------------------------------
 
 void MqttLink::Session::run_network() {
+  connect_and_run();
+  {
+    std::lock_guard lock(mutex);
+    ended = true;
+  }
+  changed.notify_all();
+}
+
+void MqttLink::Session::connect_and_run() {
   auto delay = reconnect_delay;
   bool first = true;
   while (true) {
@@ -113,8 +137,8 @@ void MqttLink::Session::run_network() {
     std::string reason = rc == MOSQ_ERR_ERRNO ? std::strerror(error) : mosquitto_strerror(rc);
     {
       std::lock_guard lock(mutex);
-      if (stopping || refused)
-        return;  // asked to stop, or the refusal was reported where it was learnt (on_connect)
+      if (stopping || leaving || refused)
+        return;  // asked to stop or to leave, or the refusal was reported where it was learnt
       if (!last_error.empty())
         reason += " (" + last_error + ")";
       last_error.clear();

@@ -53,7 +53,9 @@ struct MqttLink::Session {
   // Shared with the network thread, under `mutex`.
   std::mutex mutex;
   std::condition_variable changed;
-  bool stopping = false;           // stop() was called: the network thread ends
+  bool leaving = false;            // stop() asked for a clean DISCONNECT: sent, then the end
+  bool stopping = false;           // the network thread ends at once, whatever it was doing
+  bool ended = false;              // the network thread has returned
   bool connected = false;          // between a successful CONNACK and the next disconnection
   bool refused = false;            // the broker refused the client: not retried
   std::uint64_t requested = 0;     // publishes handed to libmosquitto (counted before the call)
@@ -94,6 +96,7 @@ struct MqttLink::Session {
 
  private:
   void run_network();
+  void connect_and_run();
   void report(MqttConnection::State state, std::string reason);
   bool wait_before_reconnecting(std::chrono::milliseconds delay);
 

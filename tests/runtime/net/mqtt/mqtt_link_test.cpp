@@ -118,6 +118,36 @@ TEST_F(MqttLinkTest, ACleanLeaveIsNotAFailureNorIsComingBackAfterIt) {
   EXPECT_TRUE(seen.empty()) << seen.size() << " peer reports";
 }
 
+// Regression: stop() raised its stop flag before libmosquitto's network thread had written the
+// DISCONNECT, so the thread, woken by the broker's acknowledgement of "left", could return with
+// it still queued; the broker saw the socket drop and published the will, and teammates believed
+// a proxy failed that had left cleanly (once in a CI run). Many leaves in a row make that race
+// all but certain to show.
+TEST_F(MqttLinkTest, RepeatedCleanLeavesAreNeverReportedAsFailures) {
+  MqttLink alpha_link(io_, config(), log_);
+  MqttLink bravo_link(io_, config(), log_);
+  MqttLink charlie_link(io_, config(), log_);
+  std::vector<std::pair<RapId, PeerStatus>> seen;
+  std::size_t at_alpha = 0;
+  alpha_link.open(
+      "alpha", [&](wire::Frame) { ++at_alpha; },
+      [&](const RapId& peer, PeerStatus s) { seen.emplace_back(peer, s); });
+  charlie_link.open("charlie", {}, {});
+  ASSERT_TRUE(connected(alpha_link, "alpha")) << log_.all();
+  ASSERT_TRUE(connected(charlie_link, "charlie")) << log_.all();
+
+  constexpr std::uint64_t kLeaves = 30;
+  for (std::uint64_t leave = 1; leave <= kLeaves; ++leave) {
+    bravo_link.open("bravo", {}, {});
+    ASSERT_TRUE(connected(bravo_link, "bravo")) << log_.all();
+    bravo_link.close("bravo");
+    // Published after bravo's leave was settled: when alpha has it, a will would have come first.
+    charlie_link.send(data_frame("charlie", "alpha", leave));
+    ASSERT_TRUE(run_until(io_, [&] { return at_alpha >= leave; })) << log_.all();
+  }
+  EXPECT_TRUE(seen.empty()) << seen.size() << " peer reports\n" << log_.all();
+}
+
 TEST_F(MqttLinkTest, DestroyingALinkLeavesCleanlyForEveryProxyStillOpen) {
   MqttLink alpha_link(io_, config(), log_);
   std::vector<std::pair<RapId, PeerStatus>> seen;
