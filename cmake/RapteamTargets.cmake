@@ -24,7 +24,11 @@ function(rapteam_set_compile_options target)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
   if(RAPTEAM_SANITIZE_THREAD)
-    target_compile_options(${target} PRIVATE -fsanitize=thread)
+    # GCC 12 warns (-Wtsan), at every instantiation, that ThreadSanitizer does not model
+    # std::atomic_thread_fence, which Boost.Asio's handler blocks use. The warning is about the
+    # tool and Asio's headers, never our code (which has no fences), and would fail a -Werror
+    # build; TSan still sees the mutexes and atomics Asio's queues synchronise with.
+    target_compile_options(${target} PRIVATE -fsanitize=thread -Wno-tsan)
     target_link_options(${target} PRIVATE -fsanitize=thread)
   endif()
 endfunction()
