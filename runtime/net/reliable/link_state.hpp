@@ -2,6 +2,7 @@
 // link (numbering and retries out; delivery order and acknowledgement in) and the peer's liveness.
 #pragma once
 
+#include <deque>
 #include <map>
 
 #include <rapteam/net/reliable_transport.hpp>
@@ -16,10 +17,15 @@ struct ReliableTransport::Peer {
   struct Pending {
     Frame frame;
     Duration backoff;
-    Executor::TimerId timer = 0;
+    TimePoint due;  // when it is sent again unless acknowledged
   };
   std::uint64_t next_seq = 1;
-  std::map<std::uint64_t, Pending> unacked;
+  // Numbered base() .. next_seq - 1 without a gap (acknowledgements are cumulative, so they only
+  // ever remove from the front): a deque indexed by seq - base(), no node per message.
+  std::deque<Pending> unacked;
+  // One retransmission timer per peer, at the earliest `due` of `unacked` (or later: it re-arms
+  // itself when it fires early), instead of one per message on the sending path.
+  Executor::TimerId retry_timer = 0;
   bool hello_sent = false;
   TimePoint last_hello = TimePoint::min();
 
@@ -38,7 +44,7 @@ struct ReliableTransport::Peer {
   bool departed = false;  // said Bye: not watched until heard again
   Executor::TimerId silence_timer = 0;
 
-  std::uint64_t base() const { return unacked.empty() ? next_seq : unacked.begin()->first; }
+  std::uint64_t base() const { return next_seq - unacked.size(); }
   std::uint64_t ack() const { return established ? expected - 1 : 0; }
 };
 

@@ -24,7 +24,7 @@ void ReliableTransport::on_frame(const RapId& local_id, Frame frame) {
   const RapId peer_id = frame.from;
   Peer& peer = peer_of(local, local_id, peer_id);
   bool drop = false;
-  hear(local, local_id, peer_id, peer, frame.incarnation, drop);
+  hear(local_id, peer_id, peer, frame.incarnation, drop);
   if (drop) {
     return;
   }
@@ -32,12 +32,14 @@ void ReliableTransport::on_frame(const RapId& local_id, Frame frame) {
   switch (frame.kind) {
     case FrameKind::Hello:
     case FrameKind::Heartbeat:
-      establish(local, local_id, peer, frame.seq);
+      establish(peer, frame.seq);
       deliver_ready(local, local_id, peer_id, peer);
       break;
     case FrameKind::Data: {
       std::uint64_t seq = frame.seq;
       peer.ack_due = true;
+      // Before delivery: the handler may detach this proxy, and `peer` with it.
+      schedule_ack(local_id, peer_id, peer);
       if (peer.established && seq < peer.expected) {
         ++counters_.duplicates;  // its ack was lost: acknowledge again
       } else if (peer.held.contains(seq)) {
@@ -46,6 +48,10 @@ void ReliableTransport::on_frame(const RapId& local_id, Frame frame) {
         ++counters_.beyond_window;
       } else if (!peer.established && peer.held.size() >= params_.receive_window) {
         ++counters_.beyond_window;
+      } else if (peer.established && seq == peer.expected && peer.held.empty()) {
+        // The common case, in order with nothing waiting: delivered without being held.
+        ++peer.expected;
+        deliver(local, std::move(*frame.message));
       } else {
         if (!peer.established || seq != peer.expected) {
           ++counters_.held;
@@ -53,7 +59,6 @@ void ReliableTransport::on_frame(const RapId& local_id, Frame frame) {
         peer.held.emplace(seq, std::move(frame));
         deliver_ready(local, local_id, peer_id, peer);
       }
-      schedule_ack(local_id, peer_id, peer);
       break;
     }
     case FrameKind::Ack:
@@ -66,9 +71,8 @@ void ReliableTransport::on_frame(const RapId& local_id, Frame frame) {
   }
 }
 
-void ReliableTransport::hear(Local& local, const RapId& local_id, const RapId& peer_id, Peer& peer,
+void ReliableTransport::hear(const RapId& local_id, const RapId& peer_id, Peer& peer,
                              std::uint64_t incarnation, bool& drop) {
-  (void)local;
   if (peer.heard && incarnation < peer.incarnation) {
     ++counters_.refused;
     drop = true;
@@ -108,7 +112,7 @@ void ReliableTransport::hear(Local& local, const RapId& local_id, const RapId& p
   }
 }
 
-void ReliableTransport::establish(Local&, const RapId&, Peer& peer, std::uint64_t base) {
+void ReliableTransport::establish(Peer& peer, std::uint64_t base) {
   base = std::max<std::uint64_t>(base, 1);
   if (!peer.established) {
     peer.established = true;
@@ -147,11 +151,14 @@ void ReliableTransport::deliver_ready(Local& local, const RapId& local_id, const
     Frame frame = std::move(peer.held.begin()->second);
     peer.held.erase(peer.held.begin());
     ++peer.expected;
-    Message message = std::move(*frame.message);
-    ++counters_.messages.delivered[static_cast<std::size_t>(message.type())];
-    if (local.handler) {
-      local.handler(std::move(message));
-    }
+    deliver(local, std::move(*frame.message));
+  }
+}
+
+void ReliableTransport::deliver(Local& local, Message message) {
+  ++counters_.messages.delivered[static_cast<std::size_t>(message.type())];
+  if (local.handler) {
+    local.handler(std::move(message));
   }
 }
 

@@ -24,9 +24,7 @@ ReliableTransport::~ReliableTransport() {
     for (auto& [peer_id, peer] : local->peers) {
       executor_.cancel(peer.ack_timer);
       executor_.cancel(peer.silence_timer);
-      for (auto& [seq, pending] : peer.unacked) {
-        executor_.cancel(pending.timer);
-      }
+      executor_.cancel(peer.retry_timer);
     }
     link_.close(id);
   }
@@ -64,9 +62,7 @@ void ReliableTransport::detach(const RapId& proxy) {
     send_control(proxy, peer_id, peer, FrameKind::Bye);
     executor_.cancel(peer.ack_timer);
     executor_.cancel(peer.silence_timer);
-    for (auto& [seq, pending] : peer.unacked) {
-      executor_.cancel(pending.timer);
-    }
+    executor_.cancel(peer.retry_timer);
   }
   link_.close(proxy);
   locals_.erase(it);
@@ -126,17 +122,18 @@ void ReliableTransport::send(Message message) {
     send_control(local_id, peer_id, peer, FrameKind::Hello);
   }
   std::uint64_t seq = peer.next_seq++;
-  Frame frame{FrameKind::Data, local_id, peer_id, params_.incarnation, seq, 0, std::move(message)};
-  auto& pending = peer.unacked[seq];
-  pending.frame = std::move(frame);
-  pending.backoff = params_.retry_initial;
-  pending.timer = executor_.schedule_after(
-      pending.backoff, [this, local_id, peer_id, seq] { retry(local_id, peer_id, seq); });
+  const TimePoint due = executor_.now() + params_.retry_initial;
+  Peer::Pending& pending = peer.unacked.emplace_back(Peer::Pending{
+      Frame{FrameKind::Data, local_id, peer_id, params_.incarnation, seq, 0, std::move(message)},
+      params_.retry_initial, due});
+  if (peer.retry_timer == 0) {
+    arm_retry(local_id, peer_id, peer, due);
+  }
   ++counters_.data_frames;
-  transmit(local_id, peer_id, peer, pending.frame);
+  transmit(peer, pending.frame);
 }
 
-void ReliableTransport::transmit(const RapId&, const RapId&, Peer& peer, Frame& frame) {
+void ReliableTransport::transmit(Peer& peer, Frame& frame) {
   frame.ack = peer.ack();  // piggybacked: the peer needs no separate Ack
   peer.ack_due = false;
   link_.send(frame);
@@ -157,10 +154,16 @@ void ReliableTransport::send_control(const RapId& local_id, const RapId& peer_id
   } else if (kind == FrameKind::Ack) {
     ++counters_.acks;
   }
-  transmit(local_id, peer_id, peer, frame);
+  transmit(peer, frame);
 }
 
-void ReliableTransport::retry(const RapId& local_id, const RapId& peer_id, std::uint64_t seq) {
+void ReliableTransport::arm_retry(const RapId& local_id, const RapId& peer_id, Peer& peer,
+                                  TimePoint at) {
+  peer.retry_timer =
+      executor_.schedule_at(at, [this, local_id, peer_id] { retry(local_id, peer_id); });
+}
+
+void ReliableTransport::retry(const RapId& local_id, const RapId& peer_id) {
   auto lit = locals_.find(local_id);
   if (lit == locals_.end()) {
     return;
@@ -170,32 +173,51 @@ void ReliableTransport::retry(const RapId& local_id, const RapId& peer_id, std::
     return;
   }
   Peer& peer = pit->second;
-  auto it = peer.unacked.find(seq);
-  if (it == peer.unacked.end()) {
-    return;
+  peer.retry_timer = 0;
+  const TimePoint now = executor_.now();
+  bool hello_checked = false;
+  TimePoint next = TimePoint::max();
+  // Every message whose own deadline has come is sent again, each on its own back-off, as if it
+  // had a timer of its own; the timer then waits for the earliest deadline left.
+  for (Peer::Pending& pending : peer.unacked) {
+    if (pending.due <= now) {
+      // A peer that restarted knows nothing of this link: a Hello (at most one per
+      // retry_initial) tells it where the numbering stands, so that it can deliver the frames
+      // sent again.
+      if (!hello_checked) {
+        hello_checked = true;
+        if (now - peer.last_hello >= params_.retry_initial) {
+          send_control(local_id, peer_id, peer, FrameKind::Hello);
+        }
+      }
+      pending.backoff =
+          std::min(params_.retry_max,
+                   Duration(static_cast<Duration::rep>(
+                       static_cast<double>(pending.backoff.count()) * params_.retry_factor)));
+      pending.due = now + pending.backoff;
+      ++counters_.retransmissions;
+      transmit(peer, pending.frame);
+    }
+    next = std::min(next, pending.due);
   }
-  // A peer that restarted knows nothing of this link: a Hello (at most one per retry_initial)
-  // tells it where the numbering stands, so that it can deliver the frames sent again.
-  if (executor_.now() - peer.last_hello >= params_.retry_initial) {
-    send_control(local_id, peer_id, peer, FrameKind::Hello);
+  if (!peer.unacked.empty()) {
+    arm_retry(local_id, peer_id, peer, next);
   }
-  auto& pending = it->second;
-  pending.backoff = std::min(
-      params_.retry_max, Duration(static_cast<Duration::rep>(
-                             static_cast<double>(pending.backoff.count()) * params_.retry_factor)));
-  pending.timer = executor_.schedule_after(
-      pending.backoff, [this, local_id, peer_id, seq] { retry(local_id, peer_id, seq); });
-  ++counters_.retransmissions;
-  transmit(local_id, peer_id, peer, pending.frame);
 }
 
 void ReliableTransport::apply_ack(Peer& peer, std::uint64_t ack) {
   if (ack >= peer.next_seq) {
     return;  // acknowledges what this run never sent: a late frame about a previous run
   }
-  while (!peer.unacked.empty() && peer.unacked.begin()->first <= ack) {
-    executor_.cancel(peer.unacked.begin()->second.timer);
-    peer.unacked.erase(peer.unacked.begin());
+  const std::uint64_t base = peer.base();
+  if (ack < base) {
+    return;
+  }
+  peer.unacked.erase(peer.unacked.begin(),
+                     peer.unacked.begin() + static_cast<std::ptrdiff_t>(ack - base + 1));
+  if (peer.unacked.empty() && peer.retry_timer != 0) {
+    executor_.cancel(peer.retry_timer);
+    peer.retry_timer = 0;
   }
 }
 

@@ -316,5 +316,99 @@ TEST(ReliableTransport, AMessageFromAProxyNotAttachedIsDroppedAndLogged) {
             1u);
 }
 
+// The transport's own timers, counted: what it schedules on its executor, the link's aside.
+class CountingExecutor final : public Executor {
+ public:
+  explicit CountingExecutor(Executor& inner) : inner_(inner) {}
+  TimePoint now() const override { return inner_.now(); }
+  TimerId schedule_at(TimePoint at, Task task) override {
+    ++scheduled;
+    return inner_.schedule_at(at, std::move(task));
+  }
+  bool cancel(TimerId id) override { return inner_.cancel(id); }
+  std::size_t scheduled = 0;
+
+ private:
+  Executor& inner_;
+};
+
+TEST(ReliableTransport, OneRetransmissionTimerServesAPeersWholeWindowNotOnePerMessage) {
+  // Before: every message armed (and every acknowledgement cancelled) a timer of its own, the
+  // largest cost of the sending path.
+  comm::SimulatedExecutor executor;
+  testing::RecordingLog log;
+  MemoryLink memory(executor, log, milliseconds(1));
+  CountingExecutor counted(executor);
+  ReliableParams params;
+  params.detect_failures = false;
+  ReliableTransport a(counted, memory, log, params);
+  params.incarnation = 2;
+  ReliableTransport b(executor, memory, log, params);
+  std::vector<int> at_b;
+  a.attach("a", [](Message) {});
+  b.attach("b", [&](Message m) { at_b.push_back(number(m)); });
+  for (int i = 1; i <= 1000; ++i) {
+    a.send(progress("a", "b", i));
+  }
+  EXPECT_EQ(counted.scheduled, 1u);
+  executor.run_for(seconds(5));
+  EXPECT_EQ(at_b, one_to(1000));
+  EXPECT_EQ(a.counters().retransmissions, 0u);
+  EXPECT_LE(counted.scheduled, 3u);  // the retry timer, and an ack timer for the Hello back
+}
+
+TEST(ReliableTransport, EachMessageIsSentAgainOnItsOwnDeadlineAndBackOffUnderThePeersOneTimer) {
+  ReliableParams params;
+  params.retry_initial = milliseconds(100);
+  params.retry_factor = 2;
+  params.retry_max = milliseconds(400);
+  params.detect_failures = false;
+  TwoProcesses net({}, params);
+  net.memory.set_silent("b", true);
+  net.a->send(progress("a", "b", 1));  // again at 100, 300, 700
+  net.executor.run_until(TimePoint(milliseconds(50)));
+  net.a->send(progress("a", "b", 2));  // again at 150, 350, 750
+  const auto retransmissions_at = [&](int ms) {
+    net.executor.run_until(TimePoint(milliseconds(ms)));
+    return net.a->counters().retransmissions;
+  };
+  EXPECT_EQ(retransmissions_at(99), 0u);
+  EXPECT_EQ(retransmissions_at(100), 1u);
+  EXPECT_EQ(retransmissions_at(149), 1u);
+  EXPECT_EQ(retransmissions_at(150), 2u);
+  EXPECT_EQ(retransmissions_at(300), 3u);
+  EXPECT_EQ(retransmissions_at(350), 4u);
+  EXPECT_EQ(retransmissions_at(700), 5u);
+  EXPECT_EQ(retransmissions_at(750), 6u);
+  net.memory.set_silent("b", false);
+  net.executor.run_for(seconds(2));
+  EXPECT_EQ(net.at_b, one_to(2));
+  const auto after = net.a->counters().retransmissions;
+  net.executor.run_for(seconds(10));
+  EXPECT_EQ(net.a->counters().retransmissions, after);  // acknowledged: the timer stopped
+}
+
+TEST(ReliableTransport, AProxyThatDetachesItselfWhileAMessageIsDeliveredIsNotTouchedAfterwards) {
+  // Before: the acknowledgement was scheduled on the peer's state after the delivery, which the
+  // handler had destroyed by detaching (a use after free AddressSanitizer reports).
+  comm::SimulatedExecutor executor;
+  testing::RecordingLog log;
+  MemoryLink memory(executor, log, milliseconds(1));
+  ReliableTransport a(executor, memory, log, {});
+  ReliableParams pb;
+  pb.incarnation = 2;
+  ReliableTransport b(executor, memory, log, pb);
+  int delivered = 0;
+  a.attach("a", [](Message) {});
+  b.attach("b", [&](Message) {
+    ++delivered;
+    b.detach("b");
+  });
+  a.send(progress("a", "b", 1));
+  a.send(progress("a", "b", 2));
+  executor.run_for(seconds(1));
+  EXPECT_EQ(delivered, 1);
+}
+
 }  // namespace
 }  // namespace rapteam::net

@@ -92,15 +92,17 @@ class ReliableTransport final : public Transport {
   Peer& peer_of(Local& local, const RapId& local_id, const RapId& peer_id);
   void on_frame(const RapId& local_id, wire::Frame frame);
   void on_link_peer(const RapId& local_id, const RapId& peer_id, PeerStatus status);
-  void hear(Local& local, const RapId& local_id, const RapId& peer_id, Peer& peer,
-            std::uint64_t incarnation, bool& drop);
+  void hear(const RapId& local_id, const RapId& peer_id, Peer& peer, std::uint64_t incarnation,
+            bool& drop);
   void apply_ack(Peer& peer, std::uint64_t ack);
-  void establish(Local& local, const RapId& local_id, Peer& peer, std::uint64_t base);
+  void establish(Peer& peer, std::uint64_t base);
+  void deliver(Local& local, Message message);
   void deliver_ready(Local& local, const RapId& local_id, const RapId& peer_id, Peer& peer);
   void schedule_ack(const RapId& local_id, const RapId& peer_id, Peer& peer);
   void send_control(const RapId& local_id, const RapId& peer_id, Peer& peer, wire::FrameKind kind);
-  void transmit(const RapId& local_id, const RapId& peer_id, Peer& peer, wire::Frame& frame);
-  void retry(const RapId& local_id, const RapId& peer_id, std::uint64_t seq);
+  void transmit(Peer& peer, wire::Frame& frame);
+  void arm_retry(const RapId& local_id, const RapId& peer_id, Peer& peer, TimePoint at);
+  void retry(const RapId& local_id, const RapId& peer_id);
   void heartbeat(const RapId& local_id);
   void check_silence(const RapId& local_id, const RapId& peer_id);
   void report(const RapId& local_id, const RapId& peer_id, Peer& peer, PeerStatus status);
