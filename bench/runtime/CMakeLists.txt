@@ -3,8 +3,11 @@ rapteam_add_benchmark(runtime_bench
   SOURCES belief_processing_bench.cpp allocation_bench.cpp
   LIBS rapteam::harness)
 
-# Two proxies over TCP (plain and mutual TLS) on loopback, beside the in-process transport.
-rapteam_add_benchmark(net_tcp_bench SOURCES net_tcp_bench.cpp LIBS rapteam::net_tcp)
+# Two proxies over TCP (plain and mutual TLS) and MQTT on loopback, beside the in-process
+# transport.
+rapteam_add_benchmark(net_tcp_bench
+  SOURCES net_tcp_bench.cpp
+  LIBS rapteam::net_tcp rapteam::net_mqtt rapteam::net_mqtt_testing)
 
 # The wire codec per message, and ReliableTransport over a MemoryLink beside the in-process one.
 rapteam_add_benchmark(net_bench

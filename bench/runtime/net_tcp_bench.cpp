@@ -1,21 +1,26 @@
 // Two proxies on loopback (issue 12): messages per second one way, and round-trip latency
-// percentiles (p50, p99), over TcpLink plain and with mutual TLS, beside the in-process
-// transport on the simulated executor in the same run. Each proxy's link runs on its own
-// io_context and thread, as two processes would; the in-process pair runs on one simulated
-// executor with zero latency (its wall time is the cost of the transport itself).
+// percentiles (p50, p99), over TcpLink plain and with mutual TLS and over MqttLink through a
+// Mosquitto broker of the run's own, beside the in-process transport on the simulated executor in
+// the same run. Each proxy's link runs on its own io_context and thread, as two processes would;
+// the in-process pair runs on one simulated executor with zero latency (its wall time is the cost
+// of the transport itself).
 //
 //   build/release/bench/runtime/net_tcp_bench --benchmark_out=net.json --benchmark_out_format=json
+//
+// The rows to compare are transport_throughput/{in_process,tcp_plain,tcp_tls,mqtt} and
+// transport_round_trip/{in_process,tcp_plain,tcp_tls,mqtt}: ReliableTransport (numbering, acks,
+// retries, heartbeats) over each link on the real-time executor, as proxies use it. The
+// throughput/ and round_trip/ rows measure the TCP links alone.
 //
 // Counters: items_per_second (messages/s), p50_us and p99_us (round trip, microseconds), and
 // each proxy thread's CPU per message with the rate the busier would allow on a core of its own
 // (cpu_bound_msgs_per_s): on a shared machine the wall-clock figures say more about the load.
-// link-level runs (throughput/, round_trip/) measure TcpLink alone; transport_ runs add
-// ReliableTransport over it, on the real-time executor, as proxies use it.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -32,9 +37,11 @@
 #include <rapteam/comm/in_process_transport.hpp>
 #include <rapteam/comm/simulated_executor.hpp>
 #include <rapteam/net/asio_executor.hpp>
+#include <rapteam/net/mqtt_link.hpp>
 #include <rapteam/net/reliable_transport.hpp>
 #include <rapteam/net/tcp_link.hpp>
 #include <rapteam/net/team_keys.hpp>
+#include <rapteam/net/testing/mosquitto_broker.hpp>
 
 namespace {
 
@@ -73,23 +80,51 @@ const net::TlsConfig& bench_keys() {
   return tls;
 }
 
+// The team's broker for the MQTT runs, started once per run, with a user per proxy.
+net::testing::BrokerOptions broker_options() {
+  net::testing::BrokerOptions options;
+  options.users = {{"a", "a-secret"}, {"b", "b-secret"}};
+  return options;
+}
+net::testing::MosquittoBroker& bench_broker() {
+  static net::testing::MosquittoBroker broker(broker_options());
+  return broker;
+}
+
+enum class Kind { Plain, Tls, Mqtt };
+
 // A proxy's link on its own io_context and thread.
 struct Side {
-  explicit Side(bool tls) {
+  explicit Side(bool tls) : Side(tls ? Kind::Tls : Kind::Plain) {}
+  explicit Side(Kind how) : kind(how) {
+    if (kind == Kind::Mqtt) {
+      net::MqttConfig config;
+      config.port = bench_broker().port();
+      config.credentials = {{"a", {"a", "a-secret"}}, {"b", {"b", "b-secret"}}};
+      mqtt = std::make_unique<net::MqttLink>(io, config, log);
+      link = mqtt.get();
+      return;
+    }
     net::TcpLinkConfig config;
-    if (tls)
+    if (kind == Kind::Tls)
       config.tls = bench_keys();
     else
       config.security = net::TcpLinkConfig::Security::PlainForLoopbackBenchmarks;
     // The throughput run hands the link a whole batch at once.
     config.max_queued_frames = std::size_t{1} << 20;
     config.max_queued_bytes = std::size_t{1} << 30;
-    link = std::make_unique<net::TcpLink>(io, config);
+    tcp = std::make_unique<net::TcpLink>(io, config);
+    link = tcp.get();
   }
-  /// ReliableTransport over the link, on the real-time executor (the proxies' Transport).
+  /// ReliableTransport over the link, on the real-time executor (the proxies' Transport), with
+  /// the parameters rapteam proxy uses over it.
   net::ReliableTransport& transport(std::uint64_t incarnation) {
     net::ReliableParams params;
     params.incarnation = incarnation;
+    if (kind == Kind::Mqtt) {
+      params.detect_failures = false;  // the broker's last will is the failure detector
+      params.retry_initial = std::chrono::seconds(2);
+    }
     reliable = std::make_unique<net::ReliableTransport>(executor, *link, log, params);
     return *reliable;
   }
@@ -110,7 +145,8 @@ struct Side {
     if (thread.joinable()) {
       boost::asio::post(io, [this] {
         reliable.reset();
-        link.reset();
+        tcp.reset();
+        mqtt.reset();
       });
       work.reset();
       thread.join();
@@ -120,7 +156,10 @@ struct Side {
   boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work{io.get_executor()};
   net::AsioExecutor executor{io};
   NullLogSink log;
-  std::unique_ptr<net::TcpLink> link;
+  Kind kind;
+  std::unique_ptr<net::TcpLink> tcp;
+  std::unique_ptr<net::MqttLink> mqtt;
+  net::Link* link = nullptr;
   std::unique_ptr<net::ReliableTransport> reliable;
   std::thread thread;
 };
@@ -131,8 +170,8 @@ struct Pair {
   void open(net::Link::FrameHandler at_a, net::Link::FrameHandler at_b) {
     a.link->open("a", std::move(at_a), nullptr);
     b.link->open("b", std::move(at_b), nullptr);
-    a.link->set_peer("b", *b.link->local_endpoint("b"));
-    b.link->set_peer("a", *a.link->local_endpoint("a"));
+    a.tcp->set_peer("b", *b.tcp->local_endpoint("b"));
+    b.tcp->set_peer("a", *a.tcp->local_endpoint("a"));
     a.start();
     b.start();
   }
@@ -269,38 +308,73 @@ void tcp_round_trip(benchmark::State& state, bool tls) {
              pair.a.cpu_seconds() - a_cpu, pair.b.cpu_seconds() - b_cpu);
 }
 
-// The same two proxies one layer up: ReliableTransport over each TcpLink (numbering, acks,
+// The same two proxies one layer up: ReliableTransport over each link (numbering, acks,
 // heartbeats), what proxies use.
-void transport_throughput(benchmark::State& state, bool tls) {
+struct TransportPair {
+  explicit TransportPair(Kind kind) : a(kind), b(kind), ta(a.transport(1)), tb(b.transport(2)) {}
+  void start() {
+    if (a.tcp) {
+      a.tcp->set_peer("b", *b.tcp->local_endpoint("b"));
+      b.tcp->set_peer("a", *a.tcp->local_endpoint("a"));
+    }
+    a.start();
+    b.start();
+  }
+  Side a, b;
+  net::ReliableTransport& ta;
+  net::ReliableTransport& tb;
+};
+
+// Messages per throughput iteration, and per handler on the sending side: a proxy sends from
+// many handlers, each a few messages, so that what comes back (acknowledgements) is read between
+// them; one handler sending a whole batch would keep them unread for as long as it runs.
+std::uint64_t batch_of(Kind kind) {
+  return kind == Kind::Mqtt ? 2000 : kBatch;
+}
+constexpr std::uint64_t kChunk = 500;
+
+void transport_throughput(benchmark::State& state, Kind kind) {
   Latch latch;  // before the threads that use it, so that it outlives them
-  Side a(tls), b(tls);
-  net::ReliableTransport& ta = a.transport(1);
-  net::ReliableTransport& tb = b.transport(2);
-  ta.attach("a", [](Message) {});
-  tb.attach("b", [&](Message) { latch.add(); });
-  a.link->set_peer("b", *b.link->local_endpoint("b"));
-  b.link->set_peer("a", *a.link->local_endpoint("a"));
-  a.start();
-  b.start();
+  TransportPair pair(kind);
+  pair.ta.attach("a", [](Message) {});
+  pair.tb.attach("b", [&](Message) { latch.add(); });
+  pair.start();
   std::uint64_t n = 0;
-  const double a_cpu = a.cpu_seconds(), b_cpu = b.cpu_seconds();
+  // Each chunk posts the next, so that the io_context reads what arrived (acknowledgements) in
+  // between, as it does between a proxy's handlers.
+  std::function<void(std::uint64_t)> chunk = [&](std::uint64_t left) {
+    const std::uint64_t k = std::min(kChunk, left);
+    for (std::uint64_t i = 0; i < k; ++i)
+      pair.ta.send(progress_message("a", "b", ++n));
+    if (left > k)
+      boost::asio::post(pair.a.io, [&chunk, rest = left - k] { chunk(rest); });
+  };
+  const auto send = [&](std::uint64_t count) {
+    latch.reset(count);
+    boost::asio::post(pair.a.io, [&chunk, count] { chunk(count); });
+    return latch.wait(std::chrono::seconds(60));
+  };
+  // One message first, so that connecting (TLS handshakes, the broker's sessions) is not
+  // measured.
+  if (!send(1)) {
+    state.SkipWithError("no message on loopback");
+    return;
+  }
+  const std::uint64_t batch = batch_of(kind);
+  const double a_cpu = pair.a.cpu_seconds(), b_cpu = pair.b.cpu_seconds();
   for (auto _ : state) {
-    latch.reset(kBatch);
-    boost::asio::post(a.io, [&] {
-      for (std::uint64_t i = 0; i < kBatch; ++i)
-        ta.send(progress_message("a", "b", ++n));
-    });
-    if (!latch.wait(std::chrono::seconds(60))) {
+    if (!send(batch)) {
       state.SkipWithError("messages lost on loopback");
       break;
     }
   }
-  const auto messages = static_cast<double>(state.iterations() * kBatch);
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kBatch));
-  report_cpu(state, messages, a.cpu_seconds() - a_cpu, b.cpu_seconds() - b_cpu);
+  const auto messages = static_cast<double>(state.iterations() * batch);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(batch));
+  report_cpu(state, messages, pair.a.cpu_seconds() - a_cpu, pair.b.cpu_seconds() - b_cpu);
+  state.counters["retransmissions"] = static_cast<double>(pair.ta.counters().retransmissions);
 }
 
-void transport_round_trip(benchmark::State& state, bool tls) {
+void transport_round_trip(benchmark::State& state, Kind kind) {
   // Declared before the threads that use them, so that they outlive them.
   Latch latch;
   std::vector<double> micros;
@@ -308,29 +382,24 @@ void transport_round_trip(benchmark::State& state, bool tls) {
   Clock::time_point sent_at;
   int left = 0;
   std::uint64_t n = 0;
-  Side a(tls), b(tls);
-  net::ReliableTransport& ta = a.transport(1);
-  net::ReliableTransport& tb = b.transport(2);
-  ta.attach("a", [&](Message) {
+  TransportPair pair(kind);
+  pair.ta.attach("a", [&](Message) {
     micros.push_back(std::chrono::duration<double, std::micro>(Clock::now() - sent_at).count());
     if (--left > 0) {
       sent_at = Clock::now();
-      ta.send(progress_message("a", "b", ++n));
+      pair.ta.send(progress_message("a", "b", ++n));
     } else {
       latch.add();
     }
   });
-  tb.attach("b", [&](Message) { tb.send(progress_message("b", "a", 0)); });
-  a.link->set_peer("b", *b.link->local_endpoint("b"));
-  b.link->set_peer("a", *a.link->local_endpoint("a"));
-  a.start();
-  b.start();
+  pair.tb.attach("b", [&](Message) { pair.tb.send(progress_message("b", "a", 0)); });
+  pair.start();
   const auto one_run = [&](int trips) {
     latch.reset(1);
-    boost::asio::post(a.io, [&, trips] {
+    boost::asio::post(pair.a.io, [&, trips] {
       left = trips;
       sent_at = Clock::now();
-      ta.send(progress_message("a", "b", ++n));
+      pair.ta.send(progress_message("a", "b", ++n));
     });
     return latch.wait(std::chrono::seconds(60));
   };
@@ -339,17 +408,18 @@ void transport_round_trip(benchmark::State& state, bool tls) {
     return;
   }
   micros.clear();
-  const double a_cpu = a.cpu_seconds(), b_cpu = b.cpu_seconds();
+  const int trips = kind == Kind::Mqtt ? kRoundTrips / 4 : kRoundTrips;
+  const double a_cpu = pair.a.cpu_seconds(), b_cpu = pair.b.cpu_seconds();
   for (auto _ : state) {
-    if (!one_run(kRoundTrips)) {
+    if (!one_run(trips)) {
       state.SkipWithError("messages lost on loopback");
       break;
     }
   }
-  state.SetItemsProcessed(state.iterations() * kRoundTrips);
+  state.SetItemsProcessed(state.iterations() * trips);
   report_percentiles(state, micros);
-  report_cpu(state, 2.0 * static_cast<double>(state.iterations() * kRoundTrips),
-             a.cpu_seconds() - a_cpu, b.cpu_seconds() - b_cpu);
+  report_cpu(state, 2.0 * static_cast<double>(state.iterations() * trips),
+             pair.a.cpu_seconds() - a_cpu, pair.b.cpu_seconds() - b_cpu);
 }
 
 // The in-process transport on the simulated executor, zero latency: what the transport itself
@@ -399,36 +469,46 @@ void in_process_round_trip(benchmark::State& state) {
   report_percentiles(state, micros);
 }
 
+// The four rows of each comparison, in-process first.
 BENCHMARK(in_process_throughput)
-    ->Name("throughput/in_process")
+    ->Name("transport_throughput/in_process")
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(transport_throughput, plain, Kind::Plain)
+    ->Name("transport_throughput/tcp_plain")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(transport_throughput, tls, Kind::Tls)
+    ->Name("transport_throughput/tcp_tls")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(transport_throughput, mqtt, Kind::Mqtt)
+    ->Name("transport_throughput/mqtt")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(in_process_round_trip)
+    ->Name("transport_round_trip/in_process")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(transport_round_trip, plain, Kind::Plain)
+    ->Name("transport_round_trip/tcp_plain")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(transport_round_trip, tls, Kind::Tls)
+    ->Name("transport_round_trip/tcp_tls")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(transport_round_trip, mqtt, Kind::Mqtt)
+    ->Name("transport_round_trip/mqtt")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+// The TCP links alone, without ReliableTransport.
 BENCHMARK_CAPTURE(tcp_throughput, plain, false)
     ->Name("throughput/tcp_plain")
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(tcp_throughput, tls, true)
     ->Name("throughput/tcp_tls")
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(transport_throughput, plain, false)
-    ->Name("transport_throughput/tcp_plain")
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(transport_throughput, tls, true)
-    ->Name("transport_throughput/tcp_tls")
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(transport_round_trip, plain, false)
-    ->Name("transport_round_trip/tcp_plain")
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(transport_round_trip, tls, true)
-    ->Name("transport_round_trip/tcp_tls")
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(in_process_round_trip)
-    ->Name("round_trip/in_process")
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(tcp_round_trip, plain, false)

@@ -2,6 +2,7 @@
 // link (numbering and retries out; delivery order and acknowledgement in) and the peer's liveness.
 #pragma once
 
+#include <algorithm>
 #include <deque>
 #include <map>
 
@@ -16,8 +17,8 @@ struct ReliableTransport::Peer {
   // Outgoing: this local proxy to the peer.
   struct Pending {
     Frame frame;
-    Duration backoff;
-    TimePoint due;  // when it is sent again unless acknowledged
+    Duration backoff;  // the wait before it is sent again
+    TimePoint sent;    // its last transmission
   };
   std::uint64_t next_seq = 1;
   // Numbered base() .. next_seq - 1 without a gap (acknowledgements are cumulative, so they only
@@ -26,6 +27,11 @@ struct ReliableTransport::Peer {
   // One retransmission timer per peer, at the earliest `due` of `unacked` (or later: it re-arms
   // itself when it fires early), instead of one per message on the sending path.
   Executor::TimerId retry_timer = 0;
+  // When an acknowledgement last took frames off `unacked`. A frame is sent again when `backoff`
+  // has passed both since it was sent and since this (TCP's rule, RFC 6298 5.3): while the peer
+  // acknowledges, a long queue ahead of a frame is no reason to send it twice.
+  TimePoint progress_at = TimePoint::min();
+  TimePoint due(const Pending& p) const { return std::max(p.sent, progress_at) + p.backoff; }
   bool hello_sent = false;
   TimePoint last_hello = TimePoint::min();
 

@@ -122,12 +122,11 @@ void ReliableTransport::send(Message message) {
     send_control(local_id, peer_id, peer, FrameKind::Hello);
   }
   std::uint64_t seq = peer.next_seq++;
-  const TimePoint due = executor_.now() + params_.retry_initial;
   Peer::Pending& pending = peer.unacked.emplace_back(Peer::Pending{
       Frame{FrameKind::Data, local_id, peer_id, params_.incarnation, seq, 0, std::move(message)},
-      params_.retry_initial, due});
+      params_.retry_initial, executor_.now()});
   if (peer.retry_timer == 0) {
-    arm_retry(local_id, peer_id, peer, due);
+    arm_retry(local_id, peer_id, peer, peer.due(pending));
   }
   ++counters_.data_frames;
   transmit(peer, pending.frame);
@@ -180,7 +179,7 @@ void ReliableTransport::retry(const RapId& local_id, const RapId& peer_id) {
   // Every message whose own deadline has come is sent again, each on its own back-off, as if it
   // had a timer of its own; the timer then waits for the earliest deadline left.
   for (Peer::Pending& pending : peer.unacked) {
-    if (pending.due <= now) {
+    if (peer.due(pending) <= now) {
       // A peer that restarted knows nothing of this link: a Hello (at most one per
       // retry_initial) tells it where the numbering stands, so that it can deliver the frames
       // sent again.
@@ -194,11 +193,11 @@ void ReliableTransport::retry(const RapId& local_id, const RapId& peer_id) {
           std::min(params_.retry_max,
                    Duration(static_cast<Duration::rep>(
                        static_cast<double>(pending.backoff.count()) * params_.retry_factor)));
-      pending.due = now + pending.backoff;
+      pending.sent = now;
       ++counters_.retransmissions;
       transmit(peer, pending.frame);
     }
-    next = std::min(next, pending.due);
+    next = std::min(next, peer.due(pending));
   }
   if (!peer.unacked.empty()) {
     arm_retry(local_id, peer_id, peer, next);
@@ -215,6 +214,7 @@ void ReliableTransport::apply_ack(Peer& peer, std::uint64_t ack) {
   }
   peer.unacked.erase(peer.unacked.begin(),
                      peer.unacked.begin() + static_cast<std::ptrdiff_t>(ack - base + 1));
+  peer.progress_at = executor_.now();
   if (peer.unacked.empty() && peer.retry_timer != 0) {
     executor_.cancel(peer.retry_timer);
     peer.retry_timer = 0;

@@ -388,6 +388,33 @@ TEST(ReliableTransport, EachMessageIsSentAgainOnItsOwnDeadlineAndBackOffUnderThe
   EXPECT_EQ(net.a->counters().retransmissions, after);  // acknowledged: the timer stopped
 }
 
+TEST(ReliableTransport, AFrameIsNotSentAgainWhileAcknowledgementsOfTheFramesBeforeItKeepComing) {
+  // Before: each frame was sent again retry_initial after it was sent, however steadily the peer
+  // acknowledged the ones ahead of it, so a queue longer than retry_initial (a burst, a loaded
+  // machine, a slow link) was sent twice. Now the wait also counts from the last acknowledgement
+  // that took frames off the window (TCP's rule), and only the frames sent before the first one
+  // came back (at 320 ms: 150 ms there, the 20 ms ack delay, 150 ms back) are sent again.
+  comm::SimulatedExecutor executor;
+  testing::RecordingLog log;
+  MemoryLink memory(executor, log, milliseconds(150));
+  ReliableParams params;
+  params.retry_initial = milliseconds(200);
+  params.detect_failures = false;
+  ReliableTransport a(executor, memory, log, params);
+  params.incarnation = 2;
+  ReliableTransport b(executor, memory, log, params);
+  std::vector<int> at_b;
+  a.attach("a", [](Message) {});
+  b.attach("b", [&](Message m) { at_b.push_back(number(m)); });
+  for (int i = 1; i <= 40; ++i) {  // one every 50 ms for 2 s
+    a.send(progress("a", "b", i));
+    executor.run_for(milliseconds(50));
+  }
+  executor.run_for(seconds(5));
+  EXPECT_EQ(at_b, one_to(40));
+  EXPECT_EQ(a.counters().retransmissions, 3u);  // those sent at 0, 50 and 100 ms
+}
+
 TEST(ReliableTransport, AProxyThatDetachesItselfWhileAMessageIsDeliveredIsNotTouchedAfterwards) {
   // Before: the acknowledgement was scheduled on the peer's state after the delivery, which the
   // handler had destroyed by detaching (a use after free AddressSanitizer reports).

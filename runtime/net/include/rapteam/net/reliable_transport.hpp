@@ -28,9 +28,11 @@ struct ReliableParams {
   /// late frame of its previous run: it must grow from one run to the next (rapteam proxy uses the
   /// system clock in microseconds). Every proxy attached here uses it.
   std::uint64_t incarnation = 1;
-  Duration retry_initial = std::chrono::milliseconds(200);  ///< first retransmission after this
-  double retry_factor = 2.0;                                ///< each later one waits this much more
-  Duration retry_max = std::chrono::seconds(5);             ///< ... at most this
+  /// First retransmission after this, counted from the later of the frame's sending and the last
+  /// acknowledgement of new frames on its link (interfaces/wire-format.md, "Reliability").
+  Duration retry_initial = std::chrono::milliseconds(200);
+  double retry_factor = 2.0;                           ///< each later one waits this much more
+  Duration retry_max = std::chrono::seconds(5);        ///< ... at most this
   Duration ack_delay = std::chrono::milliseconds(20);  ///< a standalone Ack waits this for a ride
   Duration heartbeat_interval = std::chrono::seconds(1);  ///< to every known peer
   Duration failure_time = std::chrono::seconds(5);        ///< silent this long: PeerStatus::Failed
