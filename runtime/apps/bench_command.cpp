@@ -1,14 +1,118 @@
-// `rapteam bench allocate`: the role-allocation workload on the in-process transport, one JSON
-// object on stdout, progress on stderr.
+// `rapteam bench allocate`: the role-allocation workload on the in-process transport, or over
+// real loopback sockets (--transport tcp, mqtt), one JSON object on stdout, progress on stderr.
+// Several transports (--transport memory,tcp,mqtt) each run in a child process of their own, so
+// that each peak RSS is that run's alone, and the object compares their wall times.
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <rapteam/testing/allocation_workload.hpp>
 
 #include "commands.hpp"
+#include "network_allocation.hpp"
 
 namespace rapteam::cli {
+
+namespace {
+
+BenchTransport transport_named(const std::string& name) {
+  if (name == "tcp") {
+    return BenchTransport::Tcp;
+  }
+  if (name == "mqtt") {
+    return BenchTransport::Mqtt;
+  }
+  return BenchTransport::Memory;
+}
+
+/// One run, as a JSON object: AllocationResult's fields, and the transport, messages per role,
+/// peak RSS; over a network also frames (per role), retransmissions and the untimed set-up.
+nlohmann::json run_one(const testing::AllocationWorkload& workload, const std::string& name,
+                       const std::function<void(std::size_t)>& progress) {
+  nlohmann::json out;
+  if (transport_named(name) == BenchTransport::Memory) {
+    out = nlohmann::json::parse(testing::run_allocation_workload(workload, progress).json());
+  } else {
+    const NetworkAllocationResult r = run_allocation_over_network(workload, transport_named(name));
+    out = nlohmann::json::parse(r.allocation.json());
+    out["frames"] = r.frames;
+    out["frames_per_role"] =
+        workload.roles > 0 ? static_cast<double>(r.frames) / static_cast<double>(workload.roles)
+                           : 0.0;
+    out["retransmissions"] = r.retransmissions;
+    out["cold_seconds"] = r.cold_seconds;
+    out["cold_messages"] = r.cold_messages;
+    out["setup_seconds"] = r.setup_seconds;
+    out["settled"] = r.settled;
+    out.erase("simulated_seconds");  // the real clock: the same as seconds
+  }
+  out["transport"] = name;
+  out["messages_per_role"] =
+      workload.roles > 0 ? out["messages"].get<double>() / static_cast<double>(workload.roles)
+                         : 0.0;
+  out["peak_rss_bytes"] = peak_rss_bytes();
+  return out;
+}
+
+bool succeeded(const nlohmann::json& run) {
+  return run.value("allocated", std::size_t{0}) == run.value("roles", std::size_t{1}) &&
+         run.value("duplicates", std::size_t{1}) == 0;
+}
+
+/// run_one in a child process: its JSON through a pipe (or an "error" if it failed).
+nlohmann::json run_in_child(const testing::AllocationWorkload& workload, const std::string& name) {
+  int fds[2];
+  if (pipe(fds) != 0) {
+    return {{"transport", name}, {"error", "pipe() failed"}};
+  }
+  std::fflush(nullptr);
+  const pid_t child = fork();
+  if (child < 0) {
+    return {{"transport", name}, {"error", "fork() failed"}};
+  }
+  if (child == 0) {
+    close(fds[0]);
+    std::string text;
+    try {
+      text = run_one(workload, name, {}).dump();
+    } catch (const std::exception& e) {
+      text = nlohmann::json{{"transport", name}, {"error", e.what()}}.dump();
+    }
+    const char* data = text.data();
+    std::size_t left = text.size();
+    while (left > 0) {
+      const ssize_t n = write(fds[1], data, left);
+      if (n <= 0) {
+        break;
+      }
+      data += n;
+      left -= static_cast<std::size_t>(n);
+    }
+    _exit(0);
+  }
+  close(fds[1]);
+  std::string text;
+  char buffer[4096];
+  ssize_t n = 0;
+  while ((n = read(fds[0], buffer, sizeof buffer)) > 0) {
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  close(fds[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  auto parsed = nlohmann::json::parse(text, nullptr, false);
+  if (parsed.is_discarded() || !parsed.is_object()) {
+    return {{"transport", name}, {"error", "the run's process ended without a result"}};
+  }
+  return parsed;
+}
+
+}  // namespace
 
 void add_bench_command(CLI::App& app) {
   auto* bench =
@@ -20,6 +124,7 @@ void add_bench_command(CLI::App& app) {
   auto workload = std::make_shared<testing::AllocationWorkload>();
   auto max_asked = std::make_shared<std::string>("infinite");
   auto quiet = std::make_shared<bool>(false);
+  auto transports = std::make_shared<std::vector<std::string>>(std::vector<std::string>{"memory"});
   allocate->add_option("--proxies", workload->proxies, "N: proxies able to fight fires")
       ->check(CLI::Range(std::size_t{1}, testing::kMaxWorkloadProxies))
       ->capture_default_str();
@@ -37,7 +142,15 @@ void add_bench_command(CLI::App& app) {
       ->check(command::seed_check())
       ->capture_default_str();
   allocate->add_flag("--quiet", *quiet, "no progress line on stderr");
-  allocate->callback([workload, max_asked, quiet] {
+  allocate
+      ->add_option("--transport", *transports,
+                   "memory (in-process, simulated clock), tcp (plain TCP on loopback) or mqtt "
+                   "(a Mosquitto broker on loopback), every proxy in this process; several, "
+                   "comma-separated, run one after the other and are compared")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"memory", "tcp", "mqtt"}))
+      ->capture_default_str();
+  allocate->callback([workload, max_asked, quiet, transports] {
     // The range `rapteam run` allows: a share of the team above 100 % means nothing.
     auto parsed = top::MaxAsked::parse(*max_asked);
     if (!parsed) {
@@ -48,18 +161,54 @@ void add_bench_command(CLI::App& app) {
       throw CLI::RuntimeError(command::kExitUsage);
     }
     workload->max_asked = *parsed;
+    if (transports->size() > 1) {
+      // Each in a process of its own, so that each peak RSS is that run's.
+      nlohmann::json runs = nlohmann::json::array();
+      bool ok = true;
+      for (const auto& name : *transports) {
+        if (!*quiet) {
+          std::fprintf(stderr, "allocating over %s...\n", name.c_str());
+        }
+        runs.push_back(run_in_child(*workload, name));
+        ok = ok && succeeded(runs.back());
+      }
+      nlohmann::json out{{"runs", runs}};
+      for (const auto& run : runs) {
+        if (run.value("transport", "") == "memory" && run.contains("seconds")) {
+          nlohmann::json ratio = nlohmann::json::object();
+          for (const auto& other : runs) {
+            if (other.contains("seconds") && run["seconds"].get<double>() > 0) {
+              ratio[other.value("transport", "")] =
+                  other["seconds"].get<double>() / run["seconds"].get<double>();
+            }
+          }
+          out["wall_time_vs_memory"] = ratio;
+        }
+      }
+      std::cout << out.dump() << '\n';
+      if (!ok) {
+        throw CLI::RuntimeError(command::kExitFailed);
+      }
+      return;
+    }
     const auto total = workload->roles;
     auto progress = [&](std::size_t allocated) {
       if (!*quiet) {
         std::fprintf(stderr, "\rallocating: %zu of %zu roles", allocated, total);
       }
     };
-    const auto result = testing::run_allocation_workload(*workload, progress);
+    nlohmann::json result;
+    try {
+      result = run_one(*workload, transports->front(), progress);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rapteam bench allocate: %s\n", e.what());
+      throw CLI::RuntimeError(command::kExitFailed);
+    }
     if (!*quiet) {
       std::fprintf(stderr, "\n");
     }
-    std::cout << result.json() << '\n';
-    if (result.allocated != result.roles || result.duplicates != 0) {
+    std::cout << result.dump() << '\n';
+    if (!succeeded(result)) {
       throw CLI::RuntimeError(command::kExitFailed);
     }
   });

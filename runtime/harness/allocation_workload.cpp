@@ -10,10 +10,8 @@
 
 namespace rapteam::testing {
 
-namespace {
-
 // Built in code rather than XML: ten thousand RAPs are a roster nobody types.
-std::shared_ptr<const top::PlanLibrary> fight_fire_plan() {
+std::shared_ptr<const top::PlanLibrary> allocation_plans() {
   top::PlanTemplate plan;
   plan.name = "FightFire";
   plan.team = "Brigades";
@@ -29,7 +27,7 @@ std::shared_ptr<const top::PlanLibrary> fight_fire_plan() {
   return std::make_shared<const top::PlanLibrary>(std::vector<top::PlanTemplate>{plan});
 }
 
-std::shared_ptr<const top::Roster> brigades(const AllocationWorkload& w) {
+std::shared_ptr<const top::Roster> allocation_roster(const AllocationWorkload& w) {
   top::TeamSpec team;
   team.name = "Brigades";
   team.max_asked = w.max_asked;
@@ -53,7 +51,12 @@ std::shared_ptr<const top::Roster> brigades(const AllocationWorkload& w) {
   return std::make_shared<const top::Roster>(std::vector<top::TeamSpec>{team}, std::move(raps));
 }
 
-}  // namespace
+std::pair<RapId, Belief> allocation_fire(const AllocationWorkload& w, std::size_t j) {
+  const std::string location = fmt::format("fire-{}", j);
+  RapId sensor = w.observer ? "observer" : fmt::format("brigade-{}", j % w.proxies);
+  return {std::move(sensor),
+          Belief("Fire", location).set("location", location).set("extinguished", false)};
+}
 
 std::string AllocationResult::json() const {
   nlohmann::json by_type = nlohmann::json::object();
@@ -78,15 +81,13 @@ AllocationResult run_allocation_workload(const AllocationWorkload& w,
                                          const std::function<void(std::size_t)>& progress) {
   proxy::SimulatedTeamOptions options;
   options.seed = w.seed;
-  proxy::SimulatedTeam team(fight_fire_plan(), brigades(w), nullptr, options);
+  proxy::SimulatedTeam team(allocation_plans(), allocation_roster(w), nullptr, options);
   team.start();
 
   const auto started = std::chrono::steady_clock::now();
   for (std::size_t j = 0; j < w.roles; ++j) {
-    const std::string location = fmt::format("fire-{}", j);
-    const std::string sensor = w.observer ? "observer" : fmt::format("brigade-{}", j % w.proxies);
-    team.sense(sensor,
-               Belief("Fire", location).set("location", location).set("extinguished", false));
+    auto [sensor, fire] = allocation_fire(w, j);
+    team.sense(sensor, std::move(fire));
   }
   // Run in slices of simulated time, so that progress can be reported and a run that cannot
   // finish (too little capacity) stops at the horizon.

@@ -152,7 +152,9 @@ class Incoming : public std::enable_shared_from_this<Incoming> {
   std::optional<RapId> claimed_;          // the proxy its Hello names
   wire::StreamDecoder decoder_;
   asio::steady_timer deadline_;  // TLS + Hello
-  std::array<char, 65536> buffer_{};
+  // Not zeroed: reads fill what they return, and zeroing 64 KiB per connection cost a team of a
+  // hundred proxies in one process (thousands of connections) more than its frames did.
+  std::array<char, 65536> buffer_;
 };
 
 class Impl {

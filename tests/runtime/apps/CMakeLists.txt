@@ -17,3 +17,10 @@ foreach(transport IN ITEMS memory tcp mqtt)
                    $<TARGET_FILE:rapteam> ${transport})
   set_tests_properties(proxy.processes.${transport} PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
 endforeach()
+
+# `rapteam bench allocate --transport memory,tcp,mqtt` with a small team: every transport's run
+# allocates everything and reports its figures (bench_allocate_test.py).
+add_test(NAME bench.allocate.transports
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bench_allocate_test.py
+                 $<TARGET_FILE:rapteam>)
+set_tests_properties(bench.allocate.transports PROPERTIES TIMEOUT 90)

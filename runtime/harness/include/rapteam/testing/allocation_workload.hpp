@@ -9,9 +9,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
+#include <utility>
 
+#include <rapteam/core/belief.hpp>
 #include <rapteam/interfaces/message.hpp>
+#include <rapteam/top/plan_model.hpp>
 #include <rapteam/top/roster_model.hpp>
 
 namespace rapteam::testing {
@@ -51,6 +55,13 @@ inline constexpr std::size_t kMaxWorkloadBytes = std::size_t{4} << 30;
 /// and 3.5 KB per role (5.5 KB with the observer, whose roles all travel), rounded up to 4 KiB
 /// and 8 KiB, plus 32 MiB for the program itself.
 [[nodiscard]] std::size_t estimated_peak_bytes(const AllocationWorkload& workload);
+
+/// The workload's plan library (the FightFire template) and roster (brigade-0 .. brigade-N-1, and
+/// the observer if asked), for a run of the same workload on another transport.
+std::shared_ptr<const top::PlanLibrary> allocation_plans();
+std::shared_ptr<const top::Roster> allocation_roster(const AllocationWorkload& workload);
+/// Fire j (0 <= j < roles): the proxy that senses it, and the belief it senses.
+std::pair<RapId, Belief> allocation_fire(const AllocationWorkload& workload, std::size_t j);
 
 /// Runs the workload; `progress`, if given, is called now and then with roles allocated so far.
 AllocationResult run_allocation_workload(const AllocationWorkload& workload,

@@ -1,0 +1,50 @@
+// `rapteam bench allocate --transport tcp|mqtt`: the allocation workload of `rapteam bench
+// allocate` (rapteam/testing/allocation_workload.hpp) with every proxy in this process on the real
+// clock (net::AsioExecutor), talking over real loopback sockets: net::ReliableTransport over a
+// plain TcpLink, or over an MqttLink through a Mosquitto broker this run starts on a free port.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include <rapteam/testing/allocation_workload.hpp>
+
+namespace rapteam::cli {
+
+enum class BenchTransport { Memory, Tcp, Mqtt };
+
+/// What a run over a network did, beside AllocationResult's figures.
+struct NetworkAllocationResult {
+  /// The timed round: `seconds` from the first fire to the last message delivered.
+  testing::AllocationResult allocation;
+  std::uint64_t frames = 0;  ///< every frame the timed round sent (data, acks, hellos, ...)
+  std::uint64_t retransmissions = 0;  ///< of those
+  /// The cold round before it: the same workload on the team just started, its connections
+  /// opened on demand by its first messages (its fires then put out, ending their plans).
+  double cold_seconds = 0;
+  std::uint64_t cold_messages = 0;
+  double setup_seconds = 0;  ///< building the team (and, over MQTT, connecting it), not timed
+  bool settled = false;      ///< false: the time limit came first
+};
+
+/// Runs the workload over `transport` (Tcp or Mqtt) twice on one team: a cold round (the team just
+/// started; its fires are then put out) and the timed round (the same fires again, on the team
+/// whose connections are open, as a running team's are). Set-up is not timed; a round's clock runs
+/// from the first fire sensed until the last message of the allocation was delivered: every role
+/// held, every message sent delivered, and nothing more sent for `quiet` after. Stops at `limit`
+/// (wall clock, the whole run) if that never happens. Throws std::runtime_error when the broker or
+/// a socket cannot be had.
+NetworkAllocationResult run_allocation_over_network(
+    const testing::AllocationWorkload& workload, BenchTransport transport,
+    std::chrono::milliseconds quiet = std::chrono::milliseconds(50),
+    std::chrono::seconds limit = std::chrono::seconds(120));
+
+/// This process's peak resident set (VmHWM of /proc/self/status) in bytes; 0 if unknown.
+std::size_t peak_rss_bytes();
+
+}  // namespace rapteam::cli
