@@ -46,9 +46,13 @@ void AsioExecutor::arm() {
 
 void AsioExecutor::run_due() {
   armed_for_ = TimePoint::max();
-  // Run what is due now, one at a time; tasks they schedule for now run in this pass too, in
-  // order, because the map is ordered by (time, id) and is read again after every task.
-  while (!tasks_.empty()) {
+  // Run what is due now, one at a time, in (time, id) order. A pass runs at most kTasksPerPass:
+  // the rest (and what they schedule for now) runs in the next, after the io_context has handled
+  // the I/O that came meanwhile, so that a long cascade of due tasks does not keep every socket
+  // unread (and every acknowledgement waiting, until retransmission timers fire).
+  constexpr int kTasksPerPass = 64;
+  int ran = 0;
+  while (!tasks_.empty() && ran++ < kTasksPerPass) {
     const auto first = tasks_.begin();
     if (first->first.first > now())
       break;

@@ -1,9 +1,11 @@
 // The real-time executor keeps the Executor contract. These tests run a real io_context, but
 // assert order and cancellation only, never how long anything took.
 #include <chrono>
+#include <functional>
 #include <vector>
 
 #include <boost/asio/io_context.hpp>
+#include <boost/asio/post.hpp>
 #include <gtest/gtest.h>
 
 #include <rapteam/net/asio_executor.hpp>
@@ -35,6 +37,30 @@ TEST(AsioExecutor, TasksDueAtTheSameTimeRunInTheOrderTheyWereScheduled) {
   executor.post([&] { order.push_back(-1); });  // due now: before the later ones
   io.run_for(std::chrono::seconds(5));
   EXPECT_EQ(order, (std::vector<int>{-1, 0, 1, 2, 3, 4}));
+}
+
+TEST(AsioExecutor, ALongCascadeOfDueTasksLetsTheIoContextHandleIoInBetween) {
+  // Before: one pass ran every due task, and every task those scheduled for now, before the
+  // io_context could read a socket: a hundred proxies' cascade kept acknowledgements unread until
+  // retransmission timers fired. Still in order, each task once.
+  boost::asio::io_context io;
+  AsioExecutor executor(io);
+  std::vector<int> order;
+  int io_ran_after = -1;
+  std::function<void(int)> chain = [&](int i) {
+    order.push_back(i);
+    if (i == 0)  // I/O that completes while the cascade runs (here: a handler the io_context has)
+      boost::asio::post(io, [&] { io_ran_after = static_cast<int>(order.size()); });
+    if (i < 999)
+      executor.post([&chain, i] { chain(i + 1); });
+  };
+  executor.post([&] { chain(0); });
+  io.run_for(std::chrono::seconds(5));
+  ASSERT_EQ(order.size(), 1000u);
+  for (int i = 0; i < 1000; ++i)
+    ASSERT_EQ(order[static_cast<std::size_t>(i)], i);
+  EXPECT_GT(io_ran_after, 0);
+  EXPECT_LT(io_ran_after, 1000);
 }
 
 TEST(AsioExecutor, ACancelledTaskNeverRunsAndCancellingTwiceSaysSo) {

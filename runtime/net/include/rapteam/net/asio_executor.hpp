@@ -2,6 +2,8 @@
 // Executor contract of the simulated one (one task at a time, in time order; tasks due at the
 // same time in the order they were scheduled; a task not yet run can be cancelled). The same
 // proxy code therefore runs on the simulated clock in tests and on this clock in deployments.
+// Due tasks run in passes of at most 64, with the io_context's other handlers (sockets) in
+// between, so that a long cascade of tasks due now does not starve the network.
 #pragma once
 
 #include <chrono>
