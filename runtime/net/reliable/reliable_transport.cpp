@@ -177,9 +177,19 @@ void ReliableTransport::retry(const RapId& local_id, const RapId& peer_id) {
   bool hello_checked = false;
   TimePoint next = TimePoint::max();
   // Every message whose own deadline has come is sent again, each on its own back-off, as if it
-  // had a timer of its own; the timer then waits for the earliest deadline left.
+  // had a timer of its own; the timer then waits for the earliest deadline left. At most
+  // kRetransmitBurst go per turn and the rest a millisecond later, once what arrived meanwhile
+  // was read: a window of thousands sent again at once would keep the acknowledgements that make
+  // most of it unnecessary waiting behind it.
+  constexpr int kRetransmitBurst = 64;
+  int sent_again = 0;
   for (Peer::Pending& pending : peer.unacked) {
+    if (peer.due(pending) <= now && sent_again == kRetransmitBurst) {
+      next = std::min(next, now + std::chrono::milliseconds(1));
+      break;
+    }
     if (peer.due(pending) <= now) {
+      ++sent_again;
       // A peer that restarted knows nothing of this link: a Hello (at most one per
       // retry_initial) tells it where the numbering stands, so that it can deliver the frames
       // sent again.

@@ -415,6 +415,31 @@ TEST(ReliableTransport, AFrameIsNotSentAgainWhileAcknowledgementsOfTheFramesBefo
   EXPECT_EQ(a.counters().retransmissions, 3u);  // those sent at 0, 50 and 100 ms
 }
 
+TEST(ReliableTransport, AWholeWindowDueAtOnceIsSentAgainAtMost64FramesAMillisecond) {
+  // Before: every due frame went again in one turn, so a long window kept the acknowledgements
+  // that made most of it unnecessary unread behind it, turn after turn (a storm under load).
+  ReliableParams params;
+  params.retry_initial = milliseconds(100);
+  params.detect_failures = false;
+  TwoProcesses net({}, params);
+  net.memory.set_silent("b", true);
+  for (int i = 1; i <= 200; ++i) {
+    net.a->send(progress("a", "b", i));
+  }
+  const auto retransmissions_at = [&](int ms) {
+    net.executor.run_until(TimePoint(milliseconds(ms)));
+    return net.a->counters().retransmissions;
+  };
+  EXPECT_EQ(retransmissions_at(100), 64u);
+  EXPECT_EQ(retransmissions_at(101), 128u);
+  EXPECT_EQ(retransmissions_at(102), 192u);
+  EXPECT_EQ(retransmissions_at(103), 200u);
+  EXPECT_EQ(retransmissions_at(250), 200u);  // each waits its own back-off again (200 ms)
+  net.memory.set_silent("b", false);
+  net.executor.run_for(seconds(2));
+  EXPECT_EQ(net.at_b, one_to(200));
+}
+
 TEST(ReliableTransport, AProxyThatDetachesItselfWhileAMessageIsDeliveredIsNotTouchedAfterwards) {
   // Before: the acknowledgement was scheduled on the peer's state after the delivery, which the
   // handler had destroyed by detaching (a use after free AddressSanitizer reports).
