@@ -28,9 +28,11 @@ struct ReliableParams {
   /// late frame of its previous run: it must grow from one run to the next (rapteam proxy uses the
   /// system clock in microseconds). Every proxy attached here uses it.
   std::uint64_t incarnation = 1;
-  Duration retry_initial = std::chrono::milliseconds(200);  ///< first retransmission after this
-  double retry_factor = 2.0;                                ///< each later one waits this much more
-  Duration retry_max = std::chrono::seconds(5);             ///< ... at most this
+  /// First retransmission after this, counted from the later of the frame's sending and the last
+  /// acknowledgement of new frames on its link (interfaces/wire-format.md, "Reliability").
+  Duration retry_initial = std::chrono::milliseconds(200);
+  double retry_factor = 2.0;                           ///< each later one waits this much more
+  Duration retry_max = std::chrono::seconds(5);        ///< ... at most this
   Duration ack_delay = std::chrono::milliseconds(20);  ///< a standalone Ack waits this for a ride
   Duration heartbeat_interval = std::chrono::seconds(1);  ///< to every known peer
   Duration failure_time = std::chrono::seconds(5);        ///< silent this long: PeerStatus::Failed
@@ -92,15 +94,17 @@ class ReliableTransport final : public Transport {
   Peer& peer_of(Local& local, const RapId& local_id, const RapId& peer_id);
   void on_frame(const RapId& local_id, wire::Frame frame);
   void on_link_peer(const RapId& local_id, const RapId& peer_id, PeerStatus status);
-  void hear(Local& local, const RapId& local_id, const RapId& peer_id, Peer& peer,
-            std::uint64_t incarnation, bool& drop);
+  void hear(const RapId& local_id, const RapId& peer_id, Peer& peer, std::uint64_t incarnation,
+            bool& drop);
   void apply_ack(Peer& peer, std::uint64_t ack);
-  void establish(Local& local, const RapId& local_id, Peer& peer, std::uint64_t base);
+  void establish(Peer& peer, std::uint64_t base);
+  void deliver(Local& local, Message message);
   void deliver_ready(Local& local, const RapId& local_id, const RapId& peer_id, Peer& peer);
   void schedule_ack(const RapId& local_id, const RapId& peer_id, Peer& peer);
   void send_control(const RapId& local_id, const RapId& peer_id, Peer& peer, wire::FrameKind kind);
-  void transmit(const RapId& local_id, const RapId& peer_id, Peer& peer, wire::Frame& frame);
-  void retry(const RapId& local_id, const RapId& peer_id, std::uint64_t seq);
+  void transmit(Peer& peer, wire::Frame& frame);
+  void arm_retry(const RapId& local_id, const RapId& peer_id, Peer& peer, TimePoint at);
+  void retry(const RapId& local_id, const RapId& peer_id);
   void heartbeat(const RapId& local_id);
   void check_silence(const RapId& local_id, const RapId& peer_id);
   void report(const RapId& local_id, const RapId& peer_id, Peer& peer, PeerStatus status);
