@@ -3,7 +3,7 @@
 # even be found from a lower one; the CTest check `layers.includes` enforces the same rule over
 # every source of the project.
 #
-#   core -> xml -> top -> semantics -> proxy -> net, harness -> command
+#   core -> xml -> top -> semantics -> proxy -> net -> journal, harness -> command
 #
 # rapteam::runtime is what a deployment links: core to proxy, without the test harness.
 add_subdirectory(core)
@@ -12,6 +12,10 @@ add_subdirectory(top)
 add_subdirectory(semantics)
 add_subdirectory(proxy)
 add_subdirectory(net)
+# The proxy's journal keeps a SQLite file: built where the SQLite wrapper is (RAPTEAM_WITH_SQLITE).
+if(RAPTEAM_WITH_SQLITE)
+  add_subdirectory(journal)
+endif()
 
 add_library(rapteam_runtime INTERFACE)
 add_library(rapteam::runtime ALIAS rapteam_runtime)

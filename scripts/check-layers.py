@@ -33,6 +33,8 @@ LAYERS = {
     "proxy": (["runtime/proxy"], ["rapteam/proxy/", "rapteam/comm/"], RUNTIME[:4]),
     # Proxies across processes: the wire codec, links and the transports over them.
     "net": (["runtime/net"], ["rapteam/net/", "rapteam/wire/"], RUNTIME),
+    # A proxy's journal in SQLite (issue 14): above net, whose codec stores its messages.
+    "journal": (["runtime/journal"], ["rapteam/journal/"], RUNTIME + ["net"]),
     "harness": (["runtime/harness", "runtime/testing"], ["rapteam/testing/", "rapteam/testing.hpp"],
                 RUNTIME),
     "command": (["runtime/command"], ["rapteam/command/"], ["core"]),

@@ -3,6 +3,7 @@
 rapteam_add_library(rapteam_proxy ALIAS rapteam::proxy INSTALL SOURCES
   comm/simulated_executor.cpp
   comm/in_process_transport.cpp
+  event_kind.cpp
   proxy.cpp
   simulated_team.cpp
   adapter_registry.cpp)

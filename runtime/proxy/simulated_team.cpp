@@ -8,23 +8,62 @@ SimulatedTeam::SimulatedTeam(std::shared_ptr<const top::PlanLibrary> plans,
                              std::shared_ptr<const top::Roster> roster, AdapterFactory adapters,
                              SimulatedTeamOptions options)
     : context_(std::make_shared<const state::TeamContext>(std::move(plans), std::move(roster))),
-      transport_(executor_, options.seed, options.link) {
-  transport_.record_trace(options.trace);
-  LogSink& log = options.log != nullptr ? *options.log : null_log_;
+      transport_(executor_, options.seed, options.link),
+      options_(std::move(options)),
+      log_(options_.log != nullptr ? options_.log : &null_log_) {
+  transport_.record_trace(options_.trace);
   const auto& raps = context_->roster().raps();
+  journals_.resize(raps.size());
+  crashed_.resize(raps.size());
   proxies_.reserve(raps.size());
-  for (const auto& spec : raps) {
-    ProxyConfig config{spec.id, context_, options.params, options.capabilities};
-    by_id_.emplace(spec.id, proxies_.size());
-    proxies_.push_back(std::make_unique<Proxy>(std::move(config),
-                                               ProxyServices{executor_, transport_, log},
-                                               adapters ? adapters(spec) : nullptr));
+  for (std::size_t i = 0; i < raps.size(); ++i) {
+    by_id_.emplace(raps[i].id, proxies_.size());
+    proxies_.push_back(make_proxy(i, adapters ? adapters(raps[i]) : nullptr));
   }
+}
+
+std::unique_ptr<Proxy> SimulatedTeam::make_proxy(std::size_t index,
+                                                 std::unique_ptr<RapAdapter> adapter) {
+  const top::RapSpec& spec = context_->roster().raps()[index];
+  journals_[index] = options_.journals ? options_.journals(spec) : nullptr;
+  ProxyConfig config{spec.id, context_, options_.params, options_.capabilities};
+  return std::make_unique<Proxy>(
+      std::move(config), ProxyServices{executor_, transport_, *log_, journals_[index].get()},
+      std::move(adapter));
+}
+
+void SimulatedTeam::crash(std::string_view id) {
+  auto it = by_id_.find(id);
+  if (it == by_id_.end()) {
+    throw std::out_of_range("no proxy for RAP '" + std::string(id) + "'");
+  }
+  const std::size_t index = it->second;
+  if (!proxies_[index]) {
+    return;
+  }
+  crashed_[index] = proxies_[index]->release_adapter();
+  proxies_[index].reset();
+  journals_[index].reset();
+}
+
+void SimulatedTeam::restart(std::string_view id) {
+  auto it = by_id_.find(id);
+  if (it == by_id_.end()) {
+    throw std::out_of_range("no proxy for RAP '" + std::string(id) + "'");
+  }
+  const std::size_t index = it->second;
+  if (proxies_[index]) {
+    throw std::logic_error("the proxy of '" + std::string(id) + "' has not crashed");
+  }
+  proxies_[index] = make_proxy(index, std::move(crashed_[index]));
+  proxies_[index]->start();
 }
 
 void SimulatedTeam::start() {
   for (auto& proxy : proxies_) {
-    proxy->start();
+    if (proxy) {
+      proxy->start();
+    }
   }
 }
 
@@ -32,6 +71,9 @@ Proxy& SimulatedTeam::proxy(std::string_view id) {
   auto it = by_id_.find(id);
   if (it == by_id_.end()) {
     throw std::out_of_range("no proxy for RAP '" + std::string(id) + "'");
+  }
+  if (!proxies_[it->second]) {
+    throw std::logic_error("the proxy of '" + std::string(id) + "' crashed and was not restarted");
   }
   return *proxies_[it->second];
 }

@@ -15,6 +15,7 @@ rapteam_add_library(rapteam_semantics ALIAS rapteam::semantics INSTALL SOURCES
   allocation/capability_model.cpp
   allocation/allocation_rules.cpp
   autonomy/autonomy_rules.cpp
+  recovery/recovery_rules.cpp
   semantics.cpp
   message_handlers.cpp)
 target_link_libraries(rapteam_semantics PUBLIC rapteam::top PRIVATE fmt::fmt)

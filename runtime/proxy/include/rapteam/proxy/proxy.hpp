@@ -25,6 +25,7 @@
 #include <rapteam/interfaces/log_sink.hpp>
 #include <rapteam/interfaces/rap_adapter.hpp>
 #include <rapteam/interfaces/transport.hpp>
+#include <rapteam/proxy/event_journal.hpp>
 #include <rapteam/semantics/views.hpp>
 #include <rapteam/state/blackboard.hpp>
 #include <rapteam/state/plan_instance.hpp>
@@ -39,11 +40,15 @@ struct ProxyConfig {
   std::shared_ptr<const allocation::CapabilityModel> capabilities;  ///< null: the roster's
 };
 
-/// The seams a proxy is given: time and timers, the network, the log.
+/// The seams a proxy is given: time and timers, the network, the log, and optionally a journal.
 struct ProxyServices {
   Executor& executor;
   Transport& transport;
   LogSink& log;
+  /// Null: nothing is made durable. Otherwise every input is committed to it before the proxy
+  /// acts on it, and start() first recovers what it holds (docs/journal.md). Must outlive the
+  /// proxy.
+  EventJournal* journal = nullptr;
 };
 
 class Proxy {
@@ -56,6 +61,10 @@ class Proxy {
   Proxy& operator=(const Proxy&) = delete;
 
   /// Attaches to the transport (messages that arrived earlier are delivered now) and the adapter.
+  /// With a journal: first replays every input it holds (no effect acts: no message is sent, the
+  /// RAP is not called), sets again the timers still pending (one overdue fires at once), then,
+  /// attached, tells the RAP what it holds and asks it again what is open (Semantics::retell_rap)
+  /// and sends the last input's messages when the journal cannot tell they were sent.
   void start();
   /// Detaches from the transport; later messages are dropped and pending timers do nothing.
   void stop();
@@ -71,6 +80,11 @@ class Proxy {
 
   const RapId& id() const { return config_.id; }
   RapAdapter* adapter() { return adapter_.get(); }
+  /// Gives up the adapter (the proxy then has none): a simulation that "crashes" a proxy keeps
+  /// its RAP, which outlives its proxy, for the proxy restarted from the journal.
+  std::unique_ptr<RapAdapter> release_adapter() { return std::move(adapter_); }
+  /// The inputs start() replayed from the journal (0 without one, or on a new journal).
+  std::size_t recovered_events() const { return recovered_; }
   /// The context the adapter talks through (tests may call it as the RAP would).
   RapContext& context();
 
@@ -111,10 +125,16 @@ class Proxy {
   struct Impl;
 
   /// Runs `event` as its own task on the executor, then settles; does nothing once stopped.
-  template <typename F>
-  void enqueue(F&& event);
+  void enqueue(Event event);
   void handle(const Message& message);
   void peer_status(const RapId& peer, PeerStatus status);
+  /// Handles one input now: applies it and settles, commits it, then acts on its effects.
+  void run(Event event);
+  /// The input's state changes (the rules, then settle), effects buffered or muted.
+  void apply(const Event& event);
+  /// Performs the buffered effects of the input just committed, in the order the rules made them.
+  void act();
+  void recover(JournalContents contents);
 
   ProxyConfig config_;
   ProxyServices services_;
@@ -122,6 +142,7 @@ class Proxy {
   std::unique_ptr<Impl> impl_;   // the ProxyState, the Semantics and the seams they act through
   std::shared_ptr<bool> alive_;  // tasks on the executor check it: a stopped proxy does nothing
   bool started_ = false;
+  std::size_t recovered_ = 0;
 };
 
 }  // namespace rapteam::proxy

@@ -29,6 +29,10 @@ struct SimulatedTeamOptions {
   std::shared_ptr<const allocation::CapabilityModel> capabilities;  ///< null: the roster's
   LogSink* log = nullptr;                                           ///< null: discard
   bool trace = false;  ///< record every message (InProcessTransport::trace)
+  /// Makes the journal of a RAP's proxy (docs/journal.md); null, or a null journal: none. Called
+  /// when the team is built and again for each restart(), so that a restarted proxy reads the
+  /// same journal anew.
+  std::function<std::unique_ptr<EventJournal>(const top::RapSpec&)> journals;
 };
 
 class SimulatedTeam {
@@ -50,6 +54,14 @@ class SimulatedTeam {
   comm::InProcessTransport& transport() { return transport_; }
   const state::TeamContext& context() const { return *context_; }
 
+  /// The proxy of `id` dies (as with SIGKILL): it and its journal are destroyed at once, nothing
+  /// of the input it may be handling acts, messages for it are dropped until restart(). Its RAP
+  /// (the adapter) outlives it. Throws std::out_of_range for an unknown id.
+  void crash(std::string_view id);
+  /// Starts `id`'s proxy again, after crash(): a new proxy on a journal made anew, which recovers
+  /// from it, with the RAP it had. Throws std::logic_error when it is not crashed.
+  void restart(std::string_view id);
+
   /// The RAP `id` senses `belief` (it goes on that proxy's blackboard as a RAP observation).
   void sense(std::string_view id, Belief belief);
 
@@ -62,6 +74,13 @@ class SimulatedTeam {
   std::shared_ptr<const state::TeamContext> context_;
   comm::SimulatedExecutor executor_;
   comm::InProcessTransport transport_;
+  ProxyConfig config_of(const top::RapSpec& spec) const;
+  std::unique_ptr<Proxy> make_proxy(std::size_t index, std::unique_ptr<RapAdapter> adapter);
+
+  SimulatedTeamOptions options_;
+  LogSink* log_;
+  std::vector<std::unique_ptr<EventJournal>> journals_;  // by roster index; before proxies_
+  std::vector<std::unique_ptr<RapAdapter>> crashed_;     // the RAPs of crashed proxies
   std::vector<std::unique_ptr<Proxy>> proxies_;
   std::map<std::string, std::size_t, std::less<>> by_id_;
 };

@@ -246,6 +246,11 @@ class Semantics {
   /// Processes queued changes until none is left (or the settle bound is hit).
   void settle();
 
+  // Recovery (recovery/recovery_rules.cpp; docs/journal.md) ---------------------------------------
+  /// After the state was rebuilt from a journal: tells the RAP each role it was told to start and
+  /// still holds, each allocation role it performs, and asks it again each open offer.
+  void retell_rap();
+
   /// What the proxy knows of the teammates that could take `role`, most capable first.
   std::vector<TeammateView> teammates(const RoleRef& role) const;
   /// The RoleInfo of a role of a known plan (for adapters and tests).

@@ -1,0 +1,153 @@
+// `rapteam journal inspect` and `check`: reading a journal without writing it.
+#include <limits>
+#include <map>
+
+#include <fmt/format.h>
+
+#include <rapteam/core/sqlite.hpp>
+#include <rapteam/journal/journal.hpp>
+
+#include "event_codec.hpp"
+#include "schema.hpp"
+
+namespace rapteam::journal {
+
+namespace {
+
+std::unique_ptr<sqlite::Database> open_read_only(const std::string& file) {
+  try {
+    return std::make_unique<sqlite::Database>(file, sqlite::OpenOptions{sqlite::Access::ReadOnly});
+  } catch (const StoreError& e) {
+    throw JournalError(fmt::format("{}: cannot open the journal: {}", file, e.what()));
+  }
+}
+
+std::int64_t sent_seq(const sqlite::Database& db, int version) {
+  if (version < 2) {
+    return 0;  // version 1 kept no delivery mark
+  }
+  sqlite::Statement s(db, "SELECT sent_seq FROM delivery WHERE id = 1");
+  std::int64_t out = 0;
+  if (s.step()) {
+    out = s.column_int(0);
+  }
+  s.reset();
+  return out;
+}
+
+}  // namespace
+
+Summary inspect(const std::string& file) {
+  auto db = open_read_only(file);
+  Summary out;
+  out.schema_version = look_at(*db);
+  if (out.schema_version == 0) {
+    throw JournalError(fmt::format("{}: an empty file, not a journal", file));
+  }
+  out.identity = Identity{meta(*db, "proxy"), meta(*db, "team"), meta(*db, "team_description")};
+  try {
+    std::map<std::string, std::uint64_t> kinds;
+    sqlite::Statement rows(*db,
+                           "SELECT kind, COUNT(*), MIN(at_us), MAX(at_us) FROM events "
+                           "GROUP BY kind ORDER BY kind");
+    while (rows.step()) {
+      const auto n = static_cast<std::uint64_t>(rows.column_int(1));
+      out.by_kind.emplace_back(rows.column_text(0), n);
+      out.events += n;
+      const std::int64_t first = rows.column_int(2);
+      const std::int64_t last = rows.column_int(3);
+      out.first_at_us = out.first_at_us ? std::min(*out.first_at_us, first) : first;
+      out.last_at_us = out.last_at_us ? std::max(*out.last_at_us, last) : last;
+    }
+    rows.reset();
+    const std::int64_t sent = sent_seq(*db, out.schema_version);
+    out.sent_through = static_cast<std::uint64_t>(sent);
+    if (out.schema_version >= 2) {
+      sqlite::Statement last(*db,
+                             "SELECT seq, outbox IS NOT NULL FROM events "
+                             "ORDER BY seq DESC LIMIT 1");
+      if (last.step()) {
+        out.last_unsent = last.column_int(1) != 0 && last.column_int(0) > sent;
+      }
+      last.reset();
+    }
+  } catch (const JournalError&) {
+    throw;
+  } catch (const StoreError& e) {
+    throw JournalError(fmt::format("{}: not a usable journal: {}", file, e.what()));
+  }
+  return out;
+}
+
+std::vector<std::string> check(const std::string& file) {
+  auto db = open_read_only(file);
+  std::vector<std::string> problems;
+  int version = 0;
+  try {
+    sqlite::Statement integrity(*db, "PRAGMA integrity_check");
+    while (integrity.step()) {
+      const std::string line = integrity.column_text(0);
+      if (line != "ok") {
+        problems.push_back("integrity_check: " + line);
+      }
+    }
+    integrity.reset();
+  } catch (const StoreError& e) {
+    throw JournalError(fmt::format("{}: not a usable journal: {}", file, e.what()));
+  }
+  version = look_at(*db);
+  if (version == 0) {
+    throw JournalError(fmt::format("{}: an empty file, not a journal", file));
+  }
+  for (const char* key : {"proxy", "team"}) {
+    if (meta(*db, key).empty()) {
+      problems.push_back(fmt::format("the journal names no {}", key));
+    }
+  }
+  try {
+    sqlite::Statement rows(*db, version >= 2
+                                    ? "SELECT seq, at_us, kind, payload, outbox FROM events "
+                                      "ORDER BY seq"
+                                    : "SELECT seq, at_us, kind, payload, NULL FROM events "
+                                      "ORDER BY seq");
+    std::int64_t expected = 1;
+    std::int64_t last_at = std::numeric_limits<std::int64_t>::min();
+    while (rows.step()) {
+      const std::int64_t seq = rows.column_int(0);
+      const std::int64_t at = rows.column_int(1);
+      if (seq != expected) {
+        problems.push_back(
+            fmt::format("input {} follows input {}: inputs are numbered without "
+                        "gaps",
+                        seq, expected - 1));
+      }
+      expected = seq + 1;
+      if (at < last_at) {
+        problems.push_back(
+            fmt::format("input {} at {} us is earlier than the input before it "
+                        "({} us)",
+                        seq, at, last_at));
+      }
+      last_at = at;
+      try {
+        static_cast<void>(decode_event(rows.column_text(2), at, rows.column_text(3)));
+        if (!rows.column_null(4)) {
+          static_cast<void>(decode_messages(rows.column_text(4)));
+        }
+      } catch (const std::exception& e) {
+        problems.push_back(fmt::format("input {}: {}", seq, e.what()));
+      }
+    }
+    rows.reset();
+    const std::int64_t sent = sent_seq(*db, version);
+    if (sent < 0 || sent > expected - 1) {
+      problems.push_back(
+          fmt::format("the sent mark ({}) is past the last input ({})", sent, expected - 1));
+    }
+  } catch (const StoreError& e) {
+    problems.push_back(fmt::format("reading the inputs: {}", e.what()));
+  }
+  return problems;
+}
+
+}  // namespace rapteam::journal

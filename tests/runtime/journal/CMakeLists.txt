@@ -1,0 +1,6 @@
+# The proxy's journal (issue 14): its SQLite file, refusals, inspect and check.
+if(TARGET rapteam::journal)
+  rapteam_add_test(journal_tests
+    SOURCES crash_team.cpp journal_test.cpp
+    LIBS rapteam::journal rapteam::testing rapteam::core_sqlite)
+endif()
