@@ -9,11 +9,18 @@ add_executable(rapteam
   test_command.cpp
   bench_command.cpp
   proxy_command.cpp
+  proxy_journal.cpp
   keys_command.cpp)
 target_link_libraries(rapteam PRIVATE rapteam::command rapteam::harness rapteam::net
                                       rapteam::net_tcp rapteam::net_mqtt fmt::fmt
                                       nlohmann_json::nlohmann_json)
 target_compile_definitions(rapteam PRIVATE RAPTEAM_VERSION="${PROJECT_VERSION}")
+# The proxy's journal (rapteam journal, rapteam proxy --journal) where SQLite is built.
+if(TARGET rapteam::journal)
+  target_sources(rapteam PRIVATE journal_command.cpp)
+  target_link_libraries(rapteam PRIVATE rapteam::journal)
+  target_compile_definitions(rapteam PRIVATE RAPTEAM_WITH_JOURNAL=1)
+endif()
 foreach(component IN ITEMS sdv camera rescue)
   string(TOUPPER ${component} upper)
   if(RAPTEAM_WITH_${upper})

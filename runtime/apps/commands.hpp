@@ -27,6 +27,9 @@ void add_bench_command(CLI::App& app);  // bench_command.cpp
 void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegistry> adapters);
 /// `rapteam keys`: the team CA and a TLS certificate per proxy (keys_command.cpp).
 void add_keys_command(CLI::App& app);
+/// `rapteam journal inspect|check FILE`: a proxy's journal (journal_command.cpp; builds with
+/// SQLite only, RAPTEAM_WITH_JOURNAL).
+void add_journal_command(CLI::App& app);
 
 /// The options of `rapteam run` for a team of one's own (--roster, --plans, --script;
 /// run_team_command.cpp), on the run subcommand of whichever component owns it (the rescue

@@ -73,6 +73,9 @@ int main(int argc, char** argv) {
   rapteam::cli::add_test_command(app);
   rapteam::cli::add_bench_command(app);
   rapteam::cli::add_keys_command(app);
+#if RAPTEAM_WITH_JOURNAL
+  rapteam::cli::add_journal_command(app);
+#endif
 #if RAPTEAM_WITH_SDV
   rapteam::cli::add_sdv_command(app);
 #endif

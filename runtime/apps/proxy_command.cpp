@@ -43,6 +43,7 @@
 #include <rapteam/top/loader.hpp>
 
 #include "commands.hpp"
+#include "proxy_journal.hpp"
 
 namespace rapteam::cli {
 
@@ -65,6 +66,7 @@ struct ProxyCommandOptions {
   std::string keys;        // --transport tcp: the folder `rapteam keys` wrote
   bool plain_tcp = false;  // --plain-tcp-for-loopback-benchmarks
   double failure_time = to_seconds(net::ReliableParams{}.failure_time);
+  ProxyJournalOptions journal;  // --journal FILE (proxy_journal.hpp)
 };
 
 [[noreturn]] void usage(const std::string& message) {
@@ -176,6 +178,7 @@ class CountingTransport final : public Transport {
 
 struct Running {
   std::unique_ptr<CountingTransport> transport;
+  std::unique_ptr<proxy::EventJournal> journal;  // outlives its proxy
   std::unique_ptr<proxy::Proxy> proxy;
 };
 
@@ -436,6 +439,9 @@ int run_proxies(const ProxyCommandOptions& o,
   if (o.proxies.empty()) {
     usage("name the proxies to run: --proxy ID (repeat it for several)");
   }
+  if (!o.journal.file.empty() && o.proxies.size() != 1) {
+    usage("--journal FILE is one proxy's journal: give exactly one --proxy with it");
+  }
   std::vector<std::string> files = {o.roster};
   for (const auto& p : o.plans) {
     if (!fs::is_directory(p)) {
@@ -541,8 +547,10 @@ int run_proxies(const ProxyCommandOptions& o,
     proxy::ProxyConfig config;
     config.id = id;
     config.team = team;
+    r.journal = open_proxy_journal(o.journal, id, *team);
     r.proxy = std::make_unique<proxy::Proxy>(
-        std::move(config), proxy::ProxyServices{executor, *r.transport, log}, std::move(adapter));
+        std::move(config), proxy::ProxyServices{executor, *r.transport, log, r.journal.get()},
+        std::move(adapter));
     running.push_back(std::move(r));
   }
 
@@ -703,6 +711,7 @@ void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegist
       "Run one or more proxies on the real clock, each with its RAP attached through the "
       "adapter registry, until SIGINT/SIGTERM, --duration or --until-idle");
   cmd->add_option("--roster", options->roster, "The team's roster (<Roster>)")->required();
+  add_proxy_journal_options(*cmd, options->journal);
   cmd->add_option("--plans", options->plans,
                   "Plan files, or folders whose *.xml plan files are all loaded")
       ->required();

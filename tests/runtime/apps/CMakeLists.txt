@@ -17,3 +17,11 @@ foreach(transport IN ITEMS memory tcp mqtt)
                    $<TARGET_FILE:rapteam> ${transport})
   set_tests_properties(proxy.processes.${transport} PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
 endforeach()
+
+# `rapteam journal` and `rapteam proxy --journal` (docs/journal.md).
+if(TARGET rapteam::journal)
+  rapteam_add_test(journal_cli_tests SOURCES journal_command_test.cpp
+    LIBS rapteam::journal rapteam::core_sqlite)
+  target_compile_definitions(journal_cli_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>")
+  add_dependencies(journal_cli_tests rapteam)
+endif()

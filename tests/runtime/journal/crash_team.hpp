@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -14,9 +15,19 @@
 #include <rapteam/journal/journal.hpp>
 #include <rapteam/testing/team_harness.hpp>
 
+namespace rapteam::proxy {
+/// GoogleTest prints a kind of input by its name.
+inline void PrintTo(Event::Kind kind, std::ostream* out) {
+  *out << to_string(kind);
+}
+}  // namespace rapteam::proxy
+
 namespace rapteam::testing {
 
 enum class CrashPoint { BeforeCommit, AfterCommit };
+inline void PrintTo(CrashPoint point, std::ostream* out) {
+  *out << (point == CrashPoint::BeforeCommit ? "before its commit" : "after its commit");
+}
 
 /// Thrown by a CrashingJournal where the proxy dies; the test catches it, as the process's death.
 struct SimulatedCrash {
