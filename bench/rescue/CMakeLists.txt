@@ -8,3 +8,9 @@ rapteam_add_benchmark(rapteam_rescue_sim_bench
 rapteam_add_benchmark(rapteam_rescue_team_bench
   SOURCES team_run_bench.cpp
   LIBS rapteam::rescue_team)
+
+# The journals of the default rescue run: their size and inputs (issue 14, docs/journal.md).
+if(TARGET rapteam::journal)
+  rapteam_add_benchmark(rapteam_rescue_journal_bench SOURCES journal_size_bench.cpp
+    LIBS rapteam::rescue_team rapteam::journal)
+endif()

@@ -16,3 +16,9 @@ rapteam_add_benchmark(net_bench
 rapteam_add_benchmark(net_mqtt_bench
   SOURCES mqtt_bench.cpp
   LIBS rapteam::net_mqtt rapteam::net_mqtt_testing)
+
+# A proxy's inputs per second with its journal off and on (NORMAL, FULL), and its recovery time.
+if(TARGET rapteam::journal)
+  rapteam_add_benchmark(journal_bench SOURCES journal_bench.cpp
+    LIBS rapteam::journal rapteam::harness)
+endif()

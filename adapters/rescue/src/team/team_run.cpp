@@ -156,6 +156,7 @@ TeamRun::TeamRun(ScenarioFile file, TeamRunOptions options)
   team_options.link.latency = rapteam::seconds(file_.team.link_latency_ms / 1000.0);
   team_options.params.max_asked = file_.team.max_asked;
   team_options.capabilities = capabilities_;
+  team_options.journals = options_.journals;
   team_ = std::make_unique<proxy::SimulatedTeam>(std::move(plans), std::move(roster), factory,
                                                  team_options);
   team_->transport().on_delivery([this](const Message& m) {

@@ -36,6 +36,8 @@ struct TeamRunOptions {
   /// Where a TerminalChief reads and writes (the chief mode "terminal" needs both).
   std::istream* terminal_in = nullptr;
   std::ostream* terminal_out = nullptr;
+  /// Each proxy's journal (docs/journal.md); unset: none (SimulatedTeamOptions::journals).
+  std::function<std::unique_ptr<proxy::EventJournal>(const top::RapSpec&)> journals;
 };
 
 /// The city and the team after one step.
