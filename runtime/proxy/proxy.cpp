@@ -28,9 +28,11 @@ ProxyConfig checked(ProxyConfig config) {
 
 }  // namespace
 
-// The Effects of the Semantics, routed to the injected seams. While an input is handled its
-// messages and RAP calls are buffered, so that they act only once the input is committed to the
-// journal (write-ahead); while the journal is replayed they are muted, because they acted before.
+// The Effects of the Semantics, routed to the injected seams. With a journal, while an input is
+// handled its messages and RAP calls are buffered, so that they act only once the input is
+// committed (write-ahead); while the journal is replayed they are muted, because they acted
+// before. Without a journal they act at once, as the rules make them (so an adapter that reads
+// RapContext::teammates() from inside offer() sees the state mid-settle, as it always did).
 class Proxy::Hooks final : public Effects {
  public:
   explicit Hooks(Proxy& proxy) : proxy_(proxy) {}
@@ -193,6 +195,11 @@ void Proxy::Hooks::send(Message message) {
     return;
   }
   message.from = proxy_.config_.id;
+  if (proxy_.services_.journal == nullptr) {
+    // Nothing to commit first: sent at once, as the rules make it.
+    proxy_.services_.transport.send(std::move(message));
+    return;
+  }
   impl.outbox.push_back(std::move(message));
   impl.actions.push_back(Impl::Action{impl.outbox.size() - 1, {}});
 }
@@ -200,6 +207,10 @@ void Proxy::Hooks::send(Message message) {
 void Proxy::Hooks::rap_call(std::function<void(RapAdapter&)> call) {
   Impl& impl = *proxy_.impl_;
   if (impl.replaying || !proxy_.adapter_) {
+    return;
+  }
+  if (proxy_.services_.journal == nullptr) {
+    call(*proxy_.adapter_);  // as sent: at once without a journal
     return;
   }
   impl.actions.push_back(Impl::Action{0, std::move(call)});
