@@ -24,3 +24,11 @@ add_test(NAME bench.allocate.transports
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bench_allocate_test.py
                  $<TARGET_FILE:rapteam>)
 set_tests_properties(bench.allocate.transports PROPERTIES TIMEOUT 90)
+
+# `rapteam journal` and `rapteam proxy --journal` (docs/journal.md).
+if(TARGET rapteam::journal)
+  rapteam_add_test(journal_cli_tests SOURCES journal_command_test.cpp
+    LIBS rapteam::journal rapteam::core_sqlite)
+  target_compile_definitions(journal_cli_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>")
+  add_dependencies(journal_cli_tests rapteam)
+endif()
