@@ -259,6 +259,10 @@ void Semantics::on_timer(const Timer& timer) {
       take_back_allocation(it->second);
       return;
     }
+    case Timer::Kind::CapabilityReport:
+      state_.capability_told.timer = 0;
+      communicate_capability();
+      return;
     case Timer::Kind::TimeLimit:
       if (auto* plan = state_.plans.find(timer.role.plan)) {
         time_limit_reached(*plan);

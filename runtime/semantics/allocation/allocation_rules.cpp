@@ -83,9 +83,11 @@ void Semantics::conclude(const RoleRef& role, bool accepted) {
   task.offer = 0;
   if (accepted) {
     if (task.level == 1) {
-      // Line 9: the RAP executes role r; the role-allocation role is done.
+      // Line 9: the RAP executes role r; the role-allocation role is done. The proxy that passed
+      // it here hears who took it, whatever it does (it counts the pass until then).
+      const RapId passed_by = task.passed_by;
       state_.tasks.erase(it);
-      take_role(*plan, index, {});
+      take_role(*plan, index, passed_by);
     } else {
       // Line 9 one level up: this proxy's RAP, an allocation expert, took the role-allocation
       // role and performs it.
@@ -204,7 +206,10 @@ void Semantics::wait_and_retry(AllocationTask& task) {
   auto [plan, index] = find_role(task.role);
   task.stage = Stage::Waiting;
   task.round_ended_at = effects_.now();
-  if (max_asked(team_of(*plan)).kind == top::MaxAsked::Kind::Infinite || task.own_rap_skipped) {
+  // A dropped role goes back to the team after the delay whatever maxAsked is ("Dropping" in
+  // docs/role-allocation.md): it must not wait for news that may never come.
+  if (max_asked(team_of(*plan)).kind == top::MaxAsked::Kind::Infinite || task.own_rap_skipped ||
+      task.dropped) {
     task.held = false;
     task.timer = effects_.schedule(recirculation_delay(*plan),
                                    Timer{Timer::Kind::RetryAllocation, task.role, 0});
@@ -434,6 +439,8 @@ void Semantics::reallocate_on_failure(const RoleRef& role, const std::string& re
   }
   log(LogLevel::Info, fmt::format("{} goes back to allocation: {}", role.str(), reason));
   clear_holder(*plan, index);
+  // Every member that may have heard who held it hears that it is open again: a member that
+  // still believed in the old holder would let that earlier claim win over the next holder's.
   for (const RapId& member : plan->members) {
     if (member != my_id()) {
       effects_.send(Message{{}, member, msg::RoleReleased{plan->id, role.label, my_id(), reason}});
@@ -495,6 +502,12 @@ void Semantics::on_allocation_pass(const RapId& from, const msg::AllocationPass&
     // even if this proxy has not heard yet.
     state.status = Status::Open;
   }
+  if (state.status == Status::Assigned && state.holder != my_id() &&
+      (state.holder == from || contains(pass.asked, state.holder))) {
+    // The holder this proxy knows let the role go: it was asked in this round (a RAP that gives
+    // a role up reallocates it with itself asked), so the pass is the news that it is open.
+    clear_holder(*plan, *index);
+  }
   if (state.status == Status::Assigned) {
     // Already filled: tell the sender, so that it stops counting on it.
     effects_.send(Message{
@@ -511,6 +524,7 @@ void Semantics::on_allocation_pass(const RapId& from, const msg::AllocationPass&
   task.level = pass.level;
   task.asked = pass.asked;
   task.round = pass.round;
+  task.passed_by = from;
   state_.tasks.emplace(role, std::move(task));
   push(TaskReady{role});
 }
@@ -721,6 +735,27 @@ std::optional<std::size_t> Semantics::select(const state::PlanInstance& plan, st
 
 // --- bookkeeping shared by the rules -------------------------------------------------------------
 
+bool Semantics::needs_holder(const state::PlanInstance& plan, const RapId& rap) const {
+  const std::size_t index = index_of(rap);
+  const auto& raps = team_.roster().raps();
+  if (index >= raps.size()) {
+    return false;
+  }
+  const top::RapSpec& spec = raps[index];
+  if (spec.allocation_expert) {
+    return true;
+  }
+  // Capable of any role of the plan: it may be offered this one, claim it, or allocate it among
+  // its peers, and a partner under an AND or a Sequence waits for the others' holders.
+  if (std::any_of(plan.plan->roles.begin(), plan.plan->roles.end(),
+                  [&](const top::RoleSpec& r) { return spec.capability(r.capability) > 0; })) {
+    return true;
+  }
+  return std::any_of(plan.roles.begin(), plan.roles.end(), [&](const state::RoleState& r) {
+    return r.status == Status::Assigned && r.holder == rap;
+  });
+}
+
 void Semantics::take_role(state::PlanInstance& plan, std::size_t role, const RapId& extra) {
   const TimePoint now = effects_.now();
   if (!resolve_conflict(plan, role, my_id(), now)) {
@@ -733,6 +768,7 @@ void Semantics::take_role(state::PlanInstance& plan, std::size_t role, const Rap
   if (role < plan.plan->roles.size()) {
     state_.me.roles.insert(ref);
     ++state_.counters.roles_accepted;
+    note_load_change(plan, role);  // the role-accepted below tells the members
   }
   push(RoleTaken{ref});
   send_role_accepted(plan, role, {}, extra);
@@ -796,6 +832,7 @@ void Semantics::release_own_role(state::PlanInstance& plan, std::size_t role, Re
   state.started = false;
   state.paused = false;
   if (domain && state_.me.roles.erase(ref) > 0) {
+    note_load_change(plan, role);  // every caller tells the members (docs/communication.md)
     push(OwnStateChanged{});
   }
 }
@@ -872,6 +909,7 @@ void Semantics::on_rap_progress(const RoleRef& role, double fraction, bool done)
     state.status = Status::Done;
     state.progress = 1.0;
     if (state_.me.roles.erase(role) > 0) {
+      note_load_change(*plan, index);  // "done" goes to the plan's members
       push(OwnStateChanged{});
     }
     open_sequence_successor(*plan, index, true);
@@ -894,6 +932,7 @@ void Semantics::on_rap_give_up(const RoleRef& role, const std::string& reason) {
   plan->roles[index].paused = false;
   const std::uint32_t load_before = expected_load(state_.me.index);
   if (state_.me.roles.erase(role) > 0) {
+    note_load_change(*plan, index);  // the role-released tells the members
     push(OwnStateChanged{});
   }
   reallocate_on_failure(role, reason.empty() ? "its RAP gave it up" : reason);
@@ -965,7 +1004,11 @@ void Semantics::on_rap_drop(const RoleRef& role) {
   task.holding = false;
   task.refused.clear();
   task.dropped = true;
+  // Dropping is this expert's "no" to the role-allocation role: when the role comes back up in
+  // the round that returns it to the team, the expert is not asked again while nothing changed
+  // ("Asking again").
   wait_and_retry(task);
+  note_refusal(role, task.level);  // after: the load it is noted with no longer counts this task
 }
 
 }  // namespace rapteam::proxy

@@ -22,6 +22,12 @@ Semantics::Decision Semantics::offer_to_rap(AllocationTask& task, state::PlanIns
   if (capability_of(state_.me.index, plan, role, task.level) <= 0.0) {
     return Decision::Rejected;
   }
+  // An expert who dropped this role-allocation role (on_rap_drop) said no to it, whoever
+  // accepts for him: it is not his again while nothing that may change his answer changed.
+  if (task.level >= 2 && state_.refusals.contains({task.role, task.level}) &&
+      !may_ask_again(task, plan, role)) {
+    return Decision::Rejected;
+  }
   const top::AutonomyPolicy& policy = state_.me.spec->autonomy;
   // Line 4: shouldRAPbeAsked?
   if (policy.mode != Mode::Autonomous) {

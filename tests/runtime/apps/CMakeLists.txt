@@ -17,3 +17,11 @@ foreach(transport IN ITEMS memory tcp mqtt)
                    $<TARGET_FILE:rapteam> ${transport})
   set_tests_properties(proxy.processes.${transport} PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
 endforeach()
+
+# The default rescue run's message budget (issue 11): messages per allocated role.
+rapteam_add_test(message_budget_tests
+  SOURCES message_budget_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(message_budget_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>"
+                           RAPTEAM_WITH_RESCUE=$<BOOL:${RAPTEAM_WITH_RESCUE}>)
+add_dependencies(message_budget_tests rapteam)

@@ -14,6 +14,7 @@ rapteam_add_test(plan_semantics_tests
     proxy_test.cpp
     allocation_experts_test.cpp
     peer_failure_test.cpp
+    message_economy_test.cpp
   LIBS rapteam::testing)
 
 # The adapter registry and its manifests (and the harness built through it).

@@ -37,14 +37,15 @@ const RoleRef kPrimary{"Fight Fire[location=b3]", "Primary"};
 
 class Communication : public PlanTest {
  protected:
-  /// Capability reports sent when brigade-1 takes a fire (its load changes), under `costs`.
+  /// Capability reports sent when brigade-1 reports a new capability, under `costs`. (Before
+  /// issue 11 this took a fire and counted the load report; a load change the role-accepted
+  /// already told the members is no news now, MessageEconomy.ALoadChange...)
   std::uint64_t capability_reports(const std::string& costs) {
     load(roster_with_costs(costs), kFightFire);
     settle();
     const std::uint64_t before = messages(MessageType::CapabilityInfo);
-    sense("observer", fire("b3"));
+    team().proxy("brigade-1").context().report_capability("FightFire", 0.5);
     settle();
-    EXPECT_EQ(holder("observer", "Fight Fire", at("b3"), "Primary"), "brigade-1");
     return messages(MessageType::CapabilityInfo) - before;
   }
 
@@ -64,7 +65,7 @@ class Communication : public PlanTest {
   }
 };
 
-// Four teammates hear a capability report: 1 x 20 > 4 x 1 says tell them, one message each.
+// Four teammates hear a capability report: 1 x 1 x 20 > 4 x 1 says tell them, one message each.
 TEST_F(Communication, CapabilityIsToldOnlyWhenMiscoordinationCostsMore) {
   EXPECT_EQ(capability_reports(R"(CostOfMessage="1" CostOfMiscoordination="20" PUnknown="1")"), 4u);
 }

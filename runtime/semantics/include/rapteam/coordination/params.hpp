@@ -27,6 +27,11 @@ struct Params {
   /// holder is known, or for this long.
   Duration pass_memory = std::chrono::seconds(30);
 
+  /// CapabilityInformation is rate-bounded per proxy: after a report, the next one goes no sooner
+  /// than this (a change in between is weighed again, and sent if still worth it, when the
+  /// interval ends). docs/communication.md, "communicate?".
+  Duration capability_interval = std::chrono::seconds(10);
+
   /// How many changes one event may cause before the proxy stops with an error: the bound on
   /// "until nothing changes" (architecture: a plan set that never settles stops clearly).
   std::size_t settle_bound = 100000;

@@ -31,7 +31,8 @@ struct AllocationTask {
   RoleRef role;
   std::uint32_t level = 1;
   std::vector<RapId> asked;  ///< asked(r) at this level, in order
-  std::uint32_t round = 0;   ///< maxAsked = infinite: completed rounds of the capable RAPs
+  RapId passed_by;  ///< the proxy that passed it here (it counts the pass until it hears back)
+  std::uint32_t round = 0;  ///< maxAsked = infinite: completed rounds of the capable RAPs
   Stage stage = Stage::Deciding;
   OfferId offer = 0;
   Executor::TimerId timer = 0;
@@ -83,6 +84,18 @@ struct AbsentPeer {
   std::set<std::string> plans;  ///< active plans it was dropped from as a member
 };
 
+/// CapabilityInformation (communicate_capability): what this proxy last told its teams, so that
+/// the news of a later change is measured against what they know (docs/communication.md).
+struct CapabilityTold {
+  bool sent = false;  ///< a report went out
+  CapabilityReport report;
+  TimePoint at{};
+  /// The roles whose holding by its RAP changed since the report: the members that need their
+  /// holder heard it from the role messages (role-accepted, role-released, done, plan-ended).
+  std::set<RoleRef> load_roles;
+  Executor::TimerId timer = 0;  ///< the rate bound's timer, when a change waits for it
+};
+
 struct ProxyState {
   explicit ProxyState(std::set<std::string, std::less<>> indexed_fields)
       : beliefs(std::move(indexed_fields)) {}
@@ -96,6 +109,7 @@ struct ProxyState {
   /// The offers its RAP declined, by role and level (level 1: the domain role).
   std::map<std::pair<RoleRef, std::uint32_t>, Refusal> refusals;
   OfferId next_offer = 1;
+  CapabilityTold capability_told;
   ProxyCounters counters;
   /// Teammates believed failed, by id (Semantics::on_peer_failed).
   std::map<RapId, AbsentPeer> absent;

@@ -177,11 +177,12 @@ namespace rapteam::proxy {
 /// A timer the semantics set.
 struct Timer {
   enum class Kind {
-    OfferTimeout,     ///< transfer of control: the RAP did not answer (Algorithm 2)
-    RetryAllocation,  ///< a waiting role-allocation role tries again
-    PerformTimeout,   ///< an expert RAP did not act on an allocation role in time
-    TimeLimit,        ///< a plan's time limit ran out
-    DecisionTimeout,  ///< nobody answered a plan's time-limit question
+    OfferTimeout,      ///< transfer of control: the RAP did not answer (Algorithm 2)
+    RetryAllocation,   ///< a waiting role-allocation role tries again
+    PerformTimeout,    ///< an expert RAP did not act on an allocation role in time
+    TimeLimit,         ///< a plan's time limit ran out
+    DecisionTimeout,   ///< nobody answered a plan's time-limit question
+    CapabilityReport,  ///< the capability rate bound's interval ended
   };
   Kind kind;
   RoleRef role;  ///< for role timers; plan-only timers use role.plan
@@ -298,9 +299,16 @@ class Semantics {
   void apply_time_limit_default(state::PlanInstance& plan);
   void continue_after_time_limit(state::PlanInstance& plan);
   void communicate_capability();
+  /// How much `now` is news to `recipients` against the last report (CapabilityTold), in [0, 1]:
+  /// the p_unknown weight communicate? gives a capability report (docs/communication.md).
+  double capability_news(const CapabilityReport& now,
+                         const std::vector<std::size_t>& recipients) const;
+  /// Its RAP's load changed by `role`: the role messages tell the members that need its holder.
+  void note_load_change(const state::PlanInstance& plan, std::size_t role);
   void communicate_progress(const state::PlanInstance& plan, std::size_t role, bool done);
-  /// communicate? (STEAM's rule): p_unknown x cost_of_miscoordination > recipients x cost.
-  bool communicate(const top::TeamSpec* team, std::size_t recipients) const;
+  /// communicate? (STEAM's rule): p_unknown x news x cost_of_miscoordination > recipients x
+  /// cost_of_message; `news` in [0, 1] is how likely the recipients do not know it yet.
+  bool communicate(const top::TeamSpec* team, std::size_t recipients, double news = 1.0) const;
 
   // Role allocation (Algorithm 3) ----------------------------------------------------------------
   void allocate(const RoleRef& role);
@@ -389,6 +397,10 @@ class Semantics {
   void drop_task(const RoleRef& role, RevokeReason reason);
   void send_role_accepted(const state::PlanInstance& plan, std::size_t role,
                           std::vector<RapId> told, const RapId& extra);
+  /// Whether the teammate `rap` acts on who holds the roles of `plan`: it can do a role of the
+  /// plan, it is an allocation expert, or it holds a role of the plan. A change of this RAP's
+  /// load by such a role is news to it unless the role messages reached it (capability_news).
+  bool needs_holder(const state::PlanInstance& plan, const RapId& rap) const;
   /// Relays a teammate's RoleAccepted to the members it did not reach.
   void send_role_accepted_as(const state::PlanInstance& plan, const msg::RoleAccepted& m,
                              const RapId& from);

@@ -1,0 +1,37 @@
+// The message budget of the default rescue run (issue 11, section 2). The issue's target is 20
+// messages per allocated role; the runtime reaches 52 today (89 before the capability news rule,
+// docs/communication.md "Only news"), so the budget is 55: the test fails when proxies become
+// chattier than that. Lower kBudgetPerAllocatedRole as the remaining types (role-accepted,
+// role-released, allocation-pass) are made cheaper. Runs `rapteam run --json --no-db` as a user
+// would (about half a second in a release build, a few seconds under the sanitizers) and reads the
+// summary's counts; a change that makes proxies chattier fails here, with the counts per message
+// type in the failure message.
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli.hpp"
+
+namespace {
+
+constexpr double kBudgetPerAllocatedRole = 55.0;
+
+TEST(MessageBudget, TheDefaultRescueRunStaysWithinItsMessagesPerAllocatedRole) {
+#if RAPTEAM_WITH_RESCUE
+  const auto r = rapteam::cli_test::run_cli("run --json --no-db");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto summary = nlohmann::json::parse(r.out);
+  const auto roles = summary.at("roles_allocated").get<std::uint64_t>();
+  const auto messages = summary.at("messages").get<std::uint64_t>();
+  ASSERT_GT(roles, 0u) << "the default run allocated no role";
+  const double per_role = static_cast<double>(messages) / static_cast<double>(roles);
+  EXPECT_LE(per_role, kBudgetPerAllocatedRole)
+      << messages << " messages for " << roles << " allocated roles; by type "
+      << summary.at("messages_by_type").dump();
+#else
+  GTEST_SKIP() << "built without the rescue component (RAPTEAM_WITH_RESCUE=OFF)";
+#endif
+}
+
+}  // namespace
