@@ -502,12 +502,6 @@ void Semantics::on_allocation_pass(const RapId& from, const msg::AllocationPass&
     // even if this proxy has not heard yet.
     state.status = Status::Open;
   }
-  if (state.status == Status::Assigned && state.holder != my_id() &&
-      (state.holder == from || contains(pass.asked, state.holder))) {
-    // The holder this proxy knows let the role go: it was asked in this round (a RAP that gives
-    // a role up reallocates it with itself asked), so the pass is the news that it is open.
-    clear_holder(*plan, *index);
-  }
   if (state.status == Status::Assigned) {
     // Already filled: tell the sender, so that it stops counting on it.
     effects_.send(Message{

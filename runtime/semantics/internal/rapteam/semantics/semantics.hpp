@@ -55,7 +55,11 @@
 //                            Communication.CapabilityIsToldOnlyWhenMiscoordinationCostsMore,
 //                            Communication.ProgressIsToldOnlyWhenMiscoordinationCostsMore,
 //                            Communication.DoneIsToldWhateverTheCost
-//     communicate_capability CapabilityInformation, sent when communicate? says so (same tests)
+//     communicate_capability CapabilityInformation, sent when communicate? weighs its news
+//                            (capability_news) above the messages' cost, at most once per
+//                            capability_interval. MessageEconomy.ALoadChangeTheRoleMessages...,
+//                            MessageEconomy.AStateChangeIsReportedOnlyWhenItMovesTheCapability...,
+//                            MessageEconomy.CapabilityReportsAreRateBoundedPerProxyAndTheLast...
 //     communicate_progress   RoleProgress, sent when communicate? says so (done always; same tests)
 //   Role allocation (section 4, Algorithm 3)
 //     allocate               an unassigned role gets a role-allocation role held here (lines 1-4)
