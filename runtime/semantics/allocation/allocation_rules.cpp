@@ -442,7 +442,7 @@ void Semantics::reallocate_on_failure(const RoleRef& role, const std::string& re
   // Every member that may have heard who held it hears that it is open again: a member that
   // still believed in the old holder would let that earlier claim win over the next holder's.
   for (const RapId& member : plan->members) {
-    if (member != my_id()) {
+    if (member != my_id() && needs_holder(*plan, member)) {
       effects_.send(Message{{}, member, msg::RoleReleased{plan->id, role.label, my_id(), reason}});
     }
   }
@@ -606,7 +606,15 @@ std::optional<std::size_t> Semantics::select(const state::PlanInstance& plan, st
     return std::binary_search(excluded.begin(), excluded.end(), rap);
   };
   const std::size_t team_size = raps.size();
-  const std::size_t rotation = stable_hash(plan.id, plan.label(role)) % team_size;
+  // The rotation starts at the plan's rendezvous teammate (establish), the same in every proxy:
+  // in a team the plan is not announced to, a holder found there already knows the plan and is
+  // where claims meet, so its role-accepted goes only to the proxy that passed it the role
+  // (docs/communication.md, "Only news").
+  const auto& team_members = team_.roster().members(plan.plan->team);
+  const std::size_t rotation =
+      team_members.empty()
+          ? stable_hash(plan.id, plan.label(role)) % team_size
+          : team_members[stable_hash(plan.id, plan.plan->team) % team_members.size()];
   // Distance from the rotation point in roster order: the tie-breaker among equal scores.
   auto distance = [&](std::size_t rap) { return (rap + team_size - rotation) % team_size; };
   auto is_free = [&](std::size_t rap) {
@@ -736,7 +744,9 @@ bool Semantics::needs_holder(const state::PlanInstance& plan, const RapId& rap) 
     return false;
   }
   const top::RapSpec& spec = raps[index];
-  if (spec.allocation_expert) {
+  // The proxy this one heard of the plan from: its instantiator, which, like the proxy that
+  // passed a role here (send_role_accepted's `extra`), follows its allocation.
+  if (spec.allocation_expert || rap == plan.known_from) {
     return true;
   }
   // Capable of any role of the plan: it may be offered this one, claim it, or allocate it among
@@ -745,9 +755,16 @@ bool Semantics::needs_holder(const state::PlanInstance& plan, const RapId& rap) 
                   [&](const top::RoleSpec& r) { return spec.capability(r.capability) > 0; })) {
     return true;
   }
-  return std::any_of(plan.roles.begin(), plan.roles.end(), [&](const state::RoleState& r) {
-    return r.status == Status::Assigned && r.holder == rap;
-  });
+  if (std::any_of(plan.roles.begin(), plan.roles.end(), [&](const state::RoleState& r) {
+        return r.status == Status::Assigned && r.holder == rap;
+      })) {
+    return true;
+  }
+  // In a team the plan is not announced to (establish), the teammate where simultaneous
+  // instantiations meet resolves their claims.
+  const auto& members = team_.roster().members(plan.plan->team);
+  return members.size() > 1 && !communicate(team_of(plan), members.size() - 1) &&
+         members[stable_hash(plan.id, plan.plan->team) % members.size()] == index;
 }
 
 void Semantics::take_role(state::PlanInstance& plan, std::size_t role, const RapId& extra) {
@@ -861,7 +878,7 @@ void Semantics::send_role_accepted(const state::PlanInstance& plan, std::size_t 
                                    std::vector<RapId> told, const RapId& extra) {
   std::vector<RapId> recipients;
   for (const RapId& member : plan.members) {
-    if (member != my_id() && !contains(told, member)) {
+    if (member != my_id() && !contains(told, member) && needs_holder(plan, member)) {
       recipients.push_back(member);
     }
   }

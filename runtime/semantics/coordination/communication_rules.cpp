@@ -34,7 +34,10 @@ void Semantics::note_load_change(const state::PlanInstance& plan, std::size_t ro
 double Semantics::capability_news(const CapabilityReport& now,
                                   const std::vector<std::size_t>& recipients) const {
   const CapabilityTold& told = state_.capability_told;
-  const CapabilityReport before = told.sent ? told.report : CapabilityReport{};
+  if (!told.sent) {
+    return 1.0;  // a first report: the teammates know nothing of this RAP yet
+  }
+  const CapabilityReport& before = told.report;
   if (now.available != before.available || now.capabilities != before.capabilities) {
     return 1.0;
   }
@@ -84,8 +87,8 @@ double Semantics::capability_news(const CapabilityReport& now,
         continue;
       }
       const double c_now = capabilities_.capability({me, known, capability, plan, state_.beliefs});
-      const double c_told = capabilities_.capability(
-          {me, told.sent ? &as_told : nullptr, capability, plan, state_.beliefs});
+      const double c_told =
+          capabilities_.capability({me, &as_told, capability, plan, state_.beliefs});
       if (std::isfinite(c_now) && std::isfinite(c_told)) {
         news = std::max(news, std::min(1.0, std::abs(c_now - c_told)));
       }
@@ -101,7 +104,7 @@ void Semantics::communicate_capability() {
   const top::RapSpec& me = *state_.me.spec;
   CapabilityTold& told = state_.capability_told;
   const TimePoint now = effects_.now();
-  if (told.sent && now - told.at < params_.capability_interval) {
+  if ((told.sent || told.experts_sent) && now - told.at < params_.capability_interval) {
     if (told.timer == 0) {
       told.timer = effects_.schedule(told.at + params_.capability_interval - now,
                                      Timer{Timer::Kind::CapabilityReport, {}, 0});
@@ -117,41 +120,59 @@ void Semantics::communicate_capability() {
     report.capabilities = own->capabilities;
     report.state = own->state;
   }
-  std::vector<std::size_t> recipients;
+  // Teammates that decide allocations (the roster's allocation experts: the fire chief) see the
+  // team only through these reports, so any change is news to them; to the others, a change is
+  // news as far as it moves what they compute from it (capability_news). A first report is
+  // always news: nobody knows anything of this RAP yet.
+  const auto& raps = team_.roster().raps();
+  std::vector<std::size_t> experts;
+  std::vector<std::size_t> peers;
   std::set<std::size_t> listed;
   for (const std::string& team_name : me.teams) {
     const auto& members = team_.roster().members(team_name);
     const std::size_t others = members.size() - (members.empty() ? 0 : 1);
+    const top::TeamSpec* team = team_.roster().find_team(team_name);
     // Decide on the count first: a team of thousands is not listed for a report never sent.
-    if (others == 0 || !communicate(team_.roster().find_team(team_name), others)) {
+    if (others == 0 || !communicate(team, others)) {
       continue;
     }
-    std::vector<std::size_t> team_recipients;
+    std::vector<std::size_t> team_experts;
+    std::vector<std::size_t> team_peers;
     for (std::size_t rap : members) {
-      if (rap != state_.me.index) {
-        team_recipients.push_back(rap);
+      if (rap != state_.me.index && !listed.contains(rap)) {
+        (raps[rap].allocation_expert ? team_experts : team_peers).push_back(rap);
       }
     }
-    if (!communicate(team_.roster().find_team(team_name), others,
-                     capability_news(report, team_recipients))) {
-      continue;
+    const double expert_news = !told.experts_sent || report != told.experts_report ? 1.0 : 0.0;
+    if (!team_experts.empty() && communicate(team, team_experts.size(), expert_news)) {
+      experts.insert(experts.end(), team_experts.begin(), team_experts.end());
+      listed.insert(team_experts.begin(), team_experts.end());
     }
-    for (std::size_t rap : team_recipients) {
-      if (listed.insert(rap).second) {
-        recipients.push_back(rap);
-      }
+    if (!team_peers.empty() &&
+        communicate(team, team_peers.size(), capability_news(report, team_peers))) {
+      peers.insert(peers.end(), team_peers.begin(), team_peers.end());
+      listed.insert(team_peers.begin(), team_peers.end());
     }
   }
-  if (recipients.empty()) {
+  if (experts.empty() && peers.empty()) {
     return;
   }
-  for (std::size_t rap : recipients) {
-    effects_.send(Message{{}, team_.roster().raps()[rap].id, msg::CapabilityInfo{report}});
+  for (std::size_t rap : experts) {
+    effects_.send(Message{{}, raps[rap].id, msg::CapabilityInfo{report}});
   }
-  told.sent = true;
-  told.report = std::move(report);
+  for (std::size_t rap : peers) {
+    effects_.send(Message{{}, raps[rap].id, msg::CapabilityInfo{report}});
+  }
   told.at = now;
-  told.load_roles.clear();
+  if (!experts.empty()) {
+    told.experts_sent = true;
+    told.experts_report = report;
+  }
+  if (!peers.empty()) {
+    told.sent = true;
+    told.report = std::move(report);
+    told.load_roles.clear();
+  }
 }
 
 // RoleProgress: progress goes to the plan's members when communicate? says so; "done" always

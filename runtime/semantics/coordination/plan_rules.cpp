@@ -231,6 +231,7 @@ state::PlanInstance* Semantics::join(const PlanDescriptor& descriptor, const Rap
   instance.parent = descriptor.parent;
   instance.members.insert(descriptor.members.begin(), descriptor.members.end());
   instance.members.insert(from);
+  instance.known_from = from;
   instance.member = member;
   if (member) {
     instance.members.insert(my_id());

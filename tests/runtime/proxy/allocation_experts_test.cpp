@@ -208,6 +208,31 @@ TEST_F(AllocationExperts, ADroppedRoleNobodyTakesIsHeldInAllocationUntilATeammat
   EXPECT_EQ(holder("desk", "Pack Order", of("o2"), "Packer"), "packer");
 }
 
+// Before issue 11 a dropped role under a finite maxAsked was held for news that may never come:
+// with nothing else happening it never went back to the team.
+TEST_F(AllocationExperts, ADroppedRoleGoesBackToTheTeamAfterTheDelayWithoutWaitingForNews) {
+  load(warehouse_roster("ask"), kPackOrder);
+  packer_busy_and_o2_held();
+  const std::uint64_t passes = messages(MessageType::AllocationPass);
+  rap("supervisor").drop(packing("o2"));
+  advance(std::chrono::milliseconds(1500));  // nothing else happens
+  EXPECT_GT(messages(MessageType::AllocationPass), passes)
+      << "the dropped role was passed to the packer after the recirculation delay";
+  EXPECT_TRUE(plan("desk", "Pack Order", of("o2"))->active());
+}
+
+// Before issue 11 the expert's drop was not his "no": when the returned role escalated again
+// with nothing changed, he was asked it again at every recirculation.
+TEST_F(AllocationExperts, AnExpertWhoDroppedARoleIsNotAskedItAgainWhileNothingChanged) {
+  load(warehouse_roster("ask"), kPackOrder);
+  packer_busy_and_o2_held();
+  rap("supervisor").drop(packing("o2"));
+  advance(std::chrono::seconds(10));
+  EXPECT_EQ(rap("supervisor").told().size(), 1u) << "asked once, before the drop";
+  EXPECT_TRUE(rap("supervisor").holding(RoleKind::Allocation).empty());
+  EXPECT_TRUE(plan("desk", "Pack Order", of("o2"))->active());
+}
+
 // --- Assignments stay inside the plan's team (item 9) -------------------------------------------
 
 TEST_F(AllocationExperts, AnAssignmentToARapOutsideThePlansTeamIsRefusedWithAReason) {

@@ -2,8 +2,11 @@
 // CapabilityInformation goes when communicate? weighs its news (against the last report) above
 // the cost of the messages, at most once per capability interval per proxy; role-released and
 // plan-ended go only to members who may not know. On the deterministic in-process transport.
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -44,21 +47,77 @@ class MessageEconomy : public PlanTest {
     options.team.trace = true;
     load(rescue_roster("100%"), kFightFire, std::move(options));
     settle();
+    team().team().transport().on_delivery([this](const Message& m) {
+      delivered_.push_back(std::string(to_string(m.type())) + " " + m.from + "->" + m.to);
+    });
   }
   void report_distance(const std::string& rap, double d) {
     team().proxy(rap).context().report_state({Field{"d", d}});
   }
+  /// The receivers of the messages of `type` delivered since the last call, sorted.
+  std::vector<std::string> receivers(MessageType type) {
+    const std::string prefix = std::string(to_string(type)) + " ";
+    std::vector<std::string> out;
+    for (const std::string& line : delivered_) {
+      if (line.rfind(prefix, 0) == 0) {
+        out.push_back(line.substr(line.find("->") + 2));
+      }
+    }
+    delivered_.clear();
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+ private:
+  std::vector<std::string> delivered_;
 };
 
-// Before: a brigade that took a fire sent a capability report with its new load to the four
-// teammates the role-accepted had just told.
-TEST_F(MessageEconomy, ALoadChangeTheRoleMessagesAlreadyToldIsNotReportedAgain) {
-  load_team();
+using Receivers = std::vector<std::string>;
+
+// The rule reverted from main (issue 11) weighed a first report against an empty one and found
+// a state change that moved no capability no news: no brigade's position ever reached the chief.
+TEST_F(MessageEconomy, ATeammatesFirstReportIsNewsToEveryTeammate) {
+  HarnessOptions options;
+  options.team.capabilities = std::make_shared<DistanceModel>();
+  load_team(std::move(options));
+  report_distance("brigade-2", 50.0);  // no plan: no capability it reports moves
+  settle();
+  EXPECT_EQ(receivers(MessageType::CapabilityInfo),
+            (Receivers{"brigade-1", "brigade-3", "chief", "observer"}));
+}
+
+// An allocation expert (the chief) sees the team only through capability reports: every change
+// of a teammate's state is news to him, even one that barely moves a capability.
+TEST_F(MessageEconomy, AnAllocationExpertHearsEveryStateChangeTheOthersDoNot) {
+  HarnessOptions options;
+  options.team.capabilities = std::make_shared<DistanceModel>();
+  load_team(std::move(options));
+  report_distance("brigade-2", 50.0);
+  settle();
+  receivers(MessageType::CapabilityInfo);
   sense("observer", fire("b3"));
   settle();
   ASSERT_EQ(holder("observer", "Fight Fire", at("b3"), "Primary"), "brigade-1");
-  EXPECT_EQ(messages(MessageType::CapabilityInfo), 0u);
-  EXPECT_GE(messages(MessageType::RoleAccepted), 4u) << "the members heard it from the claim";
+  receivers(MessageType::CapabilityInfo);
+  advance(std::chrono::seconds(20));
+  report_distance("brigade-2", 45.0);  // 0.3 -> 0.33: no news to the brigades
+  settle();
+  EXPECT_EQ(receivers(MessageType::CapabilityInfo), (Receivers{"chief"}));
+}
+
+// Before: a brigade that took a fire sent a capability report with its new load to the four
+// teammates the role-accepted had just told. Only the chief, whom the role messages do not tell
+// everything (he allocates by the whole team's state), hears it now.
+TEST_F(MessageEconomy, ALoadChangeTheRoleMessagesAlreadyToldGoesOnlyToTheExperts) {
+  load_team();
+  team().proxy("brigade-1").context().report_capability("FightFire", 0.9);
+  settle();
+  ASSERT_EQ(receivers(MessageType::CapabilityInfo).size(), 4u);
+  advance(std::chrono::seconds(20));
+  sense("observer", fire("b3"));
+  settle();
+  ASSERT_EQ(holder("observer", "Fight Fire", at("b3"), "Primary"), "brigade-1");
+  EXPECT_EQ(receivers(MessageType::CapabilityInfo), (Receivers{"chief"}));
   // The observer still knows brigade-1 is busy: a second fire goes to brigade-2 first.
   sense("observer", fire("b4"));
   settle();
@@ -75,30 +134,45 @@ TEST_F(MessageEconomy, ACapabilityChangeIsNewsToEveryTeammate) {
   EXPECT_EQ(holder("observer", "Fight Fire", at("b3"), "Primary"), "brigade-3");
 }
 
-// With four recipients and the default costs (1 x news x 20 > 4 x 1), a state change is worth a
-// report when it moves the RAP's capability for an active plan's role by more than 0.2.
+// With three brigades to tell and the default costs (1 x news x 20 > 3 x 1), a state change is
+// worth a report to them when it moves the RAP's capability for an active plan's role by more
+// than 0.15; the chief hears every change.
 TEST_F(MessageEconomy, AStateChangeIsReportedOnlyWhenItMovesTheCapabilityEnough) {
   HarnessOptions options;
   options.team.capabilities = std::make_shared<DistanceModel>();
   load_team(std::move(options));
-  report_distance("brigade-2", 50.0);
-  settle();
-  EXPECT_EQ(messages(MessageType::CapabilityInfo), 0u) << "no plan: no role it could miss";
-
   sense("observer", fire("b3"));
   settle();
   ASSERT_EQ(holder("observer", "Fight Fire", at("b3"), "Primary"), "brigade-1");
-  const std::uint64_t before = messages(MessageType::CapabilityInfo);
-  report_distance("brigade-2", 10.0);  // 0.6 told (nothing reported) -> 0.54: no news
+  report_distance("brigade-2", 10.0);  // a first report
   settle();
-  EXPECT_EQ(messages(MessageType::CapabilityInfo), before);
-  report_distance("brigade-2", 60.0);  // 0.6 -> 0.24: news
+  EXPECT_EQ(receivers(MessageType::CapabilityInfo).size(), 4u);
+  advance(std::chrono::seconds(20));
+  report_distance("brigade-2", 15.0);  // 0.54 -> 0.51: news to the chief only
   settle();
-  EXPECT_EQ(messages(MessageType::CapabilityInfo), before + 4u);
-  advance(std::chrono::seconds(60));
-  report_distance("brigade-2", 70.0);  // 0.24 told -> 0.18: no news
+  EXPECT_EQ(receivers(MessageType::CapabilityInfo), (Receivers{"chief"}));
+  advance(std::chrono::seconds(20));
+  report_distance("brigade-2", 60.0);  // 0.54 told -> 0.24: news
   settle();
-  EXPECT_EQ(messages(MessageType::CapabilityInfo), before + 4u);
+  EXPECT_EQ(receivers(MessageType::CapabilityInfo),
+            (Receivers{"brigade-1", "brigade-3", "chief", "observer"}));
+}
+
+// Only news (docs/communication.md): a member that cannot do a role of the plan, allocates none
+// and holds none (the observer) does not act on who holds its roles; role-accepted and
+// role-released go to the members that do.
+TEST_F(MessageEconomy, RoleClaimsAndReleasesGoOnlyToMembersThatActOnTheHolder) {
+  load_team();
+  sense("brigade-1", fire("b3"));
+  settle();
+  ASSERT_EQ(holder("brigade-2", "Fight Fire", at("b3"), "Primary"), "brigade-1");
+  EXPECT_EQ(receivers(MessageType::RoleAccepted), (Receivers{"brigade-2", "brigade-3", "chief"}));
+  EXPECT_FALSE(holder("observer", "Fight Fire", at("b3"), "Primary"));
+  rap("brigade-1").give_up(kPrimary, "tank empty");
+  settle();
+  const Receivers released = receivers(MessageType::RoleReleased);
+  EXPECT_EQ(released, (Receivers{"brigade-2", "brigade-3", "chief"}));
+  EXPECT_EQ(holder("chief", "Fight Fire", at("b3"), "Primary"), "brigade-2");
 }
 
 TEST_F(MessageEconomy, CapabilityReportsAreRateBoundedPerProxyAndTheLastChangeStillGoes) {

@@ -51,6 +51,10 @@ struct PlanInstance {
   std::set<RapId> members;  ///< known members of the joint commitment (sorted: deterministic)
   bool member = false;      ///< whether this proxy takes part (and must be told when it ends)
   bool instantiated_here = false;
+  /// The teammate this proxy first heard of the plan from (its instantiator, when the plan was
+  /// announced); empty if it was instantiated here. It hears who holds the plan's roles
+  /// (Semantics::needs_holder).
+  RapId known_from;
   std::optional<Termination> ended;    ///< set once the joint commitment ended
   std::uint64_t ended_at_version = 0;  ///< the blackboard version when it ended
   TimePoint started_at{};

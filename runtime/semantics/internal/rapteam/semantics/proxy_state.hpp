@@ -87,8 +87,10 @@ struct AbsentPeer {
 /// CapabilityInformation (communicate_capability): what this proxy last told its teams, so that
 /// the news of a later change is measured against what they know (docs/communication.md).
 struct CapabilityTold {
-  bool sent = false;  ///< a report went out
-  CapabilityReport report;
+  bool sent = false;        ///< a report went out to the teammates that are not allocation experts
+  CapabilityReport report;  ///< the last of those
+  bool experts_sent = false;        ///< a report went out to the allocation experts
+  CapabilityReport experts_report;  ///< the last of those
   TimePoint at{};
   /// The roles whose holding by its RAP changed since the report: the members that need their
   /// holder heard it from the role messages (role-accepted, role-released, done, plan-ended).

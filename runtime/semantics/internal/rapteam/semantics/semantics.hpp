@@ -57,7 +57,10 @@
 //                            Communication.DoneIsToldWhateverTheCost
 //     communicate_capability CapabilityInformation, sent when communicate? weighs its news
 //                            (capability_news) above the messages' cost, at most once per
-//                            capability_interval. MessageEconomy.ALoadChangeTheRoleMessages...,
+//                            capability_interval; any change is news to allocation experts, a
+//                            first report to everyone. MessageEconomy.ATeammatesFirstReportIs...,
+//                            MessageEconomy.AnAllocationExpertHearsEveryStateChangeTheOthers...,
+//                            MessageEconomy.ALoadChangeTheRoleMessagesAlreadyToldGoesOnlyTo...,
 //                            MessageEconomy.AStateChangeIsReportedOnlyWhenItMovesTheCapability...,
 //                            MessageEconomy.CapabilityReportsAreRateBoundedPerProxyAndTheLast...
 //     communicate_progress   RoleProgress, sent when communicate? says so (done always; same tests)
@@ -96,7 +99,9 @@
 //     return_to_team         dropping: after RecirculationDelay the dropped role is passed to the
 //                            most able capable RAP, a new round (Algorithm 3, lines 1-4)
 //                            AllocationExperts.ADroppedRoleGoesBackToTheTeamAfterTheRecirculation...,
-//                            AllocationExperts.ADroppedRoleNobodyTakesComesBackToTheExpert...
+//                            AllocationExperts.ADroppedRoleNobodyTakesComesBackToTheExpert...,
+//                            AllocationExperts.ADroppedRoleGoesBackToTheTeamAfterTheDelayWithout...,
+//                            AllocationExperts.AnExpertWhoDroppedARoleIsNotAskedItAgainWhile...
 //     take_back_allocation   the expert's transfer of control: its RAP did not act in time, the
 //                            proxy performs the allocation as an autonomous expert would, once
 //                            Autonomy.AnAskThenDecideExpertWhoDoesNotActHasItsProxyAssign
@@ -109,7 +114,9 @@
 //                            Allocation.ARapThatGivesItsRoleUpLaterHasItReallocated,
 //                            Allocation.AFailedRapIsNotChosenAgain
 //     resolve_claim          role-accepted from a teammate: STEAM's one holder per role - the
-//                            winning claim is recorded and relayed, a losing claimant is told
+//                            winning claim is recorded and relayed (to the members that need the
+//                            holder, needs_holder), a losing claimant is told
+//                            MessageEconomy.RoleClaimsAndReleasesGoOnlyToMembersThatActOnThe...,
 //                            Instantiation.TwoProxiesThatSeeTheSameFireAtOnceEndUpWith...,
 //                            Instantiation.ManyProxiesSeeingOneFireAgreeOnOneHolderAndEach...
 //     resolve_conflict       two RAPs claim one role: the earlier claim keeps it (same tests)
@@ -402,8 +409,11 @@ class Semantics {
   void send_role_accepted(const state::PlanInstance& plan, std::size_t role,
                           std::vector<RapId> told, const RapId& extra);
   /// Whether the teammate `rap` acts on who holds the roles of `plan`: it can do a role of the
-  /// plan, it is an allocation expert, or it holds a role of the plan. A change of this RAP's
-  /// load by such a role is news to it unless the role messages reached it (capability_news).
+  /// plan, it is an allocation expert, it holds a role of the plan, this proxy heard of the plan
+  /// from it (PlanInstance::known_from), or it is the plan's rendezvous teammate in a team the
+  /// plan is not announced to. Only these are sent role-accepted and role-released (only news,
+  /// docs/communication.md); a change of this RAP's load by such a role is news to them unless
+  /// the role messages reached them (capability_news).
   bool needs_holder(const state::PlanInstance& plan, const RapId& rap) const;
   /// Relays a teammate's RoleAccepted to the members it did not reach.
   void send_role_accepted_as(const state::PlanInstance& plan, const msg::RoleAccepted& m,
