@@ -159,16 +159,6 @@ void Semantics::resolve_claim(const RapId& from, const msg::RoleAccepted& claim)
   if (role.status == Status::Assigned && role.holder == claim.holder) {
     return;  // nothing new: this proxy relayed (or announced) it when it learned it
   }
-  if (!needs_holder(*plan, my_id())) {
-    // This proxy does not act on the role's holder (it cannot do a role of the plan, allocates
-    // none, holds none): it is told only the holders it took part in (it passed the role), not
-    // their releases, so a holder it knows may be stale. It takes the newest claim and contests
-    // none; the members that need the holder resolve conflicts (docs/communication.md).
-    if (role.status != Status::Assigned || claim.at >= role.assigned_at) {
-      set_holder(*plan, *index, claim.holder, claim.at);
-    }
-    return;
-  }
   if (resolve_conflict(*plan, *index, claim.holder, claim.at)) {
     set_holder(*plan, *index, claim.holder, claim.at);
     // Relay to members the sender did not reach, so everyone converges on one holder. Only
@@ -193,8 +183,7 @@ void Semantics::send_role_accepted_as(const state::PlanInstance& plan, const msg
   std::vector<RapId> recipients;
   for (const RapId& member : plan.members) {
     if (member != my_id() && member != from &&
-        std::find(m.told.begin(), m.told.end(), member) == m.told.end() &&
-        needs_holder(plan, member)) {
+        std::find(m.told.begin(), m.told.end(), member) == m.told.end()) {
       recipients.push_back(member);
     }
   }

@@ -442,7 +442,7 @@ void Semantics::reallocate_on_failure(const RoleRef& role, const std::string& re
   // Every member that may have heard who held it hears that it is open again: a member that
   // still believed in the old holder would let that earlier claim win over the next holder's.
   for (const RapId& member : plan->members) {
-    if (member != my_id() && needs_holder(*plan, member)) {
+    if (member != my_id()) {
       effects_.send(Message{{}, member, msg::RoleReleased{plan->id, role.label, my_id(), reason}});
     }
   }
@@ -878,7 +878,7 @@ void Semantics::send_role_accepted(const state::PlanInstance& plan, std::size_t 
                                    std::vector<RapId> told, const RapId& extra) {
   std::vector<RapId> recipients;
   for (const RapId& member : plan.members) {
-    if (member != my_id() && !contains(told, member) && needs_holder(plan, member)) {
+    if (member != my_id() && !contains(told, member)) {
       recipients.push_back(member);
     }
   }

@@ -144,6 +144,7 @@ TEST_F(MessageEconomy, AStateChangeIsReportedOnlyWhenItMovesTheCapabilityEnough)
   sense("observer", fire("b3"));
   settle();
   ASSERT_EQ(holder("observer", "Fight Fire", at("b3"), "Primary"), "brigade-1");
+  receivers(MessageType::CapabilityInfo);
   report_distance("brigade-2", 10.0);  // a first report
   settle();
   EXPECT_EQ(receivers(MessageType::CapabilityInfo).size(), 4u);
@@ -156,23 +157,6 @@ TEST_F(MessageEconomy, AStateChangeIsReportedOnlyWhenItMovesTheCapabilityEnough)
   settle();
   EXPECT_EQ(receivers(MessageType::CapabilityInfo),
             (Receivers{"brigade-1", "brigade-3", "chief", "observer"}));
-}
-
-// Only news (docs/communication.md): a member that cannot do a role of the plan, allocates none
-// and holds none (the observer) does not act on who holds its roles; role-accepted and
-// role-released go to the members that do.
-TEST_F(MessageEconomy, RoleClaimsAndReleasesGoOnlyToMembersThatActOnTheHolder) {
-  load_team();
-  sense("brigade-1", fire("b3"));
-  settle();
-  ASSERT_EQ(holder("brigade-2", "Fight Fire", at("b3"), "Primary"), "brigade-1");
-  EXPECT_EQ(receivers(MessageType::RoleAccepted), (Receivers{"brigade-2", "brigade-3", "chief"}));
-  EXPECT_FALSE(holder("observer", "Fight Fire", at("b3"), "Primary"));
-  rap("brigade-1").give_up(kPrimary, "tank empty");
-  settle();
-  const Receivers released = receivers(MessageType::RoleReleased);
-  EXPECT_EQ(released, (Receivers{"brigade-2", "brigade-3", "chief"}));
-  EXPECT_EQ(holder("chief", "Fight Fire", at("b3"), "Primary"), "brigade-2");
 }
 
 TEST_F(MessageEconomy, CapabilityReportsAreRateBoundedPerProxyAndTheLastChangeStillGoes) {

@@ -114,9 +114,7 @@
 //                            Allocation.ARapThatGivesItsRoleUpLaterHasItReallocated,
 //                            Allocation.AFailedRapIsNotChosenAgain
 //     resolve_claim          role-accepted from a teammate: STEAM's one holder per role - the
-//                            winning claim is recorded and relayed (to the members that need the
-//                            holder, needs_holder), a losing claimant is told
-//                            MessageEconomy.RoleClaimsAndReleasesGoOnlyToMembersThatActOnThe...,
+//                            winning claim is recorded and relayed, a losing claimant is told
 //                            Instantiation.TwoProxiesThatSeeTheSameFireAtOnceEndUpWith...,
 //                            Instantiation.ManyProxiesSeeingOneFireAgreeOnOneHolderAndEach...
 //     resolve_conflict       two RAPs claim one role: the earlier claim keeps it (same tests)
@@ -411,8 +409,7 @@ class Semantics {
   /// Whether the teammate `rap` acts on who holds the roles of `plan`: it can do a role of the
   /// plan, it is an allocation expert, it holds a role of the plan, this proxy heard of the plan
   /// from it (PlanInstance::known_from), or it is the plan's rendezvous teammate in a team the
-  /// plan is not announced to. Only these are sent role-accepted and role-released (only news,
-  /// docs/communication.md); a change of this RAP's load by such a role is news to them unless
+  /// plan is not announced to. A change of this RAP's load by such a role is news to them unless
   /// the role messages reached them (capability_news).
   bool needs_holder(const state::PlanInstance& plan, const RapId& rap) const;
   /// Relays a teammate's RoleAccepted to the members it did not reach.
