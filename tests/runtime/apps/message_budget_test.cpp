@@ -1,7 +1,7 @@
 // The message budget of the default rescue run (issue 11, section 2). The issue's target is 20
-// messages per allocated role; the runtime sent 53 on the default seed with the capability rule
-// of docs/communication.md ("Only news"; 74-96 over seeds 1-5 before it), so the budget is 60:
-// the test fails when proxies become chattier than that. Lower kBudgetPerAllocatedRole towards
+// messages per allocated role; the runtime sends 52.7 on the default seed with the capability rule
+// of docs/communication.md ("Only news"; 44-60 over seeds 1-5, 74-96 before it), so the budget is
+// 60: the test fails when proxies become chattier than that. Lower kBudgetPerAllocatedRole towards
 // 20 as the remaining types (allocation-pass, role-accepted, role-released: the churn of
 // displaced roles) are made cheaper. Runs `rapteam run --json --no-db` as a user would (about
 // half a second in a release build, a few seconds under the sanitizers) and reads the summary's
