@@ -32,3 +32,11 @@ if(TARGET rapteam::journal)
   target_compile_definitions(journal_cli_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>")
   add_dependencies(journal_cli_tests rapteam)
 endif()
+
+# The default rescue run's message budget (issue 11): messages per allocated role.
+rapteam_add_test(message_budget_tests
+  SOURCES message_budget_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(message_budget_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>"
+                           RAPTEAM_WITH_RESCUE=$<BOOL:${RAPTEAM_WITH_RESCUE}>)
+add_dependencies(message_budget_tests rapteam)

@@ -1,0 +1,184 @@
+// Messages at scale (issue 11, section 2): a proxy tells a teammate only what may be news to it.
+// CapabilityInformation goes when communicate? weighs its news (against the last report) above
+// the cost of the messages, at most once per capability interval per proxy; role-released and
+// plan-ended go only to members who may not know. On the deterministic in-process transport.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "rescue_team.hpp"
+
+namespace rapteam::testing {
+namespace {
+
+const RoleRef kPrimary{"Fight Fire[location=b3]", "Primary"};
+
+/// A capability that falls with the RAP's reported distance `d` (a state field) from every fire:
+/// c = roster value x (1 - d / 100), clamped; the roster's value while nothing is reported.
+class DistanceModel final : public allocation::CapabilityModel {
+ public:
+  double capability(const allocation::CapabilityQuery& query) const override {
+    double base = query.rap.capability(query.capability);
+    if (query.known == nullptr) {
+      return base;
+    }
+    if (const double* reported = query.known->capability(query.capability)) {
+      base = *reported;
+    }
+    for (const Field& f : query.known->state) {
+      if (f.name == "d") {
+        if (const auto* d = std::get_if<double>(&f.value)) {
+          return base * std::clamp(1.0 - *d / 100.0, 0.0, 1.0);
+        }
+      }
+    }
+    return base;
+  }
+  bool per_capability_only() const override { return false; }
+};
+
+class MessageEconomy : public PlanTest {
+ protected:
+  void load_team(HarnessOptions options = {}) {
+    options.team.trace = true;
+    load(rescue_roster("100%"), kFightFire, std::move(options));
+    settle();
+    team().team().transport().on_delivery([this](const Message& m) {
+      delivered_.push_back(std::string(to_string(m.type())) + " " + m.from + "->" + m.to);
+    });
+  }
+  void report_distance(const std::string& rap, double d) {
+    team().proxy(rap).context().report_state({Field{"d", d}});
+  }
+  /// The receivers of the messages of `type` delivered since the last call, sorted.
+  std::vector<std::string> receivers(MessageType type) {
+    const std::string prefix = std::string(to_string(type)) + " ";
+    std::vector<std::string> out;
+    for (const std::string& line : delivered_) {
+      if (line.rfind(prefix, 0) == 0) {
+        out.push_back(line.substr(line.find("->") + 2));
+      }
+    }
+    delivered_.clear();
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+ private:
+  std::vector<std::string> delivered_;
+};
+
+using Receivers = std::vector<std::string>;
+
+// The rule reverted from main (issue 11) weighed a first report against an empty one and found
+// a state change that moved no capability no news: no brigade's position ever reached the chief.
+TEST_F(MessageEconomy, ATeammatesFirstReportIsNewsToEveryTeammate) {
+  HarnessOptions options;
+  options.team.capabilities = std::make_shared<DistanceModel>();
+  load_team(std::move(options));
+  report_distance("brigade-2", 50.0);  // no plan: no capability it reports moves
+  settle();
+  EXPECT_EQ(receivers(MessageType::CapabilityInfo),
+            (Receivers{"brigade-1", "brigade-3", "chief", "observer"}));
+}
+
+// An allocation expert (the chief) sees the team only through capability reports: every change
+// of a teammate's state is news to him, even one that barely moves a capability.
+TEST_F(MessageEconomy, AnAllocationExpertHearsEveryStateChangeTheOthersDoNot) {
+  HarnessOptions options;
+  options.team.capabilities = std::make_shared<DistanceModel>();
+  load_team(std::move(options));
+  report_distance("brigade-2", 50.0);
+  settle();
+  receivers(MessageType::CapabilityInfo);
+  sense("observer", fire("b3"));
+  settle();
+  ASSERT_EQ(holder("observer", "Fight Fire", at("b3"), "Primary"), "brigade-1");
+  receivers(MessageType::CapabilityInfo);
+  advance(std::chrono::seconds(20));
+  report_distance("brigade-2", 45.0);  // 0.3 -> 0.33: no news to the brigades
+  settle();
+  EXPECT_EQ(receivers(MessageType::CapabilityInfo), (Receivers{"chief"}));
+}
+
+// Before: a brigade that took a fire sent a capability report with its new load to the four
+// teammates the role-accepted had just told. Only the chief, whom the role messages do not tell
+// everything (he allocates by the whole team's state), hears it now.
+TEST_F(MessageEconomy, ALoadChangeTheRoleMessagesAlreadyToldGoesOnlyToTheExperts) {
+  load_team();
+  team().proxy("brigade-1").context().report_capability("FightFire", 0.9);
+  settle();
+  ASSERT_EQ(receivers(MessageType::CapabilityInfo).size(), 4u);
+  advance(std::chrono::seconds(20));
+  sense("observer", fire("b3"));
+  settle();
+  ASSERT_EQ(holder("observer", "Fight Fire", at("b3"), "Primary"), "brigade-1");
+  EXPECT_EQ(receivers(MessageType::CapabilityInfo), (Receivers{"chief"}));
+  // The observer still knows brigade-1 is busy: a second fire goes to brigade-2 first.
+  sense("observer", fire("b4"));
+  settle();
+  EXPECT_EQ(holder("observer", "Fight Fire", at("b4"), "Primary"), "brigade-2");
+}
+
+TEST_F(MessageEconomy, ACapabilityChangeIsNewsToEveryTeammate) {
+  load_team();
+  team().proxy("brigade-3").context().report_capability("FightFire", 0.95);
+  settle();
+  EXPECT_EQ(messages(MessageType::CapabilityInfo), 4u);
+  sense("observer", fire("b3"));
+  settle();
+  EXPECT_EQ(holder("observer", "Fight Fire", at("b3"), "Primary"), "brigade-3");
+}
+
+// With three brigades to tell and the default costs (1 x news x 20 > 3 x 1), a state change is
+// worth a report to them when it moves the RAP's capability for an active plan's role by more
+// than 0.15; the chief hears every change.
+TEST_F(MessageEconomy, AStateChangeIsReportedOnlyWhenItMovesTheCapabilityEnough) {
+  HarnessOptions options;
+  options.team.capabilities = std::make_shared<DistanceModel>();
+  load_team(std::move(options));
+  sense("observer", fire("b3"));
+  settle();
+  ASSERT_EQ(holder("observer", "Fight Fire", at("b3"), "Primary"), "brigade-1");
+  receivers(MessageType::CapabilityInfo);
+  report_distance("brigade-2", 10.0);  // a first report
+  settle();
+  EXPECT_EQ(receivers(MessageType::CapabilityInfo).size(), 4u);
+  advance(std::chrono::seconds(20));
+  report_distance("brigade-2", 15.0);  // 0.54 -> 0.51: news to the chief only
+  settle();
+  EXPECT_EQ(receivers(MessageType::CapabilityInfo), (Receivers{"chief"}));
+  advance(std::chrono::seconds(20));
+  report_distance("brigade-2", 60.0);  // 0.54 told -> 0.24: news
+  settle();
+  EXPECT_EQ(receivers(MessageType::CapabilityInfo),
+            (Receivers{"brigade-1", "brigade-3", "chief", "observer"}));
+}
+
+TEST_F(MessageEconomy, CapabilityReportsAreRateBoundedPerProxyAndTheLastChangeStillGoes) {
+  HarnessOptions options;
+  options.team.params.capability_interval = std::chrono::seconds(10);
+  load_team(std::move(options));
+  auto& context = team().proxy("brigade-3").context();
+  context.report_capability("FightFire", 0.5);
+  advance(std::chrono::seconds(1));
+  EXPECT_EQ(messages(MessageType::CapabilityInfo), 4u);
+  context.report_capability("FightFire", 0.7);
+  advance(std::chrono::seconds(1));
+  context.report_capability("FightFire", 0.95);
+  advance(std::chrono::seconds(5));
+  EXPECT_EQ(messages(MessageType::CapabilityInfo), 4u) << "within the interval: held back";
+  advance(std::chrono::seconds(5));
+  EXPECT_EQ(messages(MessageType::CapabilityInfo), 8u) << "the interval ended: one report";
+  sense("observer", fire("b3"));
+  settle();
+  EXPECT_EQ(holder("observer", "Fight Fire", at("b3"), "Primary"), "brigade-3")
+      << "the report that went is the last change";
+}
+
+}  // namespace
+}  // namespace rapteam::testing
