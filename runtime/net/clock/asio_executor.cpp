@@ -4,8 +4,8 @@
 
 namespace rapteam::net {
 
-AsioExecutor::AsioExecutor(boost::asio::io_context& io)
-    : io_(io), timer_(io), epoch_(std::chrono::steady_clock::now()) {}
+AsioExecutor::AsioExecutor(boost::asio::io_context& io, Duration start)
+    : io_(io), timer_(io), epoch_(std::chrono::steady_clock::now() - start) {}
 
 TimePoint AsioExecutor::now() const {
   return TimePoint{std::chrono::duration_cast<Duration>(std::chrono::steady_clock::now() - epoch_)};

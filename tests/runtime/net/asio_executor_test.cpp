@@ -37,6 +37,25 @@ TEST(AsioExecutor, TasksDueAtTheSameTimeRunInTheOrderTheyWereScheduled) {
   EXPECT_EQ(order, (std::vector<int>{-1, 0, 1, 2, 3, 4}));
 }
 
+// rapteam proxy --epoch: the clock starts at the time since the team's epoch, and tasks are due
+// on that clock (one due before the start runs at once).
+TEST(AsioExecutor, ItsClockStartsWhereItIsToldAndTasksAreDueOnThatClock) {
+  boost::asio::io_context io;
+  const TimePoint start{std::chrono::hours(24 * 365 * 20)};
+  AsioExecutor executor(io, start.time_since_epoch());
+  EXPECT_GE(executor.now(), start);
+  std::vector<int> order;
+  TimePoint ran_at{};
+  executor.schedule_at(start + milliseconds(10), [&] {
+    order.push_back(2);
+    ran_at = executor.now();
+  });
+  executor.schedule_at(TimePoint{}, [&] { order.push_back(1); });
+  io.run_for(std::chrono::seconds(5));
+  EXPECT_EQ(order, (std::vector<int>{1, 2}));
+  EXPECT_GE(ran_at, start + milliseconds(10));
+}
+
 TEST(AsioExecutor, ACancelledTaskNeverRunsAndCancellingTwiceSaysSo) {
   boost::asio::io_context io;
   AsioExecutor executor(io);

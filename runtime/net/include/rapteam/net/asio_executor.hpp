@@ -18,9 +18,12 @@ namespace rapteam::net {
 
 class AsioExecutor final : public Executor {
  public:
-  /// Runs its tasks on `io` (which the caller runs, on one thread). now() reads 0 at
-  /// construction and then follows std::chrono::steady_clock.
-  explicit AsioExecutor(boost::asio::io_context& io);
+  /// Runs its tasks on `io` (which the caller runs, on one thread). now() reads `start` at
+  /// construction and then follows std::chrono::steady_clock. `start` 0 counts time from the
+  /// construction; a process that shares an epoch with its teammates passes the time since that
+  /// epoch by the system clock (rapteam proxy --epoch), read once, so that a system clock set
+  /// later (NTP stepping it) never makes now() jump.
+  explicit AsioExecutor(boost::asio::io_context& io, Duration start = Duration::zero());
   AsioExecutor(const AsioExecutor&) = delete;
   AsioExecutor& operator=(const AsioExecutor&) = delete;
 
@@ -42,7 +45,7 @@ class AsioExecutor final : public Executor {
 
   boost::asio::io_context& io_;
   boost::asio::steady_timer timer_;
-  std::chrono::steady_clock::time_point epoch_;
+  std::chrono::steady_clock::time_point epoch_;  // the steady clock's time when now() read 0
   std::map<Key, Task> tasks_;
   std::map<TimerId, TimePoint> when_;  // for cancel
   TimerId next_id_ = 1;
