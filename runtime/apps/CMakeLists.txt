@@ -9,6 +9,7 @@ add_executable(rapteam
   test_command.cpp
   bench_command.cpp
   proxy_command.cpp
+  proxy_network.cpp
   keys_command.cpp)
 target_link_libraries(rapteam PRIVATE rapteam::command rapteam::harness rapteam::net
                                       rapteam::net_tcp rapteam::net_mqtt fmt::fmt

@@ -17,7 +17,6 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -31,18 +30,14 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <rapteam/comm/in_process_transport.hpp>
 #include <rapteam/net/asio_executor.hpp>
-#include <rapteam/net/mqtt_link.hpp>
-#include <rapteam/net/reliable_transport.hpp>
-#include <rapteam/net/tcp_link.hpp>
-#include <rapteam/net/tls_config.hpp>
 #include <rapteam/proxy/proxy.hpp>
 #include <rapteam/testing/plan_test_model.hpp>
 #include <rapteam/testing/scripted_rap.hpp>
 #include <rapteam/top/loader.hpp>
 
 #include "commands.hpp"
+#include "proxy_network.hpp"
 
 namespace rapteam::cli {
 
@@ -65,6 +60,20 @@ struct ProxyCommandOptions {
   std::string keys;        // --transport tcp: the folder `rapteam keys` wrote
   bool plain_tcp = false;  // --plain-tcp-for-loopback-benchmarks
   double failure_time = to_seconds(net::ReliableParams{}.failure_time);
+  double fault_drop = 0.0;       // --fault-drop: for tests
+  double fault_duplicate = 0.0;  // --fault-duplicate
+  std::uint64_t fault_seed = 1;  // --fault-seed
+  std::optional<double> epoch;   // --epoch: the team's clock epoch, Unix seconds
+
+  NetworkOptions network() const {
+    return {roster,
+            proxies,
+            transport,
+            keys,
+            plain_tcp,
+            failure_time,
+            net::Faults{.drop = fault_drop, .duplicate = fault_duplicate, .seed = fault_seed}};
+  }
 };
 
 [[noreturn]] void usage(const std::string& message) {
@@ -124,6 +133,41 @@ Sensing parse_sense(const std::string& text) {
   return s;
 }
 
+/// Where this process's clock starts: at 0 (times count from its own start), or with --epoch at
+/// the time since the team's epoch by this machine's system clock, from where the steady clock
+/// takes over. Every process given the same --epoch then tells time on one clock (logs, status
+/// lines, the times in messages such as a role's claim), as far as the machines' system clocks
+/// agree (NTP). An epoch after the system clock's now (a clock behind, or an epoch chosen too
+/// late) or more than kMaxInputSeconds before it is bad usage: times stay at or above 0 and
+/// within what input may ask for.
+Duration clock_start(const std::optional<double>& epoch) {
+  if (!epoch) {
+    return Duration::zero();
+  }
+  const auto now_us =
+      std::chrono::duration_cast<Duration>(std::chrono::system_clock::now().time_since_epoch());
+  // Unix seconds are beyond checked_seconds()'s range; compared as doubles first (the option's
+  // check keeps them at or above 0), so that the conversion below cannot overflow.
+  if (!(*epoch <= to_seconds(now_us))) {
+    usage(fmt::format(
+        "--epoch {}: later than this machine's system clock ({:.6f}): give every proxy of the "
+        "team the same epoch, at or before the first one starts, and keep the machines' clocks "
+        "in step (NTP)",
+        *epoch, to_seconds(now_us)));
+  }
+  const Duration epoch_us(std::llround(*epoch * 1e6));
+  if (epoch_us > now_us) {
+    return Duration::zero();  // within the microsecond its rounding moved it
+  }
+  if (now_us - epoch_us > seconds(kMaxInputSeconds)) {
+    usage(
+        fmt::format("--epoch {}: more than {:g} seconds ago (about 31 years): choose a recent one, "
+                    "such as the team's start",
+                    *epoch, kMaxInputSeconds));
+  }
+  return now_us - epoch_us;
+}
+
 /// Log lines as JSON objects on stderr, one per line: {"time", "level", "proxy", "message"}.
 class JsonLog final : public LogSink {
  public:
@@ -178,237 +222,6 @@ struct Running {
   std::unique_ptr<CountingTransport> transport;
   std::unique_ptr<proxy::Proxy> proxy;
 };
-
-/// The transport the proxies of this process share and what it is built on: the in-process
-/// transport (memory), or a network link (tcp, mqtt) under one net::ReliableTransport. Members are
-/// destroyed in reverse order: the reliable transport before the link it sends through.
-struct Network {
-  std::string kind;
-  std::unique_ptr<comm::InProcessTransport> memory;
-  std::unique_ptr<net::TcpLink> tcp;
-  std::unique_ptr<net::MqttLink> mqtt;
-  std::unique_ptr<net::ReliableTransport> reliable;
-
-  Transport& transport() {
-    if (reliable) {
-      return *reliable;
-    }
-    return *memory;
-  }
-};
-
-/// Why the network could not be set up from the roster and the options: printed, exit 1.
-struct NetworkError {
-  std::vector<Diagnostic> errors;
-};
-
-/// The teammates of `id`: every other RAP that shares a team with it, in roster order.
-std::vector<RapId> teammates_of(const top::Roster& roster, const RapId& id) {
-  std::set<std::size_t> seen;
-  std::vector<RapId> out;
-  const top::RapSpec& spec = *roster.find_rap(id);
-  for (const auto& team : spec.teams) {
-    for (const std::size_t i : roster.members(team)) {
-      if (roster.raps()[i].id != id && seen.insert(i).second) {
-        out.push_back(roster.raps()[i].id);
-      }
-    }
-  }
-  std::sort(out.begin(), out.end(), [&](const RapId& a, const RapId& b) {
-    return *roster.rap_index(a) < *roster.rap_index(b);
-  });
-  return out;
-}
-
-/// A proxy's MQTT user name (first line) and password (second line) from its <Credentials File>.
-/// A trailing carriage return is not part of either (a file written on Windows).
-net::MqttCredentials read_credentials(const top::RapSpec& spec) {
-  std::ifstream in(spec.credentials_file);
-  net::MqttCredentials c;
-  auto error = [&](const std::string& why) {
-    return NetworkError{{{spec.where, fmt::format("RAP '{}': its credentials file '{}' {}", spec.id,
-                                                  spec.credentials_file, why)}}};
-  };
-  if (!in) {
-    throw error("cannot be read");
-  }
-  if (!std::getline(in, c.username) || !std::getline(in, c.password)) {
-    throw error("must hold the user name on its first line and the password on its second");
-  }
-  for (std::string* s : {&c.username, &c.password}) {
-    if (!s->empty() && s->back() == '\r') {
-      s->pop_back();
-    }
-  }
-  if (c.username.empty()) {
-    throw error("has an empty user name on its first line");
-  }
-  return c;
-}
-
-/// net::ReliableParams for this run: the incarnation from the system clock in microseconds (it
-/// grows from one run of a proxy to the next, so that teammates tell a restart from a late frame);
-/// over TCP heartbeats detect failures after --failure-time (heartbeats every third of it, at
-/// most every second); over MQTT the broker's last will does, and the first retry waits for a
-/// burst to cross the broker (QoS 1 redelivers what the broker took already).
-net::ReliableParams reliable_params(const ProxyCommandOptions& o) {
-  net::ReliableParams p;
-  p.incarnation =
-      static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
-                                     std::chrono::system_clock::now().time_since_epoch())
-                                     .count());
-  p.failure_time = seconds(o.failure_time);
-  p.heartbeat_interval = std::min<Duration>(p.heartbeat_interval, p.failure_time / 3);
-  if (o.transport == "mqtt") {
-    p.detect_failures = false;
-    p.retry_initial = std::chrono::seconds(2);
-  }
-  return p;
-}
-
-/// The MQTT keep-alive for --failure-time: the broker believes a silent client gone after 1.5
-/// keep-alive periods; libmosquitto's smallest is 5 s. (A killed process's connection closes at
-/// once, and its will goes out then, whatever the keep-alive.)
-std::chrono::seconds mqtt_keepalive(double failure_time) {
-  const auto wanted = static_cast<std::int64_t>(std::ceil(failure_time / 1.5));
-  return std::chrono::seconds(std::max<std::int64_t>(5, wanted));
-}
-
-/// Builds the network of --transport from the roster: throws NetworkError for what the roster or
-/// the files lack; usage() for options that do not fit.
-Network make_network(const ProxyCommandOptions& o, const top::Roster& roster,
-                     boost::asio::io_context& io, Executor& executor, LogSink& log) {
-  Network n;
-  n.kind = o.transport;
-  if (o.transport == "memory") {
-    // The proxies of this process, on the real clock, through the in-process transport (a
-    // millisecond per message, nothing lost).
-    n.memory = std::make_unique<comm::InProcessTransport>(
-        executor, 1, comm::LinkConfig{std::chrono::milliseconds(1), 0.0});
-    return n;
-  }
-  if (o.transport == "tcp") {
-    net::TcpLinkConfig config;
-    for (const auto& rap : roster.raps()) {
-      if (!rap.endpoint) {
-        continue;
-      }
-      const net::Endpoint where{rap.endpoint->host, rap.endpoint->port};
-      config.peers[rap.id] = where;
-      if (std::find(o.proxies.begin(), o.proxies.end(), rap.id) != o.proxies.end()) {
-        config.listen[rap.id] = where;
-      }
-    }
-    for (const auto& id : o.proxies) {
-      if (!config.listen.contains(id)) {
-        log.write(LogLevel::Warning, id,
-                  "its RAP has no <Endpoint> in the roster: it listens on loopback on a port "
-                  "the system picks, which only the proxies of this process can find");
-      }
-    }
-    if (o.plain_tcp && !o.keys.empty()) {
-      usage(
-          "--keys and --plain-tcp-for-loopback-benchmarks: choose one (TLS with the keys, or "
-          "no TLS at all)");
-    }
-    if (o.plain_tcp) {
-      config.security = net::TcpLinkConfig::Security::PlainForLoopbackBenchmarks;
-    } else {
-      if (o.keys.empty()) {
-        usage(
-            "--transport tcp needs the team's keys: --keys DIR (made by `rapteam keys --out "
-            "DIR`), or --plain-tcp-for-loopback-benchmarks for unauthenticated loopback only");
-      }
-      std::error_code ec;
-      if (!fs::is_directory(o.keys, ec)) {
-        usage(fmt::format("--keys {}: no such folder (make it with `rapteam keys --out {}`)",
-                          o.keys, o.keys));
-      }
-      config.tls = net::TlsConfig::from_directory(o.keys);
-    }
-    config.log = &log;
-    n.tcp = std::make_unique<net::TcpLink>(io, std::move(config));
-    n.reliable =
-        std::make_unique<net::ReliableTransport>(executor, *n.tcp, log, reliable_params(o));
-    return n;
-  }
-  // mqtt
-  if (o.plain_tcp || !o.keys.empty()) {
-    usage(
-        "--keys and --plain-tcp-for-loopback-benchmarks are for --transport tcp; over MQTT the "
-        "roster's <Broker CaFile> and each RAP's <Credentials> say how to reach the broker");
-  }
-  const auto& broker = roster.broker();
-  if (!broker) {
-    throw NetworkError{{{SourceLocation{o.roster, 0, 0},
-                         "--transport mqtt needs the team's broker: the roster names no <Broker "
-                         "Host=\"...\" Port=\"...\"/> (docs/roster.md)"}}};
-  }
-  net::MqttConfig config;
-  config.host = broker->host;
-  config.port = broker->port;
-  config.prefix = broker->prefix;
-  if (!broker->ca_file.empty()) {
-    config.tls = net::MqttTls{broker->ca_file, "", "", false};
-  }
-  config.keepalive = mqtt_keepalive(o.failure_time);
-  NetworkError missing;
-  for (const auto& id : o.proxies) {
-    const top::RapSpec& spec = *roster.find_rap(id);
-    if (spec.credentials_file.empty()) {
-      missing.errors.push_back(
-          {spec.where, fmt::format("RAP '{}' has no <Credentials File=\"...\"/>: --transport "
-                                   "mqtt needs its user name and password at the broker",
-                                   id)});
-      continue;
-    }
-    try {
-      config.credentials[id] = read_credentials(spec);
-    } catch (const NetworkError& e) {
-      missing.errors.insert(missing.errors.end(), e.errors.begin(), e.errors.end());
-    }
-  }
-  if (!missing.errors.empty()) {
-    throw missing;
-  }
-  n.mqtt = std::make_unique<net::MqttLink>(io, std::move(config), log);
-  n.reliable = std::make_unique<net::ReliableTransport>(executor, *n.mqtt, log, reliable_params(o));
-  return n;
-}
-
-/// What the network did, for the status line: the reliable protocol's counters and the link's.
-json network_status(const Network& n, const std::vector<RapId>& proxies) {
-  json out = {{"kind", n.kind}};
-  if (!n.reliable) {
-    return out;
-  }
-  const net::ReliableCounters& c = n.reliable->counters();
-  out["data_frames"] = c.data_frames;
-  out["retransmissions"] = c.retransmissions;
-  out["duplicates"] = c.duplicates;
-  out["held"] = c.held;
-  out["acks"] = c.acks;
-  out["heartbeats"] = c.heartbeats;
-  out["hellos"] = c.hellos;
-  out["refused"] = c.refused;
-  if (n.tcp) {
-    const net::TcpLink::Counters& t = n.tcp->counters();
-    out["frames_sent"] = t.frames_sent;
-    out["frames_received"] = t.frames_received;
-    out["frames_dropped"] = t.frames_dropped;
-    out["connections_refused"] = t.connections_refused;
-    out["connects_failed"] = t.connects_failed;
-  }
-  if (n.mqtt) {
-    out["frames_dropped"] = n.mqtt->dropped();
-    json broker = json::object();
-    for (const auto& id : proxies) {
-      broker[id] = net::to_string(n.mqtt->connection(id).state);
-    }
-    out["broker"] = broker;
-  }
-  return out;
-}
 
 json status_of(const Running& r) {
   json plans = json::array();
@@ -500,17 +313,20 @@ int run_proxies(const ProxyCommandOptions& o,
     }
   }
 
+  const Duration start = clock_start(o.epoch);
+  const TimePoint begin{start};  // --sense, --duration and --until-idle count from here
+
   boost::asio::io_context io;
   // The io_context stops when it runs out of work; the links' threads (MQTT) post to it, and a
   // moment without a timer must not end the run: kept until the shutdown is done.
   auto work = boost::asio::make_work_guard(io);
-  net::AsioExecutor executor(io);
+  net::AsioExecutor executor(io, start);
   JsonLog log(executor, levels.at(o.log_level));
   Network network;
   try {
-    network = make_network(o, *roster_ptr, io, executor, log);
-  } catch (const CLI::RuntimeError&) {
-    throw;  // usage(): exit 2
+    network = make_network(o.network(), *roster_ptr, io, executor, log);
+  } catch (const NetworkUsageError& e) {
+    usage(e.message);  // exit 2
   } catch (const NetworkError& e) {
     for (const auto& d : e.errors) {
       std::fprintf(stderr, "%s\n", d.str().c_str());
@@ -648,14 +464,14 @@ int run_proxies(const ProxyCommandOptions& o,
         target = r.proxy.get();
       }
     }
-    executor.schedule_at(TimePoint(seconds(s.at)), [target, belief = s.belief] {
+    executor.schedule_at(begin + seconds(s.at), [target, belief = s.belief] {
       target->inject(belief, state::Origin::Rap);
     });
   }
   // The status line each second, and the bounds.
   std::function<void()> tick;
   std::uint64_t seen = 0;
-  TimePoint quiet_since{};
+  TimePoint quiet_since = begin;
   int ticks = 0;
   tick = [&] {
     if (shutting_down) {
@@ -670,11 +486,11 @@ int run_proxies(const ProxyCommandOptions& o,
       seen = n;
       quiet_since = now;
     }
-    if (o.duration > 0 && now >= TimePoint(seconds(o.duration))) {
+    if (o.duration > 0 && now >= begin + seconds(o.duration)) {
       shutdown("--duration");
       return;
     }
-    if (o.until_idle > 0 && now >= TimePoint(seconds(last_sense)) &&
+    if (o.until_idle > 0 && now >= begin + seconds(last_sense) &&
         now - quiet_since >= seconds(o.until_idle)) {
       shutdown("--until-idle");
       return;
@@ -727,6 +543,24 @@ void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegist
          "RAP's roles are reallocated (tcp: heartbeats; mqtt: the broker's keep-alive is "
          "set to two thirds of it, at least 5 s, and a killed proxy's last will goes at once)")
       ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  cmd->add_option("--epoch", options->epoch,
+                  "The team's clock epoch in Unix seconds (e.g. `date +%s` once, before the "
+                  "first proxy starts), the same for every process: times in logs, status lines "
+                  "and messages then count from it on every machine (system clocks kept by "
+                  "NTP); without it each process counts from its own start")
+      ->check(CLI::Range(0.0, 1e11));
+  cmd->add_option("--fault-drop", options->fault_drop,
+                  "For tests: the probability that a frame sent is lost, injected under the "
+                  "reliable transport (net::FaultInjectingLink); memory then runs over "
+                  "net::MemoryLink under the reliable transport")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--fault-duplicate", options->fault_duplicate,
+                  "For tests: the probability that a frame not lost is sent twice")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--fault-seed", options->fault_seed,
+                  "For tests: the seed of the injected faults (the same seed, the same faults "
+                  "for the same frames sent)")
       ->capture_default_str();
   cmd->add_option("--sense", options->senses,
                   "AT:RAP:CLASS:ID[:FIELD=VALUE,...]: at AT seconds the RAP (run here) senses "
