@@ -16,4 +16,18 @@ foreach(transport IN ITEMS memory tcp mqtt)
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/proxy_processes_test.py
                    $<TARGET_FILE:rapteam> ${transport})
   set_tests_properties(proxy.processes.${transport} PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
+  # The plan test's final state against the simulated run's, without and with 20 % of the frames
+  # dropped and 10 % duplicated (--fault-*); across processes over tcp and mqtt.
+  add_test(NAME proxy.final_state.${transport}
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/proxy_processes_test.py
+                   $<TARGET_FILE:rapteam> ${transport} final-state)
+  set_tests_properties(proxy.final_state.${transport} PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+endforeach()
+# A malformed frame closes only its sender's connection (tcp) or is dropped (mqtt), across
+# processes.
+foreach(transport IN ITEMS tcp mqtt)
+  add_test(NAME proxy.malformed.${transport}
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/proxy_processes_test.py
+                   $<TARGET_FILE:rapteam> ${transport} malformed)
+  set_tests_properties(proxy.malformed.${transport} PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
 endforeach()

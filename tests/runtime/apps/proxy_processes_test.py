@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """`rapteam proxy` run as a user runs it: child processes on loopback, every wait bounded.
 
-Usage: proxy_processes_test.py RAPTEAM TRANSPORT      (TRANSPORT: memory, tcp or mqtt)
+Usage: proxy_processes_test.py RAPTEAM TRANSPORT [GROUP]
+       (TRANSPORT: memory, tcp or mqtt; GROUP: basic, the default, final-state or malformed)
 
-For every transport it checks:
+basic, for every transport, checks:
   - two proxies of one process commit to a plan, allocate its role and end it, exiting 0 with a
     final status line;
   - SIGTERM is a clean shutdown: roles handed back, a final status line, exit 0;
@@ -15,6 +16,18 @@ Across processes (tcp and mqtt):
   - tcp: a peer whose certificate is not from the team's CA is refused (logged), learns nothing
     and is believed failed; mqtt: a proxy with a wrong password is refused by the broker and
     exits 1 saying so.
+final-state, for every transport (tcp and mqtt with each proxy in a process of its own, all given
+one --epoch):
+  - the plan test that `rapteam run --roster` runs on the simulated clock and the in-process
+    transport (fire sensed, role taken, fire out) reaches the same final state on the real clock:
+    every proxy knows the plan achieved, holds no role, believes nobody failed, and the role was
+    held by the same RAP as there and by no other; and so again with --fault-drop 0.2
+    --fault-duplicate 0.1 (faults injected under the reliable transport: counted, repaired);
+  - --epoch: each process's times (its log's start, its status lines) count from the epoch.
+malformed (tcp and mqtt): bytes that are no frame, sent to a proxy under its teammate's name,
+  are logged and close only the connection they came on (tcp, over TLS with the teammate's
+  certificate) or are dropped (mqtt, published by another client with the teammate's
+  credentials); both proxies go on and the plan is established and allocated.
 tcp makes the team's keys with `rapteam keys` in a temporary folder; mqtt runs a Mosquitto broker
 with the configuration shipped in examples/deployment/mosquitto/ on a free loopback port (a fresh
 one per case, so that no case sees another's persistent sessions), with a password file made by
@@ -36,6 +49,7 @@ import time
 
 RAPTEAM = sys.argv[1]
 TRANSPORT = sys.argv[2] if len(sys.argv) > 2 else "memory"
+GROUP = sys.argv[3] if len(sys.argv) > 3 else "basic"  # basic, final-state or malformed
 SOURCE = os.path.dirname(os.path.abspath(__file__))
 MOSQUITTO_CONFIG = os.path.normpath(
     os.path.join(SOURCE, "..", "..", "..", "examples", "deployment", "mosquitto"))
@@ -489,6 +503,195 @@ def killed_proxy_is_replaced_and_rejoins(team):
         b2.stop()
 
 
+SCRIPT = """<TeamScript>
+  <Sense Rap="brigade-1" Class="Fire" Id="b3">
+    <Field Name="location" Value="b3"/><Field Name="extinguished" Value="false"/>
+  </Sense>
+  <Advance Seconds="2"/>
+  <Sense Rap="brigade-1" Class="Fire" Id="b3">
+    <Field Name="location" Value="b3"/><Field Name="extinguished" Value="true"/>
+  </Sense>
+  <Advance Seconds="2"/>
+</TeamScript>
+"""
+
+
+def simulated_run(team):
+    """The same plan test on the simulated clock and the in-process transport (`rapteam run
+    --roster`): the state each plan ended in, and who held each role on the way."""
+    script = os.path.join(team.dir, "events.xml")
+    with open(script, "w") as f:
+        f.write(SCRIPT)
+    r = subprocess.run([RAPTEAM, "run", "--roster", team.roster, "--plans", team.plans,
+                        "--script", script, "--json"], capture_output=True, text=True,
+                       timeout=DEADLINE, preexec_fn=die_with_parent)
+    if not check(r.returncode == 0, f"the simulated run exits 0 ({r.stderr[-800:]})"):
+        return None
+    summary = json.loads(r.stdout)
+    holders = {}
+    for line in r.stderr.splitlines():  # "  0.000s  role R held by RAP"
+        if " role " in line and " held by " in line:
+            role, rap = line.split(" role ", 1)[1].split(" held by ")
+            holders.setdefault(role.strip(), set()).add(rap.strip())
+    return {"plans": {p["plan"]: p["state"] for p in summary["plans_known"]},
+            "roles": summary["roles"], "holders": holders}
+
+
+def reached(line, rap, expected):
+    """The status of `rap` in `line` is the simulated run's final state: every plan known, in the
+    state it ended in there, and no role held."""
+    status = proxy_status(line, rap)
+    return ({p["plan"]: p["state"] for p in status["plans"]} == expected["plans"]
+            and not status["roles_held"])
+
+
+def same_final_state_as_the_simulated_run(team, faults=False):
+    """The plan test of simulated_run on the real clock over this transport (for tcp and mqtt
+    each proxy in a process of its own, with one --epoch), with --fault-drop 0.2
+    --fault-duplicate 0.1 when `faults`: every proxy reaches the simulated run's final state, the
+    role is held by the RAP that held it there and by no other, and nobody is believed failed."""
+    what = "with 20 % dropped and 10 % duplicated" if faults else "without faults"
+    expected = simulated_run(team)
+    if not expected:
+        return
+    check(expected["plans"] == {PLAN: "achieved"} and expected["roles"] == []
+          and expected["holders"] == {ROLE: {"brigade-1"}},
+          f"the simulated run achieves the plan, brigade-1 holding the role ({expected})")
+    epoch = time.time() - 1.0
+    extra = ["--epoch", f"{epoch:.6f}"]
+    senses = ["--sense", f"0.5:brigade-1:{FIRE}", "--sense", f"2.5:brigade-1:{OUT}"]
+
+    def fault_args(seed):
+        return ["--fault-drop", "0.2", "--fault-duplicate", "0.1",
+                "--fault-seed", str(seed)] if faults else []
+
+    spawned = time.time()
+    if TRANSPORT == "memory":
+        children_here = {"both": Child([RAPTEAM, "proxy"] + team.args(*RAPS) + [
+            "--json", *extra, *fault_args(7), *senses], "both")}
+        watch = {"brigade-1": "both", "brigade-2": "both"}
+    else:
+        children_here = {"brigade-2": team.start("brigade-2", *extra, *fault_args(11)),
+                         "brigade-1": team.start("brigade-1", *extra, *fault_args(7), *senses)}
+        watch = {rap: rap for rap in RAPS}
+    try:
+        for rap, name in watch.items():
+            line = children_here[name].wait_for(lambda s: reached(s, rap, expected))
+            if not check(line, f"{what}: {rap} reaches the simulated run's final state "
+                               f"{expected['plans']} (last seen: "
+                               f"{children_here[name].seen[-1:] if children_here[name].seen else None})"):
+                return
+            check(proxy_status(line, rap)["peers_failed"] == [],
+                  f"{what}: {rap} believes nobody failed")
+        first_line = min((c.seen[0] for c in children_here.values() if c.seen),
+                         key=lambda s: s["time"], default=None)
+        read = time.time()
+        held = {}
+        for c in children_here.values():
+            for line in c.seen:
+                for status in line["proxies"]:
+                    for role in status["roles_held"]:
+                        held.setdefault(role, set()).add(status["id"])
+        check(held == expected["holders"],
+              f"{what}: the role is held as in the simulated run ({held} vs "
+              f"{expected['holders']})")
+        if faults:
+            dropped = sum(c.seen[-1]["transport"].get("faults_dropped", 0)
+                          for c in children_here.values())
+            duplicated = sum(c.seen[-1]["transport"].get("faults_duplicated", 0)
+                             for c in children_here.values())
+            check(dropped > 0 and duplicated > 0,
+                  f"{what}: frames were dropped ({dropped}) and duplicated ({duplicated})")
+            if TRANSPORT != "memory":
+                check(sum(c.seen[-1]["transport"].get("retransmissions", 0)
+                          for c in children_here.values()) > 0,
+                      f"{what}: the reliable transport sent the lost frames again")
+        # --epoch: every process tells time since the one epoch, so its times lie between the
+        # moment this script spawned it and the moment it read its output, on the epoch's clock.
+        for name, c in children_here.items():
+            started = [e for e in c.log_lines() if e.get("message", "").startswith("started")]
+            if check(started, f"{name} logs its start"):
+                t = started[0]["time"]
+                check(spawned - epoch - 0.01 <= t <= read - epoch + 0.01,
+                      f"--epoch: {name}'s start is logged at {t:.3f} s since the epoch, between "
+                      f"{spawned - epoch:.3f} and {read - epoch:.3f}")
+        if first_line:
+            check(first_line["time"] <= read - epoch + 0.01,
+                  "--epoch: status lines tell time since the epoch")
+    finally:
+        for c in children_here.values():
+            c.stop()
+
+
+def same_final_state_with_faults(team):
+    same_final_state_as_the_simulated_run(team, faults=True)
+
+
+def malformed_frame_disconnects_only_its_sender(team):
+    """brigade-1 runs with brigade-2 in processes of their own; something sends brigade-1 bytes
+    that are no frame, under brigade-2's name. tcp: over TLS with brigade-2's team certificate,
+    as the first frame of a connection: brigade-1 closes that connection (logged: malformed
+    frame) and only it. mqtt: published into brigade-1's inbox with brigade-2's credentials by
+    another client: brigade-1 drops it (logged), and neither proxy's broker connection is touched
+    (over MQTT the only connection a frame arrives on is the receiver's own, to the broker). Both
+    then go on: the plan is established, its role allocated and brigade-2 learns it."""
+    b2 = team.start("brigade-2")
+    b1 = team.start("brigade-1", "--sense", f"2:brigade-1:{FIRE}")
+    try:
+        if not check(b1.wait_for(lambda s: True), "brigade-1 is up"):
+            return
+        junk = b"\0\0\0\x09not-a-frm"
+        if TRANSPORT == "tcp":
+            import ssl
+            context = ssl.SSLContext(ssl.PROTOCOL_TLS_CLIENT)
+            context.check_hostname = False
+            context.load_verify_locations(os.path.join(team.keys, "ca.crt"))
+            context.load_cert_chain(os.path.join(team.keys, "proxies", "brigade-2.crt"),
+                                    os.path.join(team.keys, "proxies", "brigade-2.key"))
+            with socket.create_connection(("127.0.0.1", team.ports["brigade-1"]),
+                                          timeout=DEADLINE) as raw:
+                with context.wrap_socket(raw) as tls:
+                    tls.sendall(junk)
+                    try:
+                        closed = tls.recv(1) == b""
+                    except (ssl.SSLError, OSError):
+                        closed = True
+                    check(closed, "brigade-1 closes the connection that sent a malformed frame")
+        else:
+            r = subprocess.run(["mosquitto_pub", "-h", "127.0.0.1", "-p", str(team.broker.port),
+                                "-u", "brigade-2", "-P", PASSWORDS["brigade-2"], "-q", "1",
+                                "-t", "rapteam/brigade-1/inbox/brigade-2", "-s"],
+                               input=junk, capture_output=True, timeout=DEADLINE)
+            check(r.returncode == 0, f"mosquitto_pub publishes the malformed frame ({r.stderr})")
+        end = time.monotonic() + DEADLINE
+        while time.monotonic() < end and not any(
+                "malformed frame" in e.get("message", "") for e in b1.log_lines()):
+            b1.wait_for(lambda s: True, timeout=0.5)
+        check(any(e.get("level") == "warning" and "malformed frame" in e.get("message", "")
+                  for e in b1.log_lines()),
+              "brigade-1 logs the malformed frame as a warning")
+        check(b1.p.poll() is None and b2.p.poll() is None, "both proxies go on running")
+        check(b1.wait_for(lambda s: ROLE in proxy_status(s, "brigade-1")["roles_held"]),
+              "after the malformed frame brigade-1 still takes the role")
+        check(b2.wait_for(lambda s: plan_state(proxy_status(s, "brigade-2")) == "active"),
+              "after the malformed frame brigade-2 (its real sender) still learns the plan")
+        line = b1.wait_for(lambda s: True)
+        if TRANSPORT == "tcp":
+            check(line and line["transport"].get("connections_refused", 0) == 1,
+                  "only the connection that sent the malformed frame was closed")
+        else:
+            check(line and line["transport"]["broker"].get("brigade-1") == "connected",
+                  "brigade-1 stays connected to the broker")
+            l2 = b2.wait_for(lambda s: True)
+            check(l2 and l2["transport"]["broker"].get("brigade-2") == "connected",
+                  "brigade-2 stays connected to the broker")
+        check(not proxy_status(line, "brigade-1")["peers_failed"] if line else False,
+              "brigade-1 believes brigade-2 alive")
+    finally:
+        b1.stop()
+        b2.stop()
+
+
 def outsider_is_refused(team, base):
     if TRANSPORT == "tcp":
         # Keys of another team: a CA of its own, certificates for the same names.
@@ -553,11 +756,16 @@ def main():
                                    capture_output=True, text=True, timeout=DEADLINE)
                 if not check(r.returncode == 0, f"rapteam keys makes the team's keys ({r.stderr})"):
                     return 1
-            cases = [one_process_commits_allocates_and_ends, sigterm_is_a_clean_shutdown,
-                     bad_input_exit_statuses]
-            if TRANSPORT != "memory":
-                cases += [two_processes_commit_allocate_and_end,
-                          killed_proxy_is_replaced_and_rejoins]
+            if GROUP == "final-state":
+                cases = [same_final_state_as_the_simulated_run, same_final_state_with_faults]
+            elif GROUP == "malformed":
+                cases = [malformed_frame_disconnects_only_its_sender]
+            else:
+                cases = [one_process_commits_allocates_and_ends, sigterm_is_a_clean_shutdown,
+                         bad_input_exit_statuses]
+                if TRANSPORT != "memory":
+                    cases += [two_processes_commit_allocate_and_end,
+                              killed_proxy_is_replaced_and_rejoins]
             for case in cases:
                 t = time.monotonic()
                 team = Team(base, case.__name__, keys=keys)
@@ -565,7 +773,7 @@ def main():
                 case(team)
                 team.close()
                 print(f"{TRANSPORT}: {case.__name__}: {time.monotonic() - t:.1f} s", flush=True)
-            if TRANSPORT != "memory":
+            if TRANSPORT != "memory" and GROUP == "basic":
                 t = time.monotonic()
                 team = Team(base, "outsider", keys=keys)
                 teams.append(team)
@@ -573,7 +781,7 @@ def main():
                 team.close()
                 print(f"{TRANSPORT}: outsider_is_refused: {time.monotonic() - t:.1f} s",
                       flush=True)
-            else:
+            elif TRANSPORT == "memory" and GROUP == "basic":
                 skipped.append("memory: kill, restart and refusal across processes need a network "
                                "transport (the in-process one lives in one process)")
         finally:
