@@ -9,7 +9,8 @@ rapteam_add_test(net_mqtt_test SOURCES
   mqtt_link_test.cpp
   mqtt_tls_test.cpp
   mqtt_transport_test.cpp
-  LIBS rapteam::net_mqtt rapteam::net_mqtt_testing PkgConfig::MOSQUITTO)
+  plan_over_mqtt_test.cpp
+  LIBS rapteam::net_mqtt rapteam::net_mqtt_testing rapteam::harness PkgConfig::MOSQUITTO fmt::fmt)
 target_compile_definitions(net_mqtt_test PRIVATE
   RAPTEAM_MQTT_TEST_PEER="$<TARGET_FILE:mqtt_test_peer>")
 add_dependencies(net_mqtt_test mqtt_test_peer)

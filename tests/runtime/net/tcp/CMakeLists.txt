@@ -5,7 +5,8 @@ rapteam_add_test(net_tcp_test SOURCES
   tls_link_test.cpp
   team_keys_test.cpp
   reliable_over_tcp_test.cpp
-  LIBS rapteam::net_tcp OpenSSL::Crypto)
+  plan_over_tcp_test.cpp
+  LIBS rapteam::net_tcp rapteam::harness OpenSSL::Crypto fmt::fmt)
 
 # `rapteam keys`, run as a user runs it.
 rapteam_add_test(keys_command_tests SOURCES keys_command_test.cpp LIBS rapteam::net_tcp)
