@@ -6,10 +6,12 @@
 // send that, and the proxies stop. Logs go to stderr as JSON lines; --json prints a status line
 // per second on stdout. docs/deployment.md says how a team across machines is run with it.
 //
-// The transports: memory (the proxies of this process through the in-process transport), tcp
-// (net::TcpLink between the roster's <Endpoint>s, mutual TLS with the keys of `rapteam keys`) and
-// mqtt (net::MqttLink through the roster's <Broker>, each proxy with its <Credentials>); a network
-// link is wrapped in net::ReliableTransport, one per process, which watches every teammate.
+// The transports (built by proxy_network.cpp): memory (the proxies of this process through the
+// in-process transport), tcp (net::TcpLink between the roster's <Endpoint>s, mutual TLS with the
+// keys of `rapteam keys`) and mqtt (net::MqttLink through the roster's <Broker>, each proxy with
+// its <Credentials>); a network link is wrapped in net::ReliableTransport, one per process, which
+// watches every teammate (--fault-* puts a fault-injecting link under it, for tests). --epoch
+// starts the clock at the time since the team's epoch, so that a team's processes share a clock.
 #include <algorithm>
 #include <atomic>
 #include <chrono>

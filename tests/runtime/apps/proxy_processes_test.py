@@ -8,7 +8,8 @@ basic, for every transport, checks:
   - two proxies of one process commit to a plan, allocate its role and end it, exiting 0 with a
     final status line;
   - SIGTERM is a clean shutdown: roles handed back, a final status line, exit 0;
-  - bad usage exits 2 and a bad roster exits 1, located.
+  - bad usage exits 2 (an unknown --proxy, an --epoch after the clock's now or more than 1e9 s
+    ago, a fault probability outside [0, 1]) and a bad roster exits 1, located.
 Across processes (tcp and mqtt):
   - two proxies in processes of their own commit to a plan, allocate its role and end it;
   - a proxy killed with SIGKILL is believed failed by its teammate, which takes over its role
@@ -397,6 +398,15 @@ def bad_input_exit_statuses(team):
     r = team.run(args)
     check(r.returncode == 1 and "bad.xml:" in r.stderr,
           f"a roster with a mistake exits 1, located ({r.stderr})")
+    r = team.run(team.args("brigade-1") + ["--epoch", f"{time.time() + 3600:.0f}"])
+    check(r.returncode == 2 and "--epoch" in r.stderr and "later than" in r.stderr,
+          f"an --epoch after the system clock's now is bad usage ({r.stderr})")
+    r = team.run(team.args("brigade-1") + ["--epoch", "1000"])
+    check(r.returncode == 2 and "--epoch" in r.stderr,
+          f"an --epoch more than 1e9 s ago is bad usage ({r.stderr})")
+    r = team.run(team.args("brigade-1") + ["--fault-drop", "1.5"])
+    check(r.returncode == 2 and "--fault-drop" in r.stderr,
+          f"a --fault-drop outside [0, 1] is bad usage ({r.stderr})")
     if TRANSPORT == "tcp":
         args = team.args("brigade-1")
         del args[args.index("--keys"):args.index("--keys") + 2]
@@ -654,7 +664,9 @@ def malformed_frame_disconnects_only_its_sender(team):
                     tls.sendall(junk)
                     try:
                         closed = tls.recv(1) == b""
-                    except (ssl.SSLError, OSError):
+                    except TimeoutError:  # nothing within DEADLINE: still open
+                        closed = False
+                    except (ssl.SSLError, OSError):  # reset, or TLS torn down: closed
                         closed = True
                     check(closed, "brigade-1 closes the connection that sent a malformed frame")
         else:

@@ -5,7 +5,6 @@
 // on the simulated clock and the in-process transport.
 #include <memory>
 #include <string>
-#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -20,7 +19,9 @@ namespace {
 using plan_over_links::RealTeam;
 using State = MqttConnection::State;
 
-class PlanOverMqtt : public ::testing::TestWithParam<bool> {
+// The fault layer's seed; 0: no faults. A fresh broker per test: a proxy's persistent session
+// must not carry one run's frames into the next.
+class PlanOverMqtt : public ::testing::TestWithParam<std::uint64_t> {
  protected:
   void SetUp() override {
     testing::BrokerOptions options;
@@ -42,37 +43,33 @@ class PlanOverMqtt : public ::testing::TestWithParam<bool> {
 };
 
 TEST_P(PlanOverMqtt, ReachesTheFinalStateOfTheSimulatedRun) {
-  const bool faults = GetParam();
+  const std::uint64_t seed = GetParam();
   const auto expected = plan_over_links::simulated_final_state("brigade-1", "brigade-2", log_);
   ASSERT_FALSE(expected.empty());
 
-  // Without faults once; with them for three seeds (three different patterns of loss).
-  for (const std::uint64_t seed :
-       faults ? std::vector<std::uint64_t>{3, 4, 5} : std::vector<std::uint64_t>{1}) {
-    AsioExecutor executor(io_);
-    MqttLink link_1(io_, config(), log_);
-    MqttLink link_2(io_, config(), log_);
-    ReliableParams params;
-    params.detect_failures = false;
-    RealTeam team(executor, log_, {&link_1, &link_2}, {"brigade-1", "brigade-2"},
-                  faults ? Faults{.drop = 0.2, .duplicate = 0.1, .seed = seed} : Faults{}, params);
+  AsioExecutor executor(io_);
+  MqttLink link_1(io_, config(), log_);
+  MqttLink link_2(io_, config(), log_);
+  ReliableParams params;
+  params.detect_failures = false;
+  RealTeam team(executor, log_, {&link_1, &link_2}, {"brigade-1", "brigade-2"},
+                seed != 0 ? Faults{.drop = 0.2, .duplicate = 0.1, .seed = seed} : Faults{}, params);
 
-    EXPECT_TRUE(team.run_the_plan(
-        expected, [&](const std::function<bool()>& done) { return run_until(io_, done); }))
-        << "seed " << seed << "\n"
-        << log_.all();
-    if (faults) {
-      EXPECT_GT(team.faults_injected(), 0u) << "seed " << seed;
-    }
-    EXPECT_EQ(link_1.connection("brigade-1").state, State::Connected);
-    EXPECT_EQ(link_2.connection("brigade-2").state, State::Connected);
+  EXPECT_TRUE(team.run_the_plan(expected, [&](const std::function<bool()>& done) {
+    return run_until(io_, done);
+  })) << log_.all();
+  if (seed != 0) {
+    EXPECT_GT(team.faults_injected(), 0u);
   }
+  EXPECT_EQ(link_1.connection("brigade-1").state, State::Connected);
+  EXPECT_EQ(link_2.connection("brigade-2").state, State::Connected);
 }
 
-INSTANTIATE_TEST_SUITE_P(WithAndWithoutFaults, PlanOverMqtt, ::testing::Bool(),
-                         [](const ::testing::TestParamInfo<bool>& param_info) {
-                           return std::string(param_info.param ? "TwentyPercentDroppedTenDuplicated"
-                                                               : "NoFaults");
+INSTANTIATE_TEST_SUITE_P(WithAndWithoutFaults, PlanOverMqtt, ::testing::Values(0u, 3u, 4u, 5u),
+                         [](const ::testing::TestParamInfo<std::uint64_t>& param_info) {
+                           return param_info.param == 0 ? std::string("NoFaults")
+                                                        : "TwentyPercentDroppedTenDuplicatedSeed" +
+                                                              std::to_string(param_info.param);
                          });
 
 }  // namespace

@@ -5,7 +5,6 @@
 #include <memory>
 #include <string>
 #include <tuple>
-#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -21,8 +20,8 @@ namespace {
 
 using plan_over_links::RealTeam;
 
-// (TLS, faults)
-class PlanOverTcp : public ::testing::TestWithParam<std::tuple<bool, bool>> {
+// (TLS, the fault layer's seed; 0: no faults)
+class PlanOverTcp : public ::testing::TestWithParam<std::tuple<bool, std::uint64_t>> {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir("plan_over_tcp");
@@ -49,40 +48,36 @@ class PlanOverTcp : public ::testing::TestWithParam<std::tuple<bool, bool>> {
 TempDir* PlanOverTcp::dir_ = nullptr;
 
 TEST_P(PlanOverTcp, ReachesTheFinalStateOfTheSimulatedRun) {
-  const bool faults = std::get<1>(GetParam());
+  const std::uint64_t seed = std::get<1>(GetParam());
   const auto expected = plan_over_links::simulated_final_state("brigade-1", "brigade-2", log_);
   ASSERT_FALSE(expected.empty());
 
-  // Without faults once; with them for three seeds (three different patterns of loss).
-  for (const std::uint64_t seed :
-       faults ? std::vector<std::uint64_t>{3, 4, 5} : std::vector<std::uint64_t>{1}) {
-    AsioExecutor executor(io_);
-    TcpLink link_1(io_, config());
-    TcpLink link_2(io_, config());
-    RealTeam team(executor, log_, {&link_1, &link_2}, {"brigade-1", "brigade-2"},
-                  faults ? Faults{.drop = 0.2, .duplicate = 0.1, .seed = seed} : Faults{});
-    // Both listen now (on ports the system picked): each link learns where the other proxy is.
-    link_1.set_peer("brigade-2", *link_2.local_endpoint("brigade-2"));
-    link_2.set_peer("brigade-1", *link_1.local_endpoint("brigade-1"));
+  AsioExecutor executor(io_);
+  TcpLink link_1(io_, config());
+  TcpLink link_2(io_, config());
+  RealTeam team(executor, log_, {&link_1, &link_2}, {"brigade-1", "brigade-2"},
+                seed != 0 ? Faults{.drop = 0.2, .duplicate = 0.1, .seed = seed} : Faults{});
+  // Both listen now (on ports the system picked): each link learns where the other proxy is.
+  link_1.set_peer("brigade-2", *link_2.local_endpoint("brigade-2"));
+  link_2.set_peer("brigade-1", *link_1.local_endpoint("brigade-1"));
 
-    EXPECT_TRUE(team.run_the_plan(
-        expected, [&](const std::function<bool()>& done) { return run_until(io_, done); }))
-        << "seed " << seed << "\n"
-        << log_.all();
-    if (faults) {
-      EXPECT_GT(team.faults_injected(), 0u) << "seed " << seed;
-    }
+  EXPECT_TRUE(team.run_the_plan(expected, [&](const std::function<bool()>& done) {
+    return run_until(io_, done);
+  })) << log_.all();
+  if (seed != 0) {
+    EXPECT_GT(team.faults_injected(), 0u);
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(PlainAndTlsWithAndWithoutFaults, PlanOverTcp,
-                         ::testing::Combine(::testing::Bool(), ::testing::Bool()),
-                         [](const ::testing::TestParamInfo<std::tuple<bool, bool>>& param_info) {
-                           return std::string(std::get<0>(param_info.param) ? "Tls" : "Plain") +
-                                  (std::get<1>(param_info.param)
-                                       ? "TwentyPercentDroppedTenDuplicated"
-                                       : "NoFaults");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    PlainAndTlsWithAndWithoutFaults, PlanOverTcp,
+    ::testing::Combine(::testing::Bool(), ::testing::Values(0u, 3u, 4u, 5u)),
+    [](const ::testing::TestParamInfo<std::tuple<bool, std::uint64_t>>& param_info) {
+      const std::uint64_t seed = std::get<1>(param_info.param);
+      return std::string(std::get<0>(param_info.param) ? "Tls" : "Plain") +
+             (seed == 0 ? std::string("NoFaults")
+                        : "TwentyPercentDroppedTenDuplicatedSeed" + std::to_string(seed));
+    });
 
 }  // namespace
 }  // namespace rapteam::net::tcp_test
