@@ -488,6 +488,11 @@ int run_proxies(const ProxyCommandOptions& o,
       seen = n;
       quiet_since = now;
     }
+    // A message still waiting for its acknowledgement (a retry due, a broker not reached yet) is
+    // not idleness: the quiet time starts once every message reached its teammate.
+    if (network.reliable && network.reliable->awaiting_acknowledgement() > 0) {
+      quiet_since = now;
+    }
     if (o.duration > 0 && now >= begin + seconds(o.duration)) {
       shutdown("--duration");
       return;
@@ -573,8 +578,8 @@ void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegist
   cmd->add_option("--duration", options->duration, "Stop after this many seconds (0: never)")
       ->check(CLI::Range(0.0, kMaxInputSeconds));
   cmd->add_option("--until-idle", options->until_idle,
-                  "Stop once the last --sense is done and no message was sent or received for "
-                  "this many seconds (0: off)")
+                  "Stop once the last --sense is done, no message was sent or received for "
+                  "this many seconds and none awaits a teammate's acknowledgement (0: off)")
       ->check(CLI::Range(0.0, kMaxInputSeconds));
   cmd->add_option("--grace", options->grace,
                   "Seconds a shutdown waits for the proxies' last messages (default 0.5)")

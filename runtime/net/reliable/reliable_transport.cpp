@@ -101,6 +101,18 @@ void ReliableTransport::watch(const RapId& proxy, const RapId& peer_id) {
   }
 }
 
+std::size_t ReliableTransport::awaiting_acknowledgement() const {
+  std::size_t n = 0;
+  for (const auto& [local_id, local] : locals_) {
+    for (const auto& [peer_id, peer] : local->peers) {
+      if (!peer.failed) {
+        n += peer.unacked.size();
+      }
+    }
+  }
+  return n;
+}
+
 void ReliableTransport::send(Message message) {
   auto type = static_cast<std::size_t>(message.type());
   auto it = locals_.find(message.from);

@@ -82,6 +82,10 @@ class ReliableTransport final : public Transport {
   /// detection from now on (rapteam proxy watches every teammate of its roster).
   void watch(const RapId& proxy, const RapId& peer);
 
+  /// Messages sent and not yet acknowledged, to peers not believed failed (rapteam proxy
+  /// --until-idle is not idle while one is in flight).
+  std::size_t awaiting_acknowledgement() const;
+
   const ReliableCounters& counters() const { return counters_; }
   const ReliableParams& params() const { return params_; }
 
