@@ -16,7 +16,8 @@ Across processes (tcp and mqtt):
     within the failure time (--failure-time), and restarted it rejoins and learns the plan;
   - tcp: a peer whose certificate is not from the team's CA is refused (logged), learns nothing
     and is believed failed; mqtt: a proxy with a wrong password is refused by the broker and
-    exits 1 saying so.
+    exits 1 saying so;
+  - mqtt: --until-idle waits while messages lost to a broker not reached yet await their retry.
 final-state, for every transport (tcp and mqtt with each proxy in a process of its own, all given
 one --epoch):
   - the plan test that `rapteam run --roster` runs on the simulated clock and the in-process
@@ -196,7 +197,7 @@ class Broker:
     persistence folder, the log and the user it runs as are replaced (as the C++ test broker,
     rapteam::net::testing::MosquittoBroker, does)."""
 
-    def __init__(self, folder, users):
+    def __init__(self, folder, users, port=None):
         self.dir = tempfile.mkdtemp(prefix="broker-", dir=folder)
         self.passwd = os.path.join(self.dir, "passwd")
         with open(self.passwd, "w"):
@@ -205,7 +206,7 @@ class Broker:
         for user, password in users.items():
             subprocess.run(["mosquitto_passwd", "-b", self.passwd, user, password], check=True,
                            timeout=DEADLINE, capture_output=True)
-        self.port = free_port()
+        self.port = port or free_port()
         replace = {
             "listener": f"listener {self.port} 127.0.0.1",
             "password_file": f"password_file {self.passwd}",
@@ -425,6 +426,31 @@ def bad_input_exit_statuses(team):
         r = team.run(args)
         check(r.returncode == 1 and "nobroker.xml" in r.stderr and "<Broker" in r.stderr,
               f"mqtt with a roster without <Broker> exits 1, located ({r.stderr})")
+
+
+def until_idle_waits_for_a_broker_not_reached_yet(team):
+    """mqtt: the broker is down when the proxies sense and send; --until-idle must not stop the
+    run while those messages await their acknowledgement: still running at 3 s (the senses at
+    0.2 and 1.5 s, idle 1 s, would have ended it at 2.5 s), the broker then started, the messages
+    go on their retry and the run ends with both proxies knowing the plan achieved."""
+    port = team.broker.port
+    team.broker.stop()
+    p = Child([RAPTEAM, "proxy"] + team.args(*RAPS) + [
+        "--json", "--until-idle", "1", "--sense", f"0.2:brigade-1:{FIRE}",
+        "--sense", f"1.5:brigade-1:{OUT}"], "both")
+    try:
+        waiting = p.wait_for(lambda s: s["time"] >= 3.0 and not s.get("final"))
+        if not check(waiting, "--until-idle does not stop while messages await acknowledgement"):
+            return
+        team.broker = Broker(team.dir, PASSWORDS, port=port)
+        final = p.wait_for(lambda s: s.get("final"), timeout=DEADLINE + 10)
+        if check(final, "the run ends once the messages got through"):
+            for rap in RAPS:
+                check(plan_state(proxy_status(final, rap)) == "achieved",
+                      f"after the broker came up {rap} knows the plan ended achieved")
+        check(p.wait() == 0, "and exits 0")
+    finally:
+        p.stop()
 
 
 def two_processes_commit_allocate_and_end(team):
@@ -775,6 +801,8 @@ def main():
             else:
                 cases = [one_process_commits_allocates_and_ends, sigterm_is_a_clean_shutdown,
                          bad_input_exit_statuses]
+                if TRANSPORT == "mqtt":
+                    cases += [until_idle_waits_for_a_broker_not_reached_yet]
                 if TRANSPORT != "memory":
                     cases += [two_processes_commit_allocate_and_end,
                               killed_proxy_is_replaced_and_rejoins]
