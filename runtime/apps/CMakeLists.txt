@@ -11,6 +11,7 @@ add_executable(rapteam
   network_allocation.cpp
   proxy_command.cpp
   proxy_journal.cpp
+  proxy_network.cpp
   keys_command.cpp)
 target_link_libraries(rapteam PRIVATE rapteam::command rapteam::harness rapteam::net
                                       rapteam::net_tcp rapteam::net_mqtt
