@@ -10,6 +10,7 @@ rapteam_add_library(rapteam_sdv ALIAS rapteam::sdv INSTALL SOURCES
   src/kernel.cpp
   src/ensemble.cpp
   src/convolution.cpp
+  src/binning.cpp
   src/threshold.cpp
   src/labelling.cpp
   src/consensus.cpp

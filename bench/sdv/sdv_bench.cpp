@@ -7,9 +7,12 @@
 //   BM_AnalyzeRequest:  analyze_request on the parsed input `rapteam sdv` reads for the same
 //                       crowd (rapteam_sdv_workload N): exactly what the command's elapsed_us
 //                       times.
-//   BM_ReplaceVoters, BM_ReplaceVotersBaseline: voter replacement alone, now and before the
-//                       third round (the previous table, kept below as a reference).
-//   BM_AnalyzeRequestReplaceBaseline: BM_AnalyzeRequest with the previous replacement.
+//   BM_ReplaceVoters:   voter replacement alone, by the parser's voter numbers (fourth round).
+//   BM_ReplaceVotersHashed, BM_AnalyzeRequestHashed: replacement by name (hash-tag buckets),
+//                       alone and with the analysis: what the command timed before the fourth
+//                       round.
+//   BM_ReplaceVotersBaseline, BM_AnalyzeRequestReplaceBaseline: the same with the second round's
+//                       table (kept below as a reference).
 //   BM_AnalyzeRequestBaseline: the same request analysed the way analyze_request did before
 //                       issue 16 (a Placement per vote, Ensemble::assign, find_consensus with
 //                       fresh buffers, membership from the Votel array), for comparison in one run.
@@ -130,8 +133,24 @@ AnalysisRequest& parsed_crowd(std::size_t n) {
   return found->second;
 }
 
+// The same request without the parser's voter numbers, its names hashed once here: replace_voters()
+// then takes its by-name path (cache-line buckets of hash tags), which is what the command timed
+// before issue 16's fourth round, when the parser handed it hashes instead of numbers.
+AnalysisRequest& hashed_crowd(std::size_t n) {
+  static std::map<std::size_t, AnalysisRequest> cache;
+  auto found = cache.find(n);
+  if (found == cache.end()) {
+    AnalysisRequest request = parsed_crowd(n);
+    request.voter_ids.clear();
+    replace_voters(request);  // fills voter_hashes; the crowd's voters are distinct
+    request.voter_ids.clear();
+    found = cache.emplace(n, std::move(request)).first;
+  }
+  return found->second;
+}
+
 // What the command's elapsed_us covers: voter replacement, then the analysis. The crowd's voters
-// are all distinct, so replace_voters() does its whole pass (a hash and a probe per vote) and
+// are all distinct, so replace_voters() does its whole pass (one number read per vote) and
 // leaves the request as it was, and every iteration does the same work.
 void BM_AnalyzeRequest(benchmark::State& state) {
   AnalysisRequest& request = parsed_crowd(static_cast<std::size_t>(state.range(0)));
@@ -158,7 +177,30 @@ void BM_ReplaceVoters(benchmark::State& state) {
 }
 BENCHMARK(BM_ReplaceVoters)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond);
 
-// replace_voters as it was before this round (issue 16, third round): single-entry linear probing
+// Replacement by name, the third round's (the fourth round's baseline): buckets of hash tags.
+void BM_ReplaceVotersHashed(benchmark::State& state) {
+  AnalysisRequest& request = hashed_crowd(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    replace_voters(request);
+    benchmark::DoNotOptimize(request.votes.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_ReplaceVotersHashed)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond);
+
+// BM_AnalyzeRequest with the replacement by name: what elapsed_us covered before the fourth round.
+void BM_AnalyzeRequestHashed(benchmark::State& state) {
+  AnalysisRequest& request = hashed_crowd(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    replace_voters(request);
+    ImageAnalysis analysis = analyze_request(request);
+    benchmark::DoNotOptimize(analysis.in_majority.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_AnalyzeRequestHashed)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond);
+
+// replace_voters as it was before the third round (issue 16): single-entry linear probing
 // over 32-bit entries (8 bits of tag, 24 of kept index + 1), at most two thirds full, with the
 // first probe of the vote 16 places ahead prefetched. Kept here, verbatim but for names, so that
 // BM_ReplaceVotersBaseline runs it beside replace_voters in the same program.
@@ -222,7 +264,7 @@ void replace_voters_baseline(AnalysisRequest& request) {
 }
 
 void BM_ReplaceVotersBaseline(benchmark::State& state) {
-  AnalysisRequest& request = parsed_crowd(static_cast<std::size_t>(state.range(0)));
+  AnalysisRequest& request = hashed_crowd(static_cast<std::size_t>(state.range(0)));
   for (auto _ : state) {
     replace_voters_baseline(request);
     benchmark::DoNotOptimize(request.votes.data());
@@ -235,7 +277,7 @@ BENCHMARK(BM_ReplaceVotersBaseline)->Arg(100'000)->Arg(1'000'000)->Unit(benchmar
 // (The analysis's own speed-up this round, the convolution at the processor's vector width, is
 // inside the library; docs/sdv.md gives the figures of the previous commit's build beside it.)
 void BM_AnalyzeRequestReplaceBaseline(benchmark::State& state) {
-  AnalysisRequest& request = parsed_crowd(static_cast<std::size_t>(state.range(0)));
+  AnalysisRequest& request = hashed_crowd(static_cast<std::size_t>(state.range(0)));
   for (auto _ : state) {
     replace_voters_baseline(request);
     ImageAnalysis analysis = analyze_request(request);

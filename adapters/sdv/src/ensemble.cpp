@@ -1,9 +1,11 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include <rapteam/sdv/ensemble.hpp>
 
+#include "binning.hpp"
 #include "convolution.hpp"
 #include "kernel.hpp"
 
@@ -166,10 +168,19 @@ void Ensemble::assign(std::span<const Placement> votels) {
       [votels](std::size_t i) { return votels[i].kernel; });
 }
 
+namespace {
+
+// The positions of a contiguous array, which bin_votels() bins a block at a time.
+struct PointsAt {
+  const Point* points;
+  Point operator()(std::size_t i) const { return points[i]; }
+};
+
+}  // namespace
+
 void Ensemble::assign(std::span<const Point> votels) {
-  assign_votels<true>(
-      votels.size(), [votels](std::size_t i) { return votels[i]; },
-      [](std::size_t) { return default_kernel; });
+  assign_votels<true>(votels.size(), PointsAt{votels.data()},
+                      [](std::size_t) { return default_kernel; });
 }
 
 // One pass: check every votel, remember its fine bin and count it there (the histogram that the
@@ -179,9 +190,32 @@ void Ensemble::assign(std::span<const Point> votels) {
 template <bool kOneKernel, typename Bin, typename At, typename KernelOf>
 void Ensemble::bin_votels(std::size_t count, At at, KernelOf kernel_of, Bin* bins,
                           std::vector<std::size_t>& per_kernel) {
-  const CellLocator locate(grid_);
   const int fine_cols = grid_.cols * grid_.subcell;
   std::uint32_t* const histogram = fine_counts_.data();
+  if constexpr (std::is_same_v<At, PointsAt>) {
+    // Positions alone (one shape): the bins a block at a time in vector registers, then the
+    // histogram from the bins (detail::fine_bins gives CellLocator's bins exactly).
+    const detail::BinScale scale{grid_.width,
+                                 grid_.height,
+                                 grid_.fine_per_unit_x(),
+                                 grid_.fine_per_unit_y(),
+                                 fine_cols,
+                                 grid_.rows * grid_.subcell};
+    if (const std::size_t off = detail::fine_bins(at.points, count, scale, bins); off != count) {
+      std::fill(counts_.begin(), counts_.end(), 0);
+      throw std::invalid_argument(off_image(at(off), grid_));
+    }
+    if constexpr (std::is_same_v<Bin, std::uint16_t>) {
+      detail::count_bins(bins, count, histogram);
+    } else {
+      for (std::size_t i = 0; i < count; ++i) {
+        ++histogram[bins[i]];
+      }
+    }
+    per_kernel[kernel_of(0)] = count;
+    return;
+  }
+  const CellLocator locate(grid_);
   for (std::size_t i = 0; i < count; ++i) {
     const Point p = at(i);
     if (!grid_.contains(p)) {

@@ -15,7 +15,7 @@
 #include <rapteam/sdv/json_format.hpp>
 
 #include "kernel.hpp"
-#include "voter_hash.hpp"
+#include "voter_numbering.hpp"
 
 namespace rapteam::sdv {
 
@@ -364,7 +364,12 @@ AnalysisRequest parse(std::string_view text) {
   request.votes_read = votes.size();
   request.votes.reserve(votes.size());
   request.points.reserve(votes.size());
-  request.voter_hashes.reserve(votes.size());
+  request.voter_ids.reserve(votes.size());
+  // Each voter's number, looked up as the name is read (the names stay in the JSON document
+  // until parsing ends, so a voter's first name is kept by view).
+  detail::VoterNumbering numbering(votes.size());
+  std::vector<std::string_view> first_names;
+  const auto name_of = [&first_names](std::uint32_t id) { return first_names[id]; };
   for (std::size_t i = 0; i < votes.size(); ++i) {
     const std::string where = "votes[" + std::to_string(i) + "]";
     const Json& v = votes[i];
@@ -415,7 +420,12 @@ AnalysisRequest parse(std::string_view text) {
     // Every votel is kept here; replace_voters() keeps each voter's latest.
     request.shaped = request.shaped || votel.covariance.has_value();
     request.points.push_back(votel.at);
-    request.voter_hashes.push_back(detail::name_hash(votel.voter));
+    const std::string_view name = voter.get_ref<const std::string&>();
+    const std::uint32_t id = numbering.number(name, name_of);
+    if (id == first_names.size()) {
+      first_names.push_back(name);
+    }
+    request.voter_ids.push_back(id);
     request.votes.push_back(std::move(votel));
   }
   return request;

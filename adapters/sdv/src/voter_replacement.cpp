@@ -1,9 +1,11 @@
 // Voter replacement (AnalysisRequest -> each voter's latest votel), the part of `rapteam sdv`'s
-// elapsed_us that is one look-up per vote (docs/sdv.md, "Voter replacement").
+// elapsed_us that is one pass over the votes (docs/sdv.md, "Voter replacement").
 #include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <memory>
+#include <numeric>
+#include <vector>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -17,22 +19,101 @@ namespace rapteam::sdv {
 
 namespace {
 
+// Which of the request's per-vote arrays run parallel to `votes` (and so move with them).
+struct Parallel {
+  bool points;
+  bool ids;
+  bool hashes;
+};
+
+Parallel parallel_arrays(const AnalysisRequest& request) {
+  const std::size_t n = request.votes.size();
+  return {request.points.size() == n, request.voter_ids.size() == n,
+          request.voter_hashes.size() == n};
+}
+
 // Moves vote i into the kept slot `to` (a new voter's next slot, or the slot of the voter's
-// earlier votel), with its position and hash when those are parallel.
-void keep(AnalysisRequest& request, bool parallel, std::size_t to, std::size_t i) {
+// earlier votel), with its position, number and hash where those are parallel.
+void keep(AnalysisRequest& request, Parallel parallel, std::size_t to, std::size_t i) {
   request.votes[to] = std::move(request.votes[i]);
-  request.voter_hashes[to] = request.voter_hashes[i];
-  if (parallel) {
+  if (parallel.hashes) {
+    request.voter_hashes[to] = request.voter_hashes[i];
+  }
+  if (parallel.points) {
     request.points[to] = request.points[i];
+  }
+  if (parallel.ids) {
+    request.voter_ids[to] = request.voter_ids[i];
   }
 }
 
-void finish(AnalysisRequest& request, bool parallel, std::size_t kept) {
+void finish(AnalysisRequest& request, Parallel parallel, std::size_t kept) {
   request.votes.resize(kept);
-  request.voter_hashes.resize(kept);
-  if (parallel) {
+  if (parallel.hashes) {
+    request.voter_hashes.resize(kept);
+  }
+  if (parallel.points) {
     request.points.resize(kept);
   }
+  if (parallel.ids) {
+    request.voter_ids.resize(kept);
+  }
+}
+
+// The first vote whose number is not its index (the first repeat), or n: up to there every vote
+// is a new voter in its own kept slot, and nothing moves. Eight numbers at a time.
+std::size_t leading_new_voters(const std::uint32_t* ids, std::size_t n) {
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    std::uint32_t differ = 0;
+    for (std::size_t k = 0; k < 8; ++k) {
+      differ |= ids[i + k] ^ static_cast<std::uint32_t>(i + k);
+    }
+    if (differ != 0) {
+      break;
+    }
+  }
+  while (i < n && ids[i] == i) {
+    ++i;
+  }
+  return i;
+}
+
+// Voter replacement by number (the parser's voter_ids): voter v's kept slot is v itself, because
+// voters are numbered in the order of their first appearance, which is the order of the kept
+// slots. So a vote either is its voter's first (number == slots so far: it takes the next slot)
+// or replaces slot `number` when its t is as large or larger. No table, one sequential read of
+// 4 bytes per vote; the votes themselves are read only from the first repeat on. Returns false,
+// having changed nothing, when the numbers are not such a numbering (a request built by hand).
+bool replace_voters_numbered(AnalysisRequest& request) {
+  const std::uint32_t* const ids = request.voter_ids.data();
+  const std::size_t n = request.votes.size();
+  const std::size_t first_repeat = leading_new_voters(ids, n);
+  if (first_repeat == n) {
+    return true;
+  }
+  // Checked before anything moves: each number is at most the count of voters seen before it.
+  std::size_t voters = first_repeat;
+  for (std::size_t i = first_repeat; i < n; ++i) {
+    if (ids[i] > voters) {
+      return false;
+    }
+    voters += ids[i] == voters ? 1 : 0;
+  }
+  const Parallel parallel = parallel_arrays(request);
+  std::vector<Votel>& votes = request.votes;
+  std::size_t kept = first_repeat;
+  for (std::size_t i = first_repeat; i < n; ++i) {
+    const std::uint32_t id = ids[i];
+    if (id == kept) {
+      keep(request, parallel, kept, i);  // kept < i: a repeat came before
+      ++kept;
+    } else if (votes[i].t >= votes[id].t) {
+      keep(request, parallel, id, i);
+    }
+  }
+  finish(request, parallel, kept);
+  return true;
 }
 
 // The table of the common case (fewer than 2^24 votes): buckets of sixteen 32-bit entries, one
@@ -88,7 +169,7 @@ Scan scan(const Bucket& bucket, std::uint32_t tag) {
 void replace_voters_bucketed(AnalysisRequest& request) {
   std::vector<Votel>& votes = request.votes;
   const std::uint64_t* const hashes = request.voter_hashes.data();
-  const bool parallel = request.points.size() == votes.size();
+  const Parallel parallel = parallel_arrays(request);
   const std::size_t n = votes.size();
   const std::size_t buckets = std::max<std::size_t>(1, (n + kVotesPerBucket - 1) / kVotesPerBucket);
   const std::unique_ptr<Bucket[]> table(new Bucket[buckets]());
@@ -147,7 +228,7 @@ void replace_voters_wide(AnalysisRequest& request) {
   constexpr std::uint64_t kWideIndexMask = (std::uint64_t{1} << 32) - 1;
   std::vector<Votel>& votes = request.votes;
   const std::uint64_t* const hashes = request.voter_hashes.data();
-  const bool parallel = request.points.size() == votes.size();
+  const Parallel parallel = parallel_arrays(request);
   const std::size_t n = votes.size();
   const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(n + n / 2, 16));
   const std::unique_ptr<std::uint64_t[]> table(new std::uint64_t[capacity]());
@@ -189,8 +270,15 @@ void replace_voters_wide(AnalysisRequest& request) {
 }  // namespace
 
 void replace_voters(AnalysisRequest& request) {
-  std::vector<std::uint64_t>& hashes = request.voter_hashes;
   const std::size_t n = request.votes.size();
+  if (request.voter_ids.size() == n && replace_voters_numbered(request)) {
+    return;
+  }
+  // By name: a request without (usable) voter numbers. Numbers that were given but wrong are
+  // replaced by the right ones afterwards.
+  const bool numbered = request.voter_ids.size() == n;
+  request.voter_ids.clear();
+  std::vector<std::uint64_t>& hashes = request.voter_hashes;
   if (hashes.size() != n) {
     hashes.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -201,6 +289,10 @@ void replace_voters(AnalysisRequest& request) {
     replace_voters_bucketed(request);
   } else {
     replace_voters_wide(request);
+  }
+  if (numbered) {
+    request.voter_ids.resize(request.votes.size());
+    std::iota(request.voter_ids.begin(), request.voter_ids.end(), std::uint32_t{0});
   }
 }
 

@@ -39,9 +39,16 @@ struct AnalysisRequest {
   /// differs from that of `votes` (a request built by hand), the analysis takes the positions
   /// from `votes`.
   std::vector<Point> points;
-  /// Hashes of the voters' names, parallel to `votes` when the parser filled it (it hashes each
-  /// name as it copies it, while the name is in cache), so that replace_voters() reads 8 bytes
-  /// per vote instead of each whole Votel; otherwise empty and replace_voters() hashes itself.
+  /// The voter of each vote as a number, parallel to `votes` when the parser filled it: voters
+  /// are numbered 0, 1, 2, ... in the order in which they first appear in the input (the parser
+  /// looks each name up as it copies it). With these, replace_voters() is one pass over 4 bytes
+  /// per vote with no table: a voter's kept slot is its number. A request built by hand may
+  /// leave it empty (or get it wrong: replace_voters() checks the numbering before using it and
+  /// otherwise ignores it), and replace_voters() then goes by the names through voter_hashes.
+  std::vector<std::uint32_t> voter_ids;
+  /// Hashes of the voters' names, parallel to `votes` when given; used by replace_voters() only
+  /// when voter_ids is not a first-appearance numbering of the votes, and computed by it then if
+  /// absent. The parser does not fill it (it fills voter_ids).
   std::vector<std::uint64_t> voter_hashes;
   /// Whether some vote carries its own covariance (the analysis then reads `votes` for shapes).
   bool shaped = false;
@@ -77,7 +84,8 @@ using ParsedRequest = Checked<AnalysisRequest>;
 [[nodiscard]] ParsedRequest parse_analysis_request_as_read(std::string_view json);
 
 /// Voter replacement: keeps each voter's latest votel (largest t; on equal t the later one),
-/// in the order in which voters first appear, in `votes` and, when it is parallel, `points`.
+/// in the order in which voters first appear, in `votes` and, when they are parallel, `points`,
+/// `voter_ids` (afterwards 0, 1, 2, ...) and `voter_hashes`.
 /// parse_analysis_request_as_read() followed by this equals parse_analysis_request().
 void replace_voters(AnalysisRequest& request);
 
