@@ -7,6 +7,7 @@ rapteam_add_library(rapteam_core ALIAS rapteam::core INSTALL SOURCES
   parameters.cpp
   did_you_mean.cpp
   input_file.cpp
+  process_heap.cpp
   xml_escape.cpp)
 target_link_libraries(rapteam_core PUBLIC rapteam::interfaces PRIVATE fmt::fmt)
 

@@ -270,6 +270,34 @@ TEST(SdvEnsemble, RefusesWorkThatWouldExhaustMemory) {
   EXPECT_THROW((void)e.kernel(Covariance{1e6, 5e5, 1e6}), std::invalid_argument);
 }
 
+// Issue 16, fourth round: positions are binned a block at a time; a position off the image (or
+// NaN) anywhere in a block, and in the tail after the last whole block, is still reported by
+// its coordinates, and the grid is left empty.
+TEST(SdvEnsemble, AssigningPositionsNamesTheFirstOneOffTheImageWhereverItIs) {
+  const ImageGrid grid{.width = 640, .height = 480};
+  for (const std::size_t bad :
+       {std::size_t{0}, std::size_t{63}, std::size_t{64}, std::size_t{129}, std::size_t{198}}) {
+    for (const Point off : {Point{640.5, 10.0}, Point{-0.25, 10.0}, Point{10.0, 480.5},
+                            Point{10.0, -1.0}, Point{std::nan(""), 10.0}}) {
+      std::vector<Point> points(199, Point{320.0, 240.0});
+      points[bad] = off;
+      if (bad + 1 < points.size()) {
+        points[bad + 1] = {700.0, 700.0};  // a later one is not the one named
+      }
+      Ensemble e(grid, Covariance::isotropic(10.0));
+      try {
+        e.assign(points);
+        ADD_FAILURE() << "no error for index " << bad;
+      } catch (const std::invalid_argument& error) {
+        const std::string expected =
+            "votel (" + std::to_string(off.x) + ", " + std::to_string(off.y) + ")";
+        EXPECT_NE(std::string(error.what()).find(expected), std::string::npos) << error.what();
+      }
+      EXPECT_TRUE(std::all_of(e.counts().begin(), e.counts().end(), [](auto c) { return c == 0; }));
+    }
+  }
+}
+
 // Issue 16: assign() from positions alone is the Placement path with the default kernel, bit for
 // bit, and lookup_assigned() finds each votel's cell as CellLocator does; on a grid whose fine
 // bins fit 16 bits, on one whose bins need 32, and with sub-cells.

@@ -117,6 +117,62 @@ TEST(SdvJsonFormat, ReplaceVotersKeepsEachVotersLatestVotelInOrderOfFirstAppeara
 // the parser may carry any): every voter's hash falls in the same bucket, so buckets fill and
 // overflow into the next ones, and pairs of different voters share the whole 64-bit hash, so
 // only the names tell them apart.
+// Issue 16, fourth round: the parser numbers voters 0, 1, 2, ... in order of first appearance,
+// and replace_voters() keeps slot v for voter v: the same votes as the rule by names, and the
+// numbers afterwards are those of the kept votes.
+TEST(SdvJsonFormat, TheParserNumbersVotersInOrderOfFirstAppearanceAndReplacementKeepsThatOrder) {
+  const ParsedRequest parsed = parse_analysis_request_as_read(R"({"width": 100, "height": 100,
+    "sigma": 5, "votes": [{"voter": "b", "x": 1, "y": 1, "t": 1},
+                          {"voter": "a", "x": 2, "y": 1, "t": 1},
+                          {"voter": "b", "x": 3, "y": 1, "t": 0.5},
+                          {"voter": "c", "x": 4, "y": 1, "t": 1},
+                          {"voter": "a", "x": 5, "y": 1, "t": 1},
+                          {"voter": "bb", "x": 6, "y": 1, "t": 1}]})");
+  ASSERT_TRUE(parsed) << parsed.error();
+  AnalysisRequest request = parsed.value();
+  EXPECT_EQ(request.voter_ids, (std::vector<std::uint32_t>{0, 1, 0, 2, 1, 3}));
+  replace_voters(request);
+  ASSERT_EQ(request.votes.size(), 4u);
+  const std::vector<std::pair<std::string, double>> kept{{"b", 1}, {"a", 5}, {"c", 4}, {"bb", 6}};
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    EXPECT_EQ(request.votes[i].voter, kept[i].first) << i;
+    EXPECT_EQ(request.votes[i].at.x, kept[i].second) << i;  // b's later vote has the smaller t
+    EXPECT_EQ(request.points[i].x, kept[i].second) << i;
+  }
+  EXPECT_EQ(request.voter_ids, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+}
+
+// Voter numbers that cannot be a first-appearance numbering (a number more than one above every
+// number before it, as a request built by hand may carry) are not used: replacement goes by the
+// names, and the numbers are corrected.
+TEST(SdvJsonFormat, ReplaceVotersGoesByNamesWhenTheVoterNumbersAreNotAFirstAppearanceNumbering) {
+  AnalysisRequest request;
+  request.grid = {.width = 100, .height = 100, .cols = 10, .rows = 10};
+  const std::vector<std::pair<std::string, double>> read{{"x", 1}, {"y", 2}, {"x", 3}, {"z", 4}};
+  for (const auto& [voter, at] : read) {
+    Votel v;
+    v.voter = voter;
+    v.at = {at, 1.0};
+    v.t = at;
+    request.votes.push_back(v);
+    request.points.push_back(v.at);
+  }
+  for (const std::vector<std::uint32_t>& wrong :
+       {std::vector<std::uint32_t>{0, 2, 1, 3}, std::vector<std::uint32_t>{1, 0, 1, 2},
+        std::vector<std::uint32_t>{0, 0, 5, 1}}) {
+    AnalysisRequest r = request;
+    r.voter_ids = wrong;
+    replace_voters(r);
+    ASSERT_EQ(r.votes.size(), 3u);
+    EXPECT_EQ(r.votes[0].voter, "x");
+    EXPECT_EQ(r.votes[0].at.x, 3.0);
+    EXPECT_EQ(r.points[0].x, 3.0);
+    EXPECT_EQ(r.votes[1].voter, "y");
+    EXPECT_EQ(r.votes[2].voter, "z");
+    EXPECT_EQ(r.voter_ids, (std::vector<std::uint32_t>{0, 1, 2}));
+  }
+}
+
 TEST(SdvJsonFormat, ReplaceVotersKeepsVotersApartWhoseHashesCollideOrWhoseBucketsAreFull) {
   AnalysisRequest request;
   request.grid = {.width = 100, .height = 100, .cols = 10, .rows = 10};

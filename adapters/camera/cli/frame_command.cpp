@@ -12,6 +12,7 @@
 #include <rapteam/camera/svg.hpp>
 #include <rapteam/camera_cli/commands.hpp>
 #include <rapteam/core/input_file.hpp>
+#include <rapteam/core/process_heap.hpp>
 
 namespace rapteam::cli {
 namespace {
@@ -32,6 +33,10 @@ struct FrameArgs {
 }
 
 void run_frame(const FrameArgs& args) {
+  // A search allocates and frees a layer's buffers tens of times; with the process's pages kept
+  // and huge, page faults no longer take a quarter of its CPU (docs/frame-selection.md, "Issue
+  // 16, fourth round"). Outside elapsed_us, which times the search alone, either way.
+  prepare_heap_for_large_working_set(std::size_t{30} << 20);
   const std::string name = args.input == "-" ? "<stdin>" : args.input;
   InputFile input = read_input_file(args.input, camera::kMaxQueryBytes);
   if (!input.ok()) {

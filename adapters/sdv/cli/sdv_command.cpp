@@ -11,6 +11,7 @@
 #endif
 
 #include <rapteam/core/input_file.hpp>
+#include <rapteam/core/process_heap.hpp>
 #include <rapteam/sdv/json_format.hpp>
 #include <rapteam/sdv/svg.hpp>
 #include <rapteam/sdv_cli/commands.hpp>
@@ -39,6 +40,9 @@ void release_parser_garbage() {
 }
 
 void run(const SdvArguments& args) {
+  // The analysis's buffers (bins, grid, cut, labels, membership: about 4 MB at 1,000,000 votes)
+  // on pages kept and huge, as for `rapteam frame` (docs/sdv.md, "Fourth round").
+  rapteam::prepare_heap_for_large_working_set(std::size_t{30} << 20);
   rapteam::InputFile input = rapteam::read_input_file(args.input, sdv::kMaxRequestBytes);
   if (!input.ok()) {
     std::fprintf(stderr, "rapteam sdv: %s\n", input.error.c_str());

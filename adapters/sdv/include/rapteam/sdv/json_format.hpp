@@ -43,8 +43,9 @@ struct AnalysisRequest {
   /// are numbered 0, 1, 2, ... in the order in which they first appear in the input (the parser
   /// looks each name up as it copies it). With these, replace_voters() is one pass over 4 bytes
   /// per vote with no table: a voter's kept slot is its number. A request built by hand may
-  /// leave it empty (or get it wrong: replace_voters() checks the numbering before using it and
-  /// otherwise ignores it), and replace_voters() then goes by the names through voter_hashes.
+  /// leave it empty, and replace_voters() then goes by the names (voter_hashes); it does so too
+  /// when the numbers cannot be a first-appearance numbering (a number more than one above all
+  /// numbers before it). Numbers of that form are trusted to tell the voters apart.
   std::vector<std::uint32_t> voter_ids;
   /// Hashes of the voters' names, parallel to `votes` when given; used by replace_voters() only
   /// when voter_ids is not a first-appearance numbering of the votes, and computed by it then if
