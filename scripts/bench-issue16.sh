@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Issue 16's figures side by side with their baselines, for a quiet machine:
 #   - `rapteam sdv` elapsed_us (voter replacement and analysis), median of 20 runs, 100k and 1M votes
-#   - BM_AnalyzeRequest (what elapsed_us covers) beside BM_AnalyzeRequestReplaceBaseline (with the
-#     previous round's voter replacement) and BM_AnalyzeRequestBaseline (the pre-issue-16 path), and
-#     BM_ReplaceVoters beside BM_ReplaceVotersBaseline (replacement alone)
+#   - BM_AnalyzeRequest (what elapsed_us covers) beside BM_AnalyzeRequestHashed (the third round's
+#     replacement by name), BM_AnalyzeRequestReplaceBaseline (the second round's) and
+#     BM_AnalyzeRequestBaseline (the pre-issue-16 path), and BM_ReplaceVoters beside
+#     BM_ReplaceVotersHashed and BM_ReplaceVotersBaseline (replacement alone)
 #   - `rapteam frame --threads 1` elapsed_us, median of 20 runs, n = 1000, epsilon 0.05 and 0.02
 #   - BM_Issue16/{1,0}/1000/{50,20}/1: Algorithm 2 on one thread, each of the five instances once,
 #     the new path (1, coarse_start) beside the baseline (0, the frames evaluated before it)
@@ -30,7 +31,7 @@ done
 
 echo "== library, SDV (CPU time is the one-core figure)"
 run "$build/bench/sdv/rapteam_sdv_bench" \
-  --benchmark_filter='BM_(AnalyzeRequest|AnalyzeRequestReplaceBaseline|AnalyzeRequestBaseline|ReplaceVoters|ReplaceVotersBaseline|IncrementalVote)/(100000|1000000)$' \
+  --benchmark_filter='BM_(AnalyzeRequest|AnalyzeRequestHashed|AnalyzeRequestReplaceBaseline|AnalyzeRequestBaseline|ReplaceVoters|ReplaceVotersHashed|ReplaceVotersBaseline|IncrementalVote)/(100000|1000000)$' \
   --benchmark_repetitions=3 --benchmark_min_time=0.2 --benchmark_report_aggregates_only=true |
   grep -E '_median|Load'
 
