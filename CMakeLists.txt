@@ -31,6 +31,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(RapteamTargets)
+include(EmbedWebAssets)
 
 # What the runtime itself needs; each component finds the rest (adapters/*/CMakeLists.txt).
 find_package(XercesC 3.2 REQUIRED)

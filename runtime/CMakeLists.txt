@@ -12,6 +12,7 @@ add_subdirectory(top)
 add_subdirectory(semantics)
 add_subdirectory(proxy)
 add_subdirectory(net)
+add_subdirectory(web)
 
 add_library(rapteam_runtime INTERFACE)
 add_library(rapteam::runtime ALIAS rapteam_runtime)

@@ -33,6 +33,8 @@ LAYERS = {
     "proxy": (["runtime/proxy"], ["rapteam/proxy/", "rapteam/comm/"], RUNTIME[:4]),
     # Proxies across processes: the wire codec, links and the transports over them.
     "net": (["runtime/net"], ["rapteam/net/", "rapteam/wire/"], RUNTIME),
+    # People's pages (issue 15): the HTTP/WebSocket server, tokens, the team view of a proxy.
+    "web": (["runtime/web"], ["rapteam/web/"], RUNTIME),
     "harness": (["runtime/harness", "runtime/testing"], ["rapteam/testing/", "rapteam/testing.hpp"],
                 RUNTIME),
     "command": (["runtime/command"], ["rapteam/command/"], ["core"]),
@@ -42,7 +44,7 @@ LAYERS = {
     "sdv_adapter": (["adapters/sdv/adapter"], ["rapteam/sdv_adapter/"], RUNTIME + ["sdv"]),
     "camera_adapter": (["adapters/camera/adapter"], ["rapteam/camera_adapter/"],
                        RUNTIME + ["camera"]),
-    "sdv_cli": (["adapters/sdv/cli"], ["rapteam/sdv_cli/"], ["core", "command", "sdv"]),
+    "sdv_cli": (["adapters/sdv/cli"], ["rapteam/sdv_cli/"], ["core", "command", "sdv", "web"]),
     "camera_cli": (["adapters/camera/cli"], ["rapteam/camera_cli/"], ["core", "command", "camera"]),
     # The rescue domain: a plain simulator, the team that composes the adapters, its commands.
     "rescue_sim": (["adapters/rescue/src", "adapters/rescue/include/rapteam/rescue"],
@@ -50,13 +52,13 @@ LAYERS = {
     "rescue_team": (
         ["adapters/rescue/src/team", "adapters/rescue/include/rapteam/rescue_team"],
         ["rapteam/rescue_team/"],
-        RUNTIME + ["rescue_sim", "sdv", "camera", "sdv_adapter", "camera_adapter"],
+        RUNTIME + ["rescue_sim", "sdv", "camera", "sdv_adapter", "camera_adapter", "web"],
     ),
     "rescue_cli": (
         ["adapters/rescue/cli"],
         ["rapteam/rescue_cli/"],
         RUNTIME + ["command", "rescue_sim", "rescue_team", "sdv", "camera", "sdv_adapter",
-                   "camera_adapter"],
+                   "camera_adapter", "web"],
     ),
 }
 # The program may use everything; nothing may use it (it has no headers others could include).

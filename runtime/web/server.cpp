@@ -1,0 +1,469 @@
+// The web server's implementation: Boost.Beast over one io_context on one thread. Sessions live
+// only on that thread, so nothing here needs a lock but the client count.
+#include <atomic>
+#include <deque>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+#include <unordered_map>
+
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/post.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include <rapteam/web/server.hpp>
+
+namespace rapteam::web {
+
+namespace {
+
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+using tcp = asio::ip::tcp;
+
+constexpr std::string_view kCookie = "rapteam_token";
+// A page that cannot keep up (this many frames waiting) is closed rather than let the server's
+// memory grow without bound; it can reconnect and get the state again.
+constexpr std::size_t kMaxQueuedFrames = 8192;
+constexpr auto kHttpTimeout = std::chrono::seconds(30);
+
+std::string cookie_value(std::string_view header, std::string_view name) {
+  while (!header.empty()) {
+    const auto semi = header.find(';');
+    std::string_view part = header.substr(0, semi);
+    header = semi == std::string_view::npos ? std::string_view{} : header.substr(semi + 1);
+    while (!part.empty() && part.front() == ' ') {
+      part.remove_prefix(1);
+    }
+    if (part.size() > name.size() && part.substr(0, name.size()) == name &&
+        part[name.size()] == '=') {
+      return std::string(part.substr(name.size() + 1));
+    }
+  }
+  return {};
+}
+
+std::string refusal_page(std::string_view why) {
+  return "<!doctype html><html><head><meta charset=\"utf-8\"><title>rapteam: sign-in "
+         "needed</title></head><body><h1>Not signed in</h1><p id=\"refusal\">" +
+         std::string(why) +
+         "</p><p>Open the address rapteam printed when it started (it carries the token), or "
+         "add <code>?token=TOKEN</code> with the token from the roster.</p></body></html>";
+}
+
+}  // namespace
+
+class WsSession;
+
+// A task run every `period` on the server's thread, in step with the clock (no drift).
+struct Ticker : std::enable_shared_from_this<Ticker> {
+  Ticker(asio::io_context& io, std::chrono::milliseconds p, std::function<void()> t)
+      : timer(io), period(p), task(std::move(t)) {
+    timer.expires_after(period);
+  }
+  void arm() {
+    timer.async_wait([self = shared_from_this()](beast::error_code ec) {
+      if (ec) {
+        return;
+      }
+      self->task();
+      self->timer.expires_at(self->timer.expiry() + self->period);
+      self->arm();
+    });
+  }
+  asio::steady_timer timer;
+  std::chrono::milliseconds period;
+  std::function<void()> task;
+};
+
+struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
+  ServerOptions options;
+  std::map<std::string, Asset, std::less<>> assets;
+  Handlers handlers;
+  asio::io_context io{1};
+  tcp::acceptor acceptor{io};
+  std::thread thread;
+  std::unordered_map<ClientId, std::shared_ptr<WsSession>> sessions;
+  std::vector<std::shared_ptr<Ticker>> timers;
+  std::atomic<std::size_t> open{0};
+  ClientId next = 1;
+  std::uint16_t port = 0;
+  bool started = false;
+  bool stopped = false;
+
+  void accept();
+  void closed(ClientId id);
+  // Which sign-in a request carries: none, a wrong one, or the right one.
+  enum class SignIn { missing, wrong, ok, viewer };
+  SignIn check(std::string_view given) const {
+    if (given.empty()) {
+      return SignIn::missing;
+    }
+    // Both comparisons always run: the time says nothing of which token was close.
+    const bool full = tokens_equal(given, options.token);
+    const bool viewer = !options.viewer_token.empty() && tokens_equal(given, options.viewer_token);
+    if (full) {
+      return SignIn::ok;
+    }
+    return viewer ? SignIn::viewer : SignIn::wrong;
+  }
+};
+
+class WsSession : public std::enable_shared_from_this<WsSession> {
+ public:
+  WsSession(Server::Impl& server, ClientId id, tcp::socket socket, bool viewer)
+      : server_(server), id_(id), ws_(std::move(socket)), viewer_(viewer) {}
+
+  void run(http::request<http::string_body> request) {
+    ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+    ws_.read_message_max(server_.options.max_message_bytes);
+    ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
+      if (ec) {
+        return;
+      }
+      self->server_.sessions.emplace(self->id_, self);
+      self->server_.open.fetch_add(1);
+      self->accepted_ = true;
+      if (self->server_.handlers.opened) {
+        self->server_.handlers.opened(self->id_);
+      }
+      self->read();
+    });
+  }
+
+  void send(std::shared_ptr<const std::string> text) {
+    if (closing_) {
+      return;
+    }
+    if (queue_.size() >= kMaxQueuedFrames) {
+      close();
+      return;
+    }
+    queue_.push_back(std::move(text));
+    if (queue_.size() == 1) {
+      write();
+    }
+  }
+
+  void close() {
+    closing_ = true;
+    beast::error_code ignored;
+    beast::get_lowest_layer(ws_).socket().shutdown(tcp::socket::shutdown_both, ignored);
+    beast::get_lowest_layer(ws_).socket().close(ignored);
+  }
+
+ private:
+  void read() {
+    ws_.async_read(buffer_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+      if (ec) {
+        self->gone();
+        return;
+      }
+      const std::string text = beast::buffers_to_string(self->buffer_.data());
+      self->buffer_.consume(self->buffer_.size());
+      if (self->viewer_) {
+        self->send(std::make_shared<const std::string>(
+            R"({"type":"refused","message":"this page is read-only: it signed in with the viewer token"})"));
+      } else if (self->server_.handlers.message && !self->closing_) {
+        self->server_.handlers.message(self->id_, text);
+      }
+      self->read();
+    });
+  }
+
+  void write() {
+    ws_.text(true);
+    ws_.async_write(asio::buffer(*queue_.front()),
+                    [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                      if (ec) {
+                        self->gone();
+                        return;
+                      }
+                      self->queue_.pop_front();
+                      if (!self->queue_.empty()) {
+                        self->write();
+                      }
+                    });
+  }
+
+  void gone() {
+    if (!accepted_ || reported_) {
+      return;
+    }
+    reported_ = true;
+    closing_ = true;
+    server_.closed(id_);
+  }
+
+  Server::Impl& server_;
+  ClientId id_;
+  websocket::stream<beast::tcp_stream> ws_;
+  beast::flat_buffer buffer_;
+  std::deque<std::shared_ptr<const std::string>> queue_;
+  bool viewer_ = false;
+  bool accepted_ = false;
+  bool reported_ = false;
+  bool closing_ = false;
+};
+
+class HttpSession : public std::enable_shared_from_this<HttpSession> {
+ public:
+  HttpSession(Server::Impl& server, tcp::socket socket)
+      : server_(server), stream_(std::move(socket)) {}
+
+  void read() {
+    parser_.emplace();
+    parser_->header_limit(16 * 1024);
+    parser_->body_limit(16 * 1024);
+    stream_.expires_after(kHttpTimeout);
+    http::async_read(stream_, buffer_, *parser_,
+                     [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                       if (ec) {
+                         return;  // closed, timed out or not HTTP: nothing to answer
+                       }
+                       self->handle(self->parser_->release());
+                     });
+  }
+
+ private:
+  void handle(http::request<http::string_body> request) {
+    const std::string_view target(request.target().data(), request.target().size());
+    if (websocket::is_upgrade(request)) {
+      const auto sign_in = server_.check(query_value(target, "token"));
+      if (sign_in != Server::Impl::SignIn::ok && sign_in != Server::Impl::SignIn::viewer) {
+        respond(request, http::status::unauthorized, "text/html; charset=utf-8",
+                refusal_page(sign_in == Server::Impl::SignIn::missing ? "This page has no token."
+                                                                      : "The token is wrong."),
+                false);
+        return;
+      }
+      stream_.expires_never();
+      auto session = std::make_shared<WsSession>(server_, server_.next++, stream_.release_socket(),
+                                                 sign_in == Server::Impl::SignIn::viewer);
+      session->run(std::move(request));
+      return;
+    }
+    if (request.method() != http::verb::get && request.method() != http::verb::head) {
+      respond(request, http::status::method_not_allowed, "text/plain", "GET only\n", false);
+      return;
+    }
+    const std::string from_query = query_value(target, "token");
+    std::string given = from_query;
+    if (given.empty()) {
+      const auto cookie = request[http::field::cookie];
+      given = cookie_value(std::string_view(cookie.data(), cookie.size()), kCookie);
+    }
+    const auto sign_in = server_.check(given);
+    if (sign_in != Server::Impl::SignIn::ok && sign_in != Server::Impl::SignIn::viewer) {
+      respond(request, http::status::unauthorized, "text/html; charset=utf-8",
+              refusal_page(sign_in == Server::Impl::SignIn::missing ? "This page has no token."
+                                                                    : "The token is wrong."),
+              false);
+      return;
+    }
+    std::string_view path = target.substr(0, target.find('?'));
+    while (!path.empty() && path.front() == '/') {
+      path.remove_prefix(1);
+    }
+    if (path.empty()) {
+      path = server_.options.index;
+    }
+    const auto asset = server_.assets.find(path);
+    if (asset == server_.assets.end()) {
+      respond(request, http::status::not_found, "text/plain", "no such page\n", false);
+      return;
+    }
+    set_cookie_value_ = from_query;
+    respond(request, http::status::ok, asset->second.content_type, std::string(asset->second.body),
+            !from_query.empty());
+  }
+
+  void respond(const http::request<http::string_body>& request, http::status status,
+               std::string_view type, std::string body, bool set_cookie) {
+    auto response = std::make_shared<http::response<http::string_body>>(status, request.version());
+    response->set(http::field::server, "rapteam");
+    response->set(http::field::content_type, std::string(type));
+    response->set(http::field::cache_control, "no-store");
+    // Nothing is fetched from anywhere but this server; the token in a URL goes nowhere else.
+    response->set("Content-Security-Policy",
+                  "default-src 'self'; connect-src 'self'; img-src 'self' data:; "
+                  "style-src 'self' 'unsafe-inline'; frame-ancestors 'none'");
+    response->set("Referrer-Policy", "no-referrer");
+    response->set("X-Content-Type-Options", "nosniff");
+    if (set_cookie) {
+      response->set(http::field::set_cookie, std::string(kCookie) + "=" + set_cookie_value_ +
+                                                 "; Path=/; HttpOnly; SameSite=Strict");
+    }
+    response->keep_alive(request.keep_alive());
+    if (request.method() != http::verb::head) {
+      response->body() = std::move(body);
+    }
+    response->prepare_payload();
+    http::async_write(stream_, *response,
+                      [self = shared_from_this(), response](beast::error_code ec, std::size_t) {
+                        if (ec || !response->keep_alive()) {
+                          beast::error_code ignored;
+                          self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+                          return;
+                        }
+                        self->read();
+                      });
+  }
+
+  Server::Impl& server_;
+  beast::tcp_stream stream_;
+  beast::flat_buffer buffer_;
+  std::optional<http::request_parser<http::string_body>> parser_;
+  std::string set_cookie_value_;  // the token the page signed in with (full or viewer)
+};
+
+void Server::Impl::accept() {
+  acceptor.async_accept(io, [self = shared_from_this()](beast::error_code ec, tcp::socket s) {
+    if (ec) {
+      return;  // closed by stop()
+    }
+    std::make_shared<HttpSession>(*self, std::move(s))->read();
+    self->accept();
+  });
+}
+
+void Server::Impl::closed(ClientId id) {
+  if (sessions.erase(id) == 0) {
+    return;
+  }
+  open.fetch_sub(1);
+  if (handlers.closed && !stopped) {
+    handlers.closed(id);
+  }
+}
+
+Server::Server(ServerOptions options, std::vector<Asset> assets, Handlers handlers)
+    : impl_(std::make_shared<Impl>()) {
+  if (options.token.empty()) {
+    options.token = generate_token();
+  }
+  impl_->options = std::move(options);
+  for (const auto& a : assets) {
+    impl_->assets.emplace(std::string(a.path), a);
+  }
+  impl_->handlers = std::move(handlers);
+}
+
+Server::~Server() {
+  stop();
+}
+
+void Server::start() {
+  if (impl_->started) {
+    return;
+  }
+  beast::error_code ec;
+  const auto address = asio::ip::make_address(impl_->options.address, ec);
+  if (ec) {
+    throw std::runtime_error("the web server's address '" + impl_->options.address +
+                             "' is not an IP address");
+  }
+  const tcp::endpoint endpoint(address, impl_->options.port);
+  auto& acceptor = impl_->acceptor;
+  acceptor.open(endpoint.protocol(), ec);
+  if (!ec) {
+    acceptor.set_option(asio::socket_base::reuse_address(true), ec);
+    acceptor.bind(endpoint, ec);
+  }
+  if (!ec) {
+    acceptor.listen(asio::socket_base::max_listen_connections, ec);
+  }
+  if (ec) {
+    throw std::runtime_error("the web server cannot listen on " + impl_->options.address + ":" +
+                             std::to_string(impl_->options.port) + ": " + ec.message());
+  }
+  impl_->port = acceptor.local_endpoint().port();
+  impl_->started = true;
+  impl_->accept();
+  impl_->thread = std::thread([impl = impl_] { impl->io.run(); });
+}
+
+void Server::stop() {
+  if (!impl_->started || impl_->stopped) {
+    return;
+  }
+  asio::post(impl_->io, [impl = impl_] {
+    impl->stopped = true;
+    beast::error_code ignored;
+    impl->acceptor.close(ignored);
+    for (auto& t : impl->timers) {
+      t->timer.cancel();
+    }
+    for (auto& [id, s] : impl->sessions) {
+      s->close();
+    }
+    impl->io.stop();
+  });
+  impl_->thread.join();
+  impl_->sessions.clear();
+  impl_->stopped = true;
+}
+
+std::uint16_t Server::port() const {
+  return impl_->port;
+}
+const std::string& Server::token() const {
+  return impl_->options.token;
+}
+
+std::string Server::url(std::string_view page, bool viewer) const {
+  if (viewer && impl_->options.viewer_token.empty()) {
+    return {};
+  }
+  std::string host = impl_->options.address;
+  if (host.find(':') != std::string::npos) {
+    host = "[" + host + "]";
+  }
+  return "http://" + host + ":" + std::to_string(impl_->port) + "/" + std::string(page) +
+         "?token=" + (viewer ? impl_->options.viewer_token : impl_->options.token);
+}
+
+void Server::send(ClientId client, std::string text) {
+  auto shared = std::make_shared<const std::string>(std::move(text));
+  asio::post(impl_->io, [impl = impl_, client, shared] {
+    if (const auto it = impl->sessions.find(client); it != impl->sessions.end()) {
+      it->second->send(shared);
+    }
+  });
+}
+
+void Server::broadcast(std::string text) {
+  auto shared = std::make_shared<const std::string>(std::move(text));
+  asio::post(impl_->io, [impl = impl_, shared] {
+    for (auto& [id, s] : impl->sessions) {
+      s->send(shared);
+    }
+  });
+}
+
+void Server::post(std::function<void()> task) {
+  asio::post(impl_->io, std::move(task));
+}
+
+void Server::every(std::chrono::milliseconds period, std::function<void()> task) {
+  asio::post(impl_->io, [impl = impl_, period, task = std::move(task)]() mutable {
+    if (impl->stopped) {
+      return;
+    }
+    auto ticker = std::make_shared<Ticker>(impl->io, period, std::move(task));
+    impl->timers.push_back(ticker);
+    ticker->arm();
+  });
+}
+
+std::size_t Server::clients() const {
+  return impl_->open.load();
+}
+
+}  // namespace rapteam::web

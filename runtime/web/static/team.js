@@ -1,0 +1,31 @@
+// The team view: a proxy's plans with their members and roles' holders, its allocation tasks,
+// counters, last messages and blackboard, redrawn on every "team" message (read-only).
+'use strict';
+(() => {
+  const h = rapteam.html;
+  function fill(id, rows) {
+    const body = document.querySelector('#' + id + ' tbody');
+    rapteam.clear(body);
+    for (const cells of rows) {
+      const tr = h('tr', {}, null, body);
+      for (const c of cells) h('td', {}, c, tr);
+    }
+  }
+  rapteam.connect((m) => {
+    if (m.type !== 'team') return;
+    document.getElementById('proxy').textContent = m.proxy;
+    document.getElementById('time').textContent = 't = ' + m.time.toFixed(0) + ' s';
+    fill('plans', m.plans.map((p) => [p.id, p.state, p.members.join(', '),
+      p.roles.map((r) => r.label + ': ' + r.status + (r.holder ? ' (' + r.holder + ')' : '')).join('; ')]));
+    const planRows = document.querySelectorAll('#plans tbody tr');
+    m.plans.forEach((p, i) => {
+      planRows[i].dataset.plan = p.id;
+      planRows[i].dataset.holders = p.roles.map((r) => r.holder).filter((x) => x).join(',');
+    });
+    fill('tasks', m.tasks.map((t) => [t.role, String(t.level), t.stage]));
+    fill('counters', Object.entries(m.counters).map(([k, v]) => [k, String(v)]));
+    fill('beliefs', m.beliefs.map((b) => [b.class + ' ' + b.id,
+      Object.entries(b.fields).map(([k, v]) => k + '=' + v).join(' ')]));
+    document.getElementById('messages').textContent = m.messages.join('\n');
+  }, (api) => api.send({type: 'hello', page: 'team'}));
+})();
