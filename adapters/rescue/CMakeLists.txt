@@ -37,6 +37,7 @@ rapteam_add_library(rapteam_rescue_team ALIAS rapteam::rescue_team INSTALL
     src/team/headquarters.cpp
     src/team/simulated_chief.cpp
     src/team/terminal_chief.cpp
+    src/team/web_chief.cpp
     src/team/scenario_file.cpp
     src/team/scenario_writer.cpp
     src/team/team_setup.cpp
@@ -50,7 +51,7 @@ rapteam_add_library(rapteam_rescue_team ALIAS rapteam::rescue_team INSTALL
     src/team/experiment.cpp
     src/team/experiment_svg.cpp)
 target_link_libraries(rapteam_rescue_team
-  PUBLIC rapteam::rescue_sim rapteam::runtime rapteam::camera_adapter
+  PUBLIC rapteam::rescue_sim rapteam::runtime rapteam::camera_adapter rapteam::web
   PRIVATE rapteam::sdv_adapter fmt::fmt rapteam::core_sqlite nlohmann_json::nlohmann_json)
 # The plans, and the scenario schema, ship inside the library: nothing is looked up on disk.
 rapteam_embed_text(rapteam_rescue_team FILE ${PROJECT_SOURCE_DIR}/plans/rescue/fight-fire.xml
@@ -69,6 +70,9 @@ rapteam_embed_text(rapteam_rescue_team
                    FUNCTION seed_regime_xml NAMESPACE rapteam::rescue_team::embedded)
 rapteam_embed_text(rapteam_rescue_team FILE ${PROJECT_SOURCE_DIR}/plans/rescue/scenario.xsd
                    FUNCTION scenario_xsd NAMESPACE rapteam::rescue_team::embedded)
+# The fire chief's console (issue 15): plain HTML and JS, compiled in beside the server's own pages.
+rapteam_embed_web_assets(rapteam_rescue_team FUNCTION chief_pages
+  BASE ${CMAKE_CURRENT_SOURCE_DIR}/web FILES chief.html chief.js)
 # The installed copy is for editors, beside the plan and roster schemas (RAPTEAM_SCHEMA_DIR).
 install(FILES ${PROJECT_SOURCE_DIR}/plans/rescue/scenario.xsd
         DESTINATION ${RAPTEAM_SCHEMA_INSTALL_DIR})

@@ -18,6 +18,7 @@
 #include <rapteam/rescue_cli/commands.hpp>
 #include <rapteam/rescue_team/run_store.hpp>
 #include <rapteam/rescue_team/summary_json.hpp>
+#include <rapteam/rescue_team/web_chief.hpp>
 
 #include "cli_support.hpp"
 #include "store_run.hpp"
@@ -38,6 +39,11 @@ struct RunArgs {
   std::optional<int> paramedics;
   std::optional<std::string> max_asked;
   std::optional<std::string> chief;
+  std::optional<double> pace;
+  std::optional<double> chief_timeout;
+  std::string web_address = "127.0.0.1";
+  std::uint16_t web_port = 0;
+  std::string web_token;
   std::string db = std::string(kDefaultDb);
   bool no_db = false;
   double db_wait_s = 60.0;
@@ -82,12 +88,19 @@ void run(const RunArgs& args) {
     const auto chief = rt::ChiefSpec::parse(*args.chief);
     if (!chief) {
       fail("run",
-           fmt::format("--chief must be simulated-a, simulated-b, simulated-c, terminal, "
+           fmt::format("--chief must be simulated-a, simulated-b, simulated-c, terminal, web, "
                        "autonomous or none; found '{}'",
                        *args.chief),
            2);
     }
     file.team.chief = *chief;
+  }
+  const bool web_chief = file.team.chief.mode == rt::ChiefMode::Web;
+  if (!web_chief && (args.pace || args.chief_timeout)) {
+    fail("run", "--pace and --chief-timeout are for --chief=web", 2);
+  }
+  if (args.chief_timeout) {
+    file.team.chief.timeout_s = *args.chief_timeout;
   }
   if (const auto problems = rapteam::rescue::validate(s); !problems.empty()) {
     for (const auto& p : problems) {
@@ -115,6 +128,15 @@ void run(const RunArgs& args) {
   rt::TeamRunOptions options;
   options.terminal_in = &std::cin;
   options.terminal_out = &std::cerr;
+  rt::WebChiefOptions web;
+  if (web_chief) {
+    web.server.address = args.web_address;
+    web.server.port = args.web_port;
+    web.server.token = args.web_token;
+    web.pace_s = args.pace;
+    web.announce = &std::cerr;
+    options.web = &web;
+  }
   const auto started = std::chrono::steady_clock::now();
   std::unique_ptr<rt::TeamRun> team_run;
   try {
@@ -218,7 +240,23 @@ CLI::App* add_run_command(CLI::App& app, std::function<bool()> first) {
                   "maxAsked (seed 003, Algorithm 3): 0%, 100%, a count, or infinite");
   cmd->add_option("--chief", args->chief,
                   "The fire chief: simulated-a|simulated-b|simulated-c (seed 003 Table 3), "
-                  "terminal (you, at this terminal), autonomous (his proxy decides), none");
+                  "terminal (you, at this terminal), web (you, at the console page this "
+                  "prints the address of), autonomous (his proxy decides), none");
+  cmd->add_option("--pace", args->pace,
+                  "--chief=web: wall-clock seconds each step lasts at least (default: the run "
+                  "waits for you while a task is unanswered and runs on otherwise)")
+      ->check(CLI::Range(0.0, 3600.0));
+  cmd->add_option("--chief-timeout", args->chief_timeout,
+                  "--chief=web: seconds of team time you have for a task before your proxy "
+                  "takes it back (Perform=\"ask-then-decide\"; default 30)")
+      ->check(CLI::Range(0.001, 86400.0));
+  cmd->add_option("--web-address", args->web_address,
+                  "--chief=web: the address the console listens on (loopback unless told)")
+      ->capture_default_str();
+  cmd->add_option("--web-port", args->web_port, "--chief=web: its port (0: any free port)")
+      ->capture_default_str();
+  cmd->add_option("--web-token", args->web_token,
+                  "--chief=web: the sign-in token (default: a new one, printed in the address)");
   cmd->add_option("--db", args->db, "SQLite file the run is stored in")->capture_default_str();
   cmd->add_flag("--no-db", args->no_db, "Do not store the run");
   cmd->add_option("--db-wait", args->db_wait_s,

@@ -32,6 +32,8 @@ std::string ChiefSpec::str() const {
     }
     case ChiefMode::Terminal:
       return "terminal";
+    case ChiefMode::Web:
+      return "web";
     case ChiefMode::Autonomous:
       return "autonomous";
     case ChiefMode::None:
@@ -52,6 +54,9 @@ std::optional<ChiefSpec> ChiefSpec::parse(std::string_view text) {
   }
   if (text == "terminal") {
     return ChiefSpec{ChiefMode::Terminal, chief_b()};
+  }
+  if (text == "web") {
+    return ChiefSpec{ChiefMode::Web, chief_b()};
   }
   if (text == "autonomous") {
     return ChiefSpec{ChiefMode::Autonomous, chief_b()};

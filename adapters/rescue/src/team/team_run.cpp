@@ -2,6 +2,8 @@
 #include <set>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include <rapteam/camera_adapter/roster_options.hpp>
 #include <rapteam/rescue_team/adapters.hpp>
 #include <rapteam/rescue_team/chief.hpp>
@@ -14,6 +16,7 @@
 #include <rapteam/rescue_team/team_run.hpp>
 #include <rapteam/rescue_team/team_setup.hpp>
 #include <rapteam/rescue_team/unit_adapters.hpp>
+#include <rapteam/rescue_team/web_chief.hpp>
 #include <rapteam/sdv_adapter/crowd_rap.hpp>
 #include <rapteam/sdv_adapter/roster_options.hpp>
 
@@ -35,6 +38,9 @@ TeamRun::TeamRun(ScenarioFile file, TeamRunOptions options)
   if (file_.team.chief.mode == ChiefMode::Terminal &&
       (options_.terminal_in == nullptr || options_.terminal_out == nullptr)) {
     throw std::invalid_argument("a terminal fire chief needs a terminal to read from and write to");
+  }
+  if (file_.team.chief.mode == ChiefMode::Web && options_.web == nullptr) {
+    throw std::invalid_argument("a fire chief at a web page needs the web server's options");
   }
 
   auto map = std::make_shared<CityMap>();
@@ -92,6 +98,16 @@ TeamRun::TeamRun(ScenarioFile file, TeamRunOptions options)
         auto chief = std::make_unique<TerminalChief>(
             spec.id, *options_.terminal_in, *options_.terminal_out, journal_, capabilities_);
         interactive_ = chief.get();
+        chief->set_watcher(camera_.get());
+        return chief;
+      }
+      case ChiefMode::Web: {
+        WebChiefOptions web = *options_.web;
+        web.timeout_s = file_.team.chief.timeout_s;
+        web.step_seconds = file_.team.step_seconds;
+        auto chief = std::make_unique<WebChief>(spec.id, journal_, capabilities_, web);
+        interactive_ = chief.get();
+        web_chief_ = chief.get();
         chief->set_watcher(camera_.get());
         return chief;
       }
@@ -158,9 +174,18 @@ TeamRun::TeamRun(ScenarioFile file, TeamRunOptions options)
   team_options.capabilities = capabilities_;
   team_ = std::make_unique<proxy::SimulatedTeam>(std::move(plans), std::move(roster), factory,
                                                  team_options);
+  if (web_chief_ != nullptr) {
+    // The console's "last messages": every delivery, as the team view shows it.
+    messages_ = std::make_unique<web::MessageLog>();
+    web_chief_->set_world(sim_.get(), team_.get(), messages_.get());
+  }
   team_->transport().on_delivery([this](const Message& m) {
     if (const auto* pass = std::get_if<msg::AllocationPass>(&m.body)) {
       journal_.add(RoleRef{pass->plan.id, pass->label}, m.to, "passed", pass->level, m.from);
+    }
+    if (messages_) {
+      messages_->add(fmt::format("{:.1f} s {} -> {}: {}", to_seconds(team_->executor().now()),
+                                 m.from, m.to, to_string(m.type())));
     }
   });
   team_->start();
@@ -287,6 +312,9 @@ void TeamRun::run_to_end(const std::function<void(int, int)>& progress) {
     if (progress) {
       progress(sim_->steps_done(), file_.scenario.steps);
     }
+  }
+  if (web_chief_ != nullptr) {
+    web_chief_->finished();
   }
 }
 

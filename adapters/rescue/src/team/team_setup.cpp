@@ -180,6 +180,11 @@ top::Roster make_roster(const rescue::TeamComposition& team, const TeamParameter
     r.autonomy.perform = params.chief.mode == ChiefMode::Autonomous
                              ? top::AutonomyPolicy::Mode::Autonomous
                              : top::AutonomyPolicy::Mode::Ask;
+    if (params.chief.mode == ChiefMode::Web) {
+      // A person at a page may walk away: his proxy takes a task back when he is late.
+      r.autonomy.perform = top::AutonomyPolicy::Mode::AskThenDecide;
+      r.autonomy.timeout = rapteam::seconds(params.chief.timeout_s);
+    }
     r.parameters.emplace("chief", params.chief.str());
   }
   return top::Roster({std::move(t)}, std::move(raps));
@@ -216,6 +221,9 @@ std::string roster_to_xml(const top::Roster& roster) {
     out += fmt::format("    <Autonomy Policy=\"{}\"", mode_name(r.autonomy.mode));
     if (r.autonomy.perform != top::AutonomyPolicy::Mode::Autonomous) {
       out += fmt::format(" Perform=\"{}\"", mode_name(r.autonomy.perform));
+    }
+    if (r.autonomy.perform == top::AutonomyPolicy::Mode::AskThenDecide) {
+      out += fmt::format(" Timeout=\"{}\"", decimal(to_seconds(r.autonomy.timeout)));
     }
     out += "/>\n";
     for (const auto& [name, value] : r.parameters) {

@@ -56,6 +56,7 @@ struct PriorityRule {
 enum class ChiefMode {
   Simulated,   ///< a ChiefProfile plays him
   Terminal,    ///< a real person at the terminal picks brigades for each pending task
+  Web,         ///< a real person at the console page (WebChief); his proxy takes back late tasks
   Autonomous,  ///< his proxy performs his allocation roles itself (Perform="autonomous")
   None,        ///< the team has no fire chief
 };
@@ -71,8 +72,11 @@ ChiefProfile chief_c();
 struct ChiefSpec {
   ChiefMode mode = ChiefMode::Simulated;
   ChiefProfile profile = chief_b();
+  /// Web: the seconds of team time he has for a task before his proxy takes it back
+  /// (Perform="ask-then-decide" with this Timeout; the roster default, 30 s).
+  double timeout_s = 30.0;
 
-  /// "simulated-a", "simulated-b", "simulated-c", "terminal", "autonomous", "none".
+  /// "simulated-a", "simulated-b", "simulated-c", "terminal", "web", "autonomous", "none".
   std::string str() const;
   /// The same forms; nullopt for anything else.
   static std::optional<ChiefSpec> parse(std::string_view text);

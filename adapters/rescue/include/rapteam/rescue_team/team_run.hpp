@@ -21,6 +21,10 @@
 #include <rapteam/rescue_team/parameters.hpp>
 #include <rapteam/rescue_team/role_journal.hpp>
 
+namespace rapteam::web {
+struct MessageLog;
+}  // namespace rapteam::web
+
 namespace rapteam::rescue_team {
 
 class UnitAdapter;
@@ -29,6 +33,8 @@ class CrowdPriority;
 class CityCamera;
 class InteractiveRap;
 class Headquarters;
+class WebChief;
+struct WebChiefOptions;
 
 struct TeamRunOptions {
   bool keep_role_events = true;  ///< every role event (false: counts only, for very large runs)
@@ -36,6 +42,9 @@ struct TeamRunOptions {
   /// Where a TerminalChief reads and writes (the chief mode "terminal" needs both).
   std::istream* terminal_in = nullptr;
   std::ostream* terminal_out = nullptr;
+  /// How a WebChief serves his console (the chief mode "web" needs it); his timeout comes from
+  /// the chief's spec.
+  const WebChiefOptions* web = nullptr;
 };
 
 /// The city and the team after one step.
@@ -119,6 +128,9 @@ class TeamRun {
   void step();
   /// Steps to the end; `progress(done, total)` after each step.
   void run_to_end(const std::function<void(int, int)>& progress = {});
+  /// The chief at a web page, if he plays the run (ChiefMode::Web): his console, his count of
+  /// tasks taken back. Null otherwise.
+  WebChief* web_chief() { return web_chief_; }
   bool finished() const { return sim_->finished(); }
 
   const rescue::Simulation& simulation() const { return *sim_; }
@@ -168,6 +180,8 @@ class TeamRun {
   std::string roster_xml_;
   std::vector<UnitAdapter*> units_;  // by UnitId, owned by their proxies
   InteractiveRap* interactive_ = nullptr;
+  WebChief* web_chief_ = nullptr;  // owned by his proxy
+  std::unique_ptr<web::MessageLog> messages_;
   SimulatedChief* simulated_chief_ = nullptr;  // owned by his proxy
   std::unique_ptr<CrowdPriority> crowd_;       // before team_: outlives the crowd RAP it listens to
   std::unique_ptr<CityCamera> camera_;         // before team_: the chief's requests outlive him
