@@ -26,9 +26,13 @@ target_link_libraries(rapteam_sdv PUBLIC rapteam::core
 # instruction set its clones are built for: no fused multiply-add (src/convolution.hpp).
 set_source_files_properties(src/convolution.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
-add_library(rapteam_sdv_cli STATIC cli/sdv_command.cpp)
+add_library(rapteam_sdv_cli STATIC cli/sdv_command.cpp cli/vote_command.cpp cli/vote_server.cpp)
 target_include_directories(rapteam_sdv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
-target_link_libraries(rapteam_sdv_cli PUBLIC rapteam::command PRIVATE rapteam::sdv)
+target_link_libraries(rapteam_sdv_cli PUBLIC rapteam::command rapteam::sdv rapteam::web
+  PRIVATE nlohmann_json::nlohmann_json)
+# The voting page (issue 15): plain HTML and JS, compiled in.
+rapteam_embed_web_assets(rapteam_sdv_cli FUNCTION vote_pages BASE ${CMAKE_CURRENT_SOURCE_DIR}/web
+  FILES vote.html vote.js)
 rapteam_set_compile_options(rapteam_sdv_cli)
 
 # The crowd RAP adapter that fills coordination roles with the library (needs the runtime).

@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
   rapteam::cli::add_keys_command(app);
 #if RAPTEAM_WITH_SDV
   rapteam::cli::add_sdv_command(app);
+  rapteam::cli::add_vote_command(app);
 #endif
 #if RAPTEAM_WITH_CAMERA
   rapteam::cli::add_frame_command(app);
