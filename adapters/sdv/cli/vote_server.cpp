@@ -126,7 +126,8 @@ struct VoteServer::State {
         return;
       }
       voters[client] = j["voter"];
-      server->send(client, welcome(client));
+      // Not a whole welcome again: with many voters it carries every votel so far.
+      server->send(client, json{{"type", "joined"}, {"voter", voters[client]}}.dump());
       return;
     }
     if (type != "vote") {
@@ -304,7 +305,7 @@ VoteServer::VoteServer(VoteOptions options) : state_(std::make_shared<State>()) 
   server_->start();
   server_->every(s.options.flush, [raw] { raw->flush(); });
   server_->every(s.options.consensus_every, [raw] { raw->live_consensus(); });
-  server_->every(std::chrono::milliseconds(100), [raw] { raw->tick(); });
+  server_->every(s.options.tick, [raw] { raw->tick(); });
 }
 
 VoteServer::~VoteServer() {

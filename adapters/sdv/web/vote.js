@@ -102,6 +102,7 @@
       drawRanking(m.ranking);
       drawPlot(m.history, m.ranking);
     }
+    if (m.type === 'joined') document.getElementById('voter').value = m.voter;
     if (m.type === 'welcome' || m.type === 'tick' || m.type === 'period') {
       document.getElementById('period').textContent = m.period + ' of ' + m.periods;
       remaining = m.remaining;

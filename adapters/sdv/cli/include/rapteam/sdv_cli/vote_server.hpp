@@ -36,6 +36,9 @@ struct VoteOptions {
   std::optional<std::filesystem::path> db;
   std::chrono::milliseconds flush = std::chrono::milliseconds(50);
   std::chrono::milliseconds consensus_every = std::chrono::milliseconds(250);
+  /// How often the countdown is sent (pages count down between ticks themselves) and the period
+  /// checked for its end.
+  std::chrono::milliseconds tick = std::chrono::milliseconds(500);
 };
 
 /// One period's outcome as the server saw it.
