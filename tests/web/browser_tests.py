@@ -1,0 +1,215 @@
+#!/usr/bin/env python3
+"""Browser tests of rapteam's pages (issue 15) in headless Chromium, through chromedriver.
+
+    browser_tests.py --rapteam PATH [--screenshots DIR] TEST
+
+TEST is one of the functions below whose name starts with test_ (without the prefix). Each starts
+its own rapteam process on a free port (port 0, read back from the address it prints) and its own
+browser; every wait is a bounded wait for a condition. Exits 0 on success, 1 on failure and 77
+(CTest's SKIP_RETURN_CODE) when Chromium or chromedriver is not installed.
+"""
+
+import argparse
+import os
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from webdriver import Browser, Program, find_browser, wait_for  # noqa: E402
+
+CHIEF_URL = r"http://127\.0\.0\.1:\d+/chief\.html\?token=[0-9a-f]+"
+VOTE_URL = r"http://127\.0\.0\.1:\d+/vote\.html\?token=[0-9a-f]+"
+WAIT = 60  # seconds: generous for a loaded CI machine; a passing test waits far less
+
+
+def chief(args, *extra):
+    return Program([args.rapteam, "run", "--chief=web", "--no-db", "--steps", "200", *extra])
+
+
+def shot(args, browser, name):
+    if args.screenshots:
+        browser.screenshot(os.path.join(args.screenshots, name))
+
+
+def test_chief_assigns(args, browser):
+    """The console loads, shows a pending task, and choosing a brigade assigns it: the chief's
+    proxy then names that brigade as the role's holder."""
+    run = chief(args)  # no --pace: the run waits for him while a task is unanswered
+    try:
+        browser.get(run.address(CHIEF_URL))
+        task = wait_for(lambda: browser.js(
+            "const t = document.querySelector('.task'); return t ? t.dataset.task : null;"),
+            WAIT, "a pending task on the console")
+        browser.js("document.querySelector('.task[data-task=\"' + arguments[0] + '\"] button.open').click();", task)
+        brigade = wait_for(lambda: browser.js(
+            "const r = document.querySelector('.task[data-task=\"' + arguments[0] + '\"] tr[data-brigade]');"
+            "return r ? r.dataset.brigade : null;", task), WAIT, "the task's capable brigades")
+        distance = browser.js(
+            "return document.querySelector('.task tr[data-brigade] td:nth-child(2)').textContent;")
+        assert distance.endswith(" m") or distance == "?", distance
+        shot(args, browser, "web-chief.png")
+        browser.js("document.querySelector('.task[data-task=\"' + arguments[0] + '\"] "
+                   "tr[data-brigade=\"' + arguments[1] + '\"] button.assign').click();", task, brigade)
+        holder = wait_for(lambda: browser.js(
+            "const r = document.querySelector('#decisions tr[data-task=\"' + arguments[0] + '\"]');"
+            "return r && r.dataset.holder ? r.dataset.holder : null;", task),
+            WAIT, f"the chief's proxy to name the holder of {task}")
+        assert holder == brigade, f"{task}: assigned {brigade}, the proxy says {holder} holds it"
+    finally:
+        run.stop()
+
+
+def test_chief_task_taken_back_at_timeout(args, browser):
+    """A task the chief leaves unanswered is taken back by his proxy at its timeout, with a
+    countdown first, and the page says so."""
+    run = chief(args, "--pace", "0.05", "--chief-timeout", "60")
+    try:
+        browser.get(run.address(CHIEF_URL))
+        countdown = wait_for(lambda: browser.text(".countdown"), WAIT, "a task's countdown")
+        assert "taken back by your proxy in" in countdown, countdown
+        notice = wait_for(lambda: browser.js(
+            "return [...document.querySelectorAll('#notices li')].map(l => l.textContent)"
+            ".find(t => t.includes('was taken back by your proxy at its timeout')) || null;"),
+            WAIT, "the notice that a task was taken back")
+        assert "60 s without an assignment" in notice, notice
+    finally:
+        run.stop()
+
+
+def test_chief_refuses_bad_input(args, browser):
+    """A task id that does not exist and a brigade that cannot take the task are refused, with
+    the reason shown on the page."""
+    run = chief(args)
+    try:
+        browser.get(run.address(CHIEF_URL))
+        wait_for(lambda: browser.js("return window.rapteamApi && document.getElementById('status').textContent === 'connected';"),
+                 WAIT, "the console to connect")
+        browser.js("rapteamApi.send({type: 'assign', task: 'No Such Plan/Primary', brigade: 'brigade-1'});")
+        refusal = wait_for(lambda: browser.js(
+            "const r = document.getElementById('refusal'); return r.hidden ? null : r.textContent;"),
+            WAIT, "the refusal of an unknown task")
+        assert "there is no pending task 'No Such Plan/Primary'" in refusal, refusal
+        task = wait_for(lambda: browser.js(
+            "const t = document.querySelector('.task'); return t ? t.dataset.task : null;"),
+            WAIT, "a pending task")
+        browser.js("rapteamApi.send({type: 'assign', task: arguments[0], brigade: 'paramedic-1'});", task)
+        wait_for(lambda: "cannot take" in (browser.text("#refusal") or ""), WAIT,
+                 "the refusal of a unit that cannot take the task")
+    finally:
+        run.stop()
+
+
+def test_sign_in_refused(args, browser):
+    """A page without the token, or with a wrong one, sees nothing: the server answers 401 and
+    its WebSocket cannot open."""
+    run = chief(args)
+    try:
+        url = run.address(CHIEF_URL)
+        base = url.split("?")[0]
+        browser.get(base)
+        assert "This page has no token." in browser.text("#refusal")
+        assert browser.js("return document.getElementById('tasks') === null;")
+        browser.get(base + "?token=0123456789abcdef0123456789abcdef")
+        assert "The token is wrong." in browser.text("#refusal")
+        assert browser.js("return document.getElementById('map') === null;")
+        browser.get(url)
+        wait_for(lambda: browser.text("#status") == "connected", WAIT, "the signed-in page")
+        outcome = browser.cmd("POST", "/execute/async", {"script": """
+            const done = arguments[arguments.length - 1];
+            const ws = new WebSocket('ws://' + location.host + '/ws?token=wrong');
+            ws.onopen = () => done('open');
+            ws.onerror = () => done('refused');""", "args": []})
+        assert outcome == "refused", outcome
+    finally:
+        run.stop()
+
+
+def test_team_view_shows_plans_and_holders(args, browser):
+    """The team view shows the chief's proxy's plans, their members and their roles' holders."""
+    run = chief(args, "--pace", "0.05")
+    try:
+        url = run.address(CHIEF_URL).replace("/chief.html", "/team.html")
+        browser.get(url)
+        plan = wait_for(lambda: browser.js(
+            "const r = [...document.querySelectorAll('#plans tbody tr')].find(r => r.dataset.holders);"
+            "return r ? [r.dataset.plan, r.dataset.holders] : null;"), WAIT,
+            "a plan with a holder in the team view")
+        assert plan[0] and plan[1], plan
+        shot(args, browser, "web-team.png")
+    finally:
+        run.stop()
+
+
+def test_vote_votel_reaches_another_page(args, browser):
+    """The voting page loads; a click places a votel that appears on a second page within a
+    second; the majority region is drawn; an out-of-range vote is refused on the page."""
+    with tempfile.TemporaryDirectory() as tmp:
+        image = os.path.join(tmp, "picture.svg")
+        with open(image, "w") as f:
+            f.write('<svg xmlns="http://www.w3.org/2000/svg" width="320" height="240">'
+                    '<rect width="320" height="240" fill="#cde"/>'
+                    '<circle cx="160" cy="120" r="60" fill="#fa4"/></svg>')
+        run = Program([args.rapteam, "vote", "--image", image, "--question", "Where is the sun?",
+                       "--duration", "60", "--no-db"])
+        try:
+            url = run.address(VOTE_URL)
+            first = browser.handle()
+            browser.get(url)
+            second = browser.new_tab()
+            browser.switch(second)
+            browser.get(url)
+            wait_for(lambda: browser.text("#question") == "Where is the sun?", WAIT, "the second page")
+            browser.switch(first)
+            wait_for(lambda: browser.text("#question") == "Where is the sun?", WAIT, "the first page")
+            assert "left to vote" in wait_for(lambda: browser.text("#countdown"), WAIT, "the countdown")
+            voter = browser.js("return document.getElementById('voter').value;")
+            browser.click("#board")
+            sent = wait_for(lambda: browser.js("return window.rapteamVotes.sent[1];"), WAIT, "the vote")
+            browser.switch(second)
+            seen = wait_for(lambda: browser.js("return window.rapteamVotes.seen[arguments[0]];", voter),
+                            WAIT, "the votel on the second page")
+            assert browser.js("return document.querySelector('#votels rect.votel[data-voter=\"' + arguments[0] + '\"]') !== null;", voter)
+            latency_ms = seen - sent
+            print(f"vote to second page: {latency_ms} ms")
+            assert latency_ms < 1000, f"the votel took {latency_ms} ms to reach the second page"
+            wait_for(lambda: browser.js("return document.getElementById('majority') !== null;"),
+                     WAIT, "the majority region on the second page")
+            browser.js("rapteamApi.send({type: 'vote', x: -5, y: 10});")
+            refusal = wait_for(lambda: browser.js(
+                "const r = document.getElementById('refusal'); return r.hidden ? null : r.textContent;"),
+                WAIT, "the refusal of a vote off the image")
+            assert "must lie on the image" in refusal, refusal
+            browser.switch(first)
+            wait_for(lambda: browser.js("return document.getElementById('majority') !== null;"),
+                     WAIT, "the majority region on the first page")
+            shot(args, browser, "web-vote.png")
+        finally:
+            run.stop()
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--rapteam", required=True)
+    parser.add_argument("--screenshots")
+    parser.add_argument("test")
+    args = parser.parse_args()
+    found = find_browser()
+    if found is None:
+        print("SKIPPED: Chromium or chromedriver is not installed (scripts/install-deps.sh "
+              "installs chromium and chromium-driver)")
+        return 77
+    test = globals().get("test_" + args.test)
+    if test is None:
+        print(f"no test '{args.test}'")
+        return 2
+    browser = Browser(*found)
+    try:
+        test(args, browser)
+    finally:
+        browser.quit()
+    print(f"{args.test}: passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

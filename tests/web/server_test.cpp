@@ -1,0 +1,104 @@
+// The web server's sign-in (issue 15): without the token, or with a wrong one, a request gets
+// 401 and no page, and a WebSocket cannot open; with it, the page and the socket work.
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <gtest/gtest.h>
+
+#include <rapteam/web/assets.hpp>
+#include <rapteam/web/server.hpp>
+
+#include "ws_client.hpp"
+
+namespace rapteam::web::testing {
+namespace {
+
+namespace http = boost::beast::http;
+
+http::response<http::string_body> get(std::uint16_t port, const std::string& target) {
+  boost::asio::io_context io;
+  boost::beast::tcp_stream stream(io);
+  stream.connect({boost::asio::ip::make_address("127.0.0.1"), port});
+  http::request<http::string_body> request(http::verb::get, target, 11);
+  request.set(http::field::host, "127.0.0.1");
+  http::write(stream, request);
+  boost::beast::flat_buffer buffer;
+  http::response<http::string_body> response;
+  http::read(stream, buffer, response);
+  return response;
+}
+
+Server make_server(Handlers handlers = {}) {
+  ServerOptions options;
+  options.token = "0123456789abcdef";
+  options.index = "team.html";
+  return Server(options, assets::common(), std::move(handlers));
+}
+
+TEST(WebServer, TokensCompareEqualOnlyWhenEqual) {
+  EXPECT_TRUE(tokens_equal("abc", "abc"));
+  EXPECT_FALSE(tokens_equal("abc", "abd"));
+  EXPECT_FALSE(tokens_equal("abc", "abcd"));
+  EXPECT_FALSE(tokens_equal("", "a"));
+  EXPECT_EQ(generate_token().size(), 32u);
+  EXPECT_NE(generate_token(), generate_token());
+}
+
+TEST(WebServer, QueryValueFindsTheNamedParameter) {
+  EXPECT_EQ(query_value("/x?a=1&token=T", "token"), "T");
+  EXPECT_EQ(query_value("/x?token=", "token"), "");
+  EXPECT_EQ(query_value("/x", "token"), "");
+  EXPECT_EQ(query_value("/x?mytoken=1", "token"), "");
+}
+
+TEST(WebServer, APageWithoutTheTokenOrWithAWrongOneGets401AndNoPage) {
+  Server server = make_server();
+  server.start();
+  const auto none = get(server.port(), "/team.html");
+  EXPECT_EQ(none.result(), http::status::unauthorized);
+  EXPECT_NE(none.body().find("This page has no token."), std::string::npos);
+  EXPECT_EQ(none.body().find("Team view"), std::string::npos);
+  const auto wrong = get(server.port(), "/team.html?token=0123456789abcdeX");
+  EXPECT_EQ(wrong.result(), http::status::unauthorized);
+  EXPECT_NE(wrong.body().find("The token is wrong."), std::string::npos);
+  const auto right = get(server.port(), "/team.html?token=0123456789abcdef");
+  EXPECT_EQ(right.result(), http::status::ok);
+  EXPECT_NE(right.body().find("Team view"), std::string::npos);
+  EXPECT_EQ(get(server.port(), "/nothing?token=0123456789abcdef").result(),
+            http::status::not_found);
+}
+
+TEST(WebServer, AWebSocketOpensOnlyWithTheToken) {
+  std::string received;
+  Handlers handlers;
+  Server* self = nullptr;
+  handlers.message = [&](ClientId client, std::string_view text) {
+    self->send(client, "echo " + std::string(text));
+  };
+  Server server = make_server(std::move(handlers));
+  self = &server;
+  server.start();
+  boost::asio::io_context io;
+  int refused = 0;
+  auto wrong = std::make_shared<WsClient>(io, server.port(), "/ws?token=wrong");
+  wrong->start([&](bool ok) { refused += ok ? 0 : 1; }, {});
+  auto none = std::make_shared<WsClient>(io, server.port(), "/ws");
+  none->start([&](bool ok) { refused += ok ? 0 : 1; }, {});
+  auto right = std::make_shared<WsClient>(io, server.port(), "/ws?token=0123456789abcdef");
+  right->start(
+      [&](bool ok) {
+        ASSERT_TRUE(ok);
+        right->send("hi");
+      },
+      [&](const std::string& text) {
+        received = text;
+        right->close();
+      });
+  // Ends when every socket is closed or refused; bounded in any case.
+  io.run_for(std::chrono::seconds(20));
+  EXPECT_EQ(refused, 2);
+  EXPECT_EQ(received, "echo hi");
+}
+
+}  // namespace
+}  // namespace rapteam::web::testing
