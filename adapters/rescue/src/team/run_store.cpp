@@ -193,7 +193,7 @@ std::int64_t RunStore::save_once(const TeamRun& run, const std::string& label,
       .bind(8, summary.max_asked)
       .bind(9, summary.chief)
       .bind(10, std::int64_t{run.file().team.chief.mode != ChiefMode::Terminal &&
-                               run.file().team.chief.mode != ChiefMode::Web})
+                             run.file().team.chief.mode != ChiefMode::Web})
       .bind(11, run.scenario_xml())
       .bind(12, run.plans_xml())
       .bind(13, run.roster_xml())
