@@ -16,6 +16,7 @@ add_subdirectory(net)
 if(RAPTEAM_WITH_SQLITE)
   add_subdirectory(journal)
 endif()
+add_subdirectory(web)
 
 add_library(rapteam_runtime INTERFACE)
 add_library(rapteam::runtime ALIAS rapteam_runtime)
