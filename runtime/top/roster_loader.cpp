@@ -169,6 +169,36 @@ class RosterReader {
     }
   }
 
+  void remote_rap(const Element& c, RapSpec& r) {
+    if (r.remote) {
+      errors_.push_back({c.where, fmt::format("RAP '{}' has a second <RemoteRap> (the first is at "
+                                              "{}); a RAP connects to its proxy once",
+                                              r.id, r.remote->where.str())});
+      return;
+    }
+    AttributeReader a(c, errors_);
+    RemoteRapSpec spec;
+    spec.where = c.where;
+    spec.host = a.string("Host").value_or(spec.host);
+    const auto port = a.integer("Port", {.min = 0, .max = 65535}, Need::Required);
+    const auto key = a.string("KeyFile", Need::Required);
+    spec.grace = a.seconds("Grace").value_or(spec.grace);
+    a.reject_unread();
+    if (!port || !key) {
+      return;
+    }
+    if (!r.adapter.empty()) {
+      errors_.push_back({c.where, fmt::format("RAP '{}' names Adapter=\"{}\" and has a <RemoteRap>: "
+                                              "a remote RAP is served by the RAP protocol, not by "
+                                              "an adapter in the proxy; remove one",
+                                              r.id, r.adapter)});
+      return;
+    }
+    spec.port = static_cast<std::uint16_t>(*port);
+    spec.key_file = beside_roster(c.where, *key);
+    r.remote = std::move(spec);
+  }
+
   void team(const Element& e) {
     AttributeReader a(e, errors_);
     TeamSpec t;
@@ -268,6 +298,8 @@ class RosterReader {
         endpoint(c, r);
       } else if (c.name == "Credentials") {
         credentials(c, r);
+      } else if (c.name == "RemoteRap") {
+        remote_rap(c, r);
       } else if (c.name == "Parameter") {
         AttributeReader pa(c, errors_);
         const auto name = pa.string("Name", Need::Required);

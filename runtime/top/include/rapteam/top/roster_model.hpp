@@ -97,6 +97,21 @@ struct BrokerSpec {
   SourceLocation where;
 };
 
+/// <RemoteRap Host="127.0.0.1" Port="7601" KeyFile="brigade-1.key" Grace="30"/> in a <Rap>: the
+/// RAP is a program of its own that connects to its proxy over the RAP protocol
+/// (interfaces/rap-protocol.md) at Host:Port, with the key in KeyFile.
+struct RemoteRapSpec {
+  std::string host = "127.0.0.1";  ///< loopback unless the roster says otherwise
+  std::uint16_t port = 0;          ///< 0: a port the system picks (logged); else 1 to 65535
+  /// The file whose first line is the RAP's key; a relative path is taken from the roster file's
+  /// folder.
+  std::string key_file;
+  /// How long a disconnected RAP's roles are held for it to reconnect before they go back to
+  /// allocation.
+  Duration grace = std::chrono::seconds(30);
+  SourceLocation where;
+};
+
 /// <Rap Id="brigade-1" Kind="agent" Adapter="rescue.brigade" Capacity="1">.
 struct RapSpec {
   std::string id;
@@ -117,6 +132,8 @@ struct RapSpec {
   /// <Credentials File="..."/>: the file with its proxy's MQTT user name and password (first line
   /// the user, second the password), relative paths from the roster file's folder; empty: none.
   std::string credentials_file;
+  /// <RemoteRap>: the RAP connects over the RAP protocol; empty: its adapter is in the process.
+  std::optional<RemoteRapSpec> remote;
   SourceLocation where;
 
   /// c_i for a capability name, from the roster alone (0 when absent).
