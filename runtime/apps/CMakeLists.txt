@@ -11,7 +11,7 @@ add_executable(rapteam
   proxy_command.cpp
   keys_command.cpp)
 target_link_libraries(rapteam PRIVATE rapteam::command rapteam::harness rapteam::net
-                                      rapteam::net_tcp rapteam::net_mqtt fmt::fmt
+                                      rapteam::net_tcp rapteam::net_mqtt rapteam::net_remote fmt::fmt
                                       nlohmann_json::nlohmann_json)
 target_compile_definitions(rapteam PRIVATE RAPTEAM_VERSION="${PROJECT_VERSION}")
 foreach(component IN ITEMS sdv camera rescue)

@@ -35,6 +35,7 @@
 #include <rapteam/net/asio_executor.hpp>
 #include <rapteam/net/mqtt_link.hpp>
 #include <rapteam/net/reliable_transport.hpp>
+#include <rapteam/net/remote_rap.hpp>
 #include <rapteam/net/tcp_link.hpp>
 #include <rapteam/net/tls_config.hpp>
 #include <rapteam/proxy/proxy.hpp>
@@ -531,8 +532,9 @@ int run_proxies(const ProxyCommandOptions& o,
     r.transport = std::make_unique<CountingTransport>(network.transport());
     std::unique_ptr<RapAdapter> adapter;
     try {
-      adapter = spec.adapter.empty() ? std::make_unique<testing::ScriptedRap>()
-                                     : registry->make(spec, roster_ptr);
+      adapter = spec.remote            ? net::make_remote_rap(spec, io, log)
+                : spec.adapter.empty() ? std::make_unique<testing::ScriptedRap>()
+                                       : registry->make(spec, roster_ptr);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "%s: error: RAP '%s': %s\n", spec.where.str().c_str(), id.c_str(),
                    e.what());

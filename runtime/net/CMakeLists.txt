@@ -19,3 +19,4 @@ target_link_libraries(rapteam_net PUBLIC rapteam::proxy Boost::headers Threads::
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 add_subdirectory(tcp)
 add_subdirectory(mqtt)
+add_subdirectory(remote)

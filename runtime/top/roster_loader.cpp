@@ -188,10 +188,11 @@ class RosterReader {
       return;
     }
     if (!r.adapter.empty()) {
-      errors_.push_back({c.where, fmt::format("RAP '{}' names Adapter=\"{}\" and has a <RemoteRap>: "
-                                              "a remote RAP is served by the RAP protocol, not by "
-                                              "an adapter in the proxy; remove one",
-                                              r.id, r.adapter)});
+      errors_.push_back(
+          {c.where, fmt::format("RAP '{}' names Adapter=\"{}\" and has a <RemoteRap>: "
+                                "a remote RAP is served by the RAP protocol, not by "
+                                "an adapter in the proxy; remove one",
+                                r.id, r.adapter)});
       return;
     }
     spec.port = static_cast<std::uint16_t>(*port);

@@ -1,0 +1,128 @@
+#include "connection.hpp"
+
+#include <utility>
+
+#include <boost/asio/post.hpp>
+#include <boost/asio/read_until.hpp>
+#include <boost/asio/write.hpp>
+
+namespace rapteam::net::remote {
+
+namespace asio = boost::asio;
+
+Connection::Connection(asio::ip::tcp::socket socket, std::size_t max_line_bytes, Handler& handler)
+    // The buffer's bound is the line limit: room for the longest line and its "\r\n", so that a
+    // longer one fails the read (asio::error::not_found) before it is all in memory.
+    : socket_(std::move(socket)), in_(max_line_bytes + 2), handler_(&handler) {
+  boost::system::error_code ec;
+  // Lines are small and each is a message someone waits for: no Nagle delay (with the peer's
+  // delayed acknowledgement it held an offer back some 40 ms).
+  socket_.set_option(asio::ip::tcp::no_delay(true), ec);
+  const auto remote = socket_.remote_endpoint(ec);
+  peer_ =
+      ec ? std::string("?") : remote.address().to_string() + ":" + std::to_string(remote.port());
+}
+
+void Connection::start() {
+  read();
+}
+
+void Connection::read() {
+  asio::async_read_until(
+      socket_, in_, '\n',
+      [self = shared_from_this()](const boost::system::error_code& ec, std::size_t n) {
+        if (self->finished_ || self->closing_) {
+          return;
+        }
+        if (ec == asio::error::not_found) {
+          self->close_now("a line over the limit");
+          return;
+        }
+        if (ec) {
+          self->finish(ec == asio::error::eof ? "the RAP closed the connection" : ec.message());
+          return;
+        }
+        std::string line(asio::buffers_begin(self->in_.data()),
+                         asio::buffers_begin(self->in_.data()) + static_cast<std::ptrdiff_t>(n));
+        self->in_.consume(n);
+        line.pop_back();  // '\n'
+        if (!line.empty() && line.back() == '\r') {
+          line.pop_back();
+        }
+        if (self->handler_ != nullptr) {
+          self->handler_->on_line(*self, line);
+        }
+        if (!self->finished_ && !self->closing_) {
+          self->read();
+        }
+      });
+}
+
+void Connection::send(std::string line) {
+  if (finished_ || closing_) {
+    return;
+  }
+  line.push_back('\n');
+  out_.push_back(std::move(line));
+  if (!writing_) {
+    write();
+  }
+}
+
+void Connection::write() {
+  if (out_.empty()) {
+    writing_ = false;
+    if (closing_) {
+      boost::system::error_code ignored;
+      socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
+      finish(close_why_);
+    }
+    return;
+  }
+  writing_ = true;
+  asio::async_write(socket_, asio::buffer(out_.front()),
+                    [self = shared_from_this()](const boost::system::error_code& ec, std::size_t) {
+                      if (self->finished_) {
+                        return;
+                      }
+                      if (ec) {
+                        self->finish(ec.message());
+                        return;
+                      }
+                      self->out_.pop_front();
+                      self->write();
+                    });
+}
+
+void Connection::close_after_sending(std::string why) {
+  if (finished_ || closing_) {
+    return;
+  }
+  closing_ = true;
+  close_why_ = std::move(why);
+  if (!writing_) {
+    write();
+  }
+}
+
+void Connection::close_now(std::string why) {
+  out_.clear();
+  finish(std::move(why));
+}
+
+void Connection::finish(std::string why) {
+  if (finished_) {
+    return;
+  }
+  finished_ = true;
+  boost::system::error_code ignored;
+  socket_.close(ignored);
+  // Reported from a handler of its own, so that the handler never sees it inside on_line.
+  asio::post(socket_.get_executor(), [self = shared_from_this(), why = std::move(why)] {
+    if (self->handler_ != nullptr) {
+      self->handler_->on_closed(*self, why);
+    }
+  });
+}
+
+}  // namespace rapteam::net::remote

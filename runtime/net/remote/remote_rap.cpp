@@ -1,0 +1,497 @@
+// The proxy's side of the RAP protocol (interfaces/rap-protocol.md). The session state (the roles
+// the RAP holds, the offers open) lives here, not in a connection, so that a RAP that reconnects
+// within the grace period finds it in its welcome.
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include <boost/asio/ip/tcp.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <rapteam/core/did_you_mean.hpp>
+#include <rapteam/net/remote_rap.hpp>
+
+#include "connection.hpp"
+#include "line_json.hpp"
+#include "rap_json.hpp"
+
+namespace rapteam::net {
+namespace {
+
+namespace asio = boost::asio;
+using asio::ip::tcp;
+using nlohmann::json;
+using remote::BadMessage;
+using remote::Connection;
+
+constexpr int kProtocol = 1;
+constexpr std::size_t kMaxKeyBytes = 1024;
+
+/// Whether `given` equals `key`, in time that depends on the lengths only, never on where the two
+/// differ (a RAP guessing a key learns nothing from how long a refusal takes).
+bool same_key(std::string_view given, std::string_view key) {
+  unsigned char diff = given.size() == key.size() ? 0 : 1;
+  const std::size_t n = given.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const unsigned char k = key.empty() ? 0 : static_cast<unsigned char>(key[i % key.size()]);
+    diff = static_cast<unsigned char>(diff | (static_cast<unsigned char>(given[i]) ^ k));
+  }
+  return diff == 0;
+}
+
+std::string read_key(const top::RapSpec& spec) {
+  std::ifstream in(spec.remote->key_file);
+  std::string key;
+  if (!in || !std::getline(in, key)) {
+    throw std::runtime_error(
+        fmt::format("its key file '{}' cannot be read", spec.remote->key_file));
+  }
+  if (!key.empty() && key.back() == '\r') {
+    key.pop_back();
+  }
+  if (key.empty() || key.size() > kMaxKeyBytes) {
+    throw std::runtime_error(
+        fmt::format("its key file '{}' must hold the key (1 to {} bytes) on its first line",
+                    spec.remote->key_file, kMaxKeyBytes));
+  }
+  return key;
+}
+
+const std::vector<std::string>& request_types() {
+  static const std::vector<std::string> types = {
+      "hello", "answer",    "observe", "progress", "done", "give_up", "failed", "capability",
+      "state", "teammates", "assign",  "drop",     "hold", "decide",  "ping"};
+  return types;
+}
+
+class RemoteRap final : public RapAdapter, private Connection::Handler {
+ public:
+  RemoteRap(const top::RapSpec& spec, asio::io_context& io, LogSink& log)
+      : id_(spec.id),
+        spec_(*spec.remote),
+        key_(read_key(spec)),
+        io_(io),
+        log_(log),
+        acceptor_(io) {}
+
+  ~RemoteRap() override {
+    boost::system::error_code ignored;
+    acceptor_.close(ignored);
+    for (const auto& c : connections_) {
+      c->detach();
+      c->close_now("the proxy stopped");
+    }
+    if (grace_timer_ != 0 && context_ != nullptr) {
+      context_->executor().cancel(grace_timer_);
+    }
+  }
+
+  void attach(RapContext& context) override {
+    context_ = &context;
+    boost::system::error_code ec;
+    const auto address = asio::ip::make_address(spec_.host, ec);
+    if (ec) {
+      throw std::runtime_error(
+          fmt::format("<RemoteRap Host=\"{}\">: not an IP address", spec_.host));
+    }
+    const tcp::endpoint where(address, spec_.port);
+    acceptor_.open(where.protocol());
+    acceptor_.set_option(tcp::acceptor::reuse_address(true));
+    acceptor_.bind(where, ec);
+    if (ec) {
+      throw std::runtime_error(fmt::format("the remote RAP server cannot listen on {}:{}: {}",
+                                           spec_.host, spec_.port, ec.message()));
+    }
+    acceptor_.listen();
+    const auto local = acceptor_.local_endpoint();
+    log_.write(LogLevel::Info, id_,
+               fmt::format("remote RAP server listening on {}:{}", local.address().to_string(),
+                           local.port()));
+    // The RAP has the grace period to connect the first time, as after a disconnection.
+    start_grace();
+    accept();
+  }
+
+  void offer(OfferId offer, const RoleInfo& role) override {
+    if (away_) {
+      context_->answer(offer, false);  // the RAP is not there: declined at once
+      return;
+    }
+    offers_[offer] = role;
+    send({{"type", "offer"}, {"offer", offer}, {"role", remote::to_json(role)}});
+  }
+
+  void withdraw(OfferId offer) override {
+    if (offers_.erase(offer) > 0) {
+      send({{"type", "withdraw"}, {"offer", offer}});
+    }
+  }
+
+  void assigned(const RoleInfo& role) override {
+    roles_[key(role)] = role;
+    send({{"type", "assigned"}, {"role", remote::to_json(role)}});
+  }
+
+  void revoked(const RoleInfo& role, RevokeReason reason) override {
+    if (reason != RevokeReason::PartnerLost) {
+      roles_.erase(key(role));
+    }
+    send({{"type", "revoked"},
+          {"role", remote::to_json(role)},
+          {"reason", remote::revoke_reason_name(reason)}});
+  }
+
+  void teammate_free(const RapId& teammate, const std::vector<RoleRef>& roles) override {
+    json refs = json::array();
+    for (const RoleRef& r : roles) {
+      refs.push_back(remote::to_json(r));
+    }
+    send({{"type", "teammate_free"}, {"teammate", teammate}, {"roles", refs}});
+  }
+
+ private:
+  using RoleKey = std::pair<RoleKind, RoleRef>;
+  static RoleKey key(const RoleInfo& role) { return {role.kind, role.role}; }
+
+  void accept() {
+    acceptor_.async_accept([this](const boost::system::error_code& ec, tcp::socket socket) {
+      if (ec == asio::error::operation_aborted || !acceptor_.is_open()) {
+        return;
+      }
+      if (!ec) {
+        Connection::Handler& handler = *this;
+        auto c = std::make_shared<Connection>(std::move(socket), limits_.max_line_bytes, handler);
+        connections_.insert(c);
+        c->start();
+      }
+      accept();
+    });
+  }
+
+  /// A message to the welcomed RAP, numbered; nothing when none is connected (the session state
+  /// keeps what it must learn on reconnecting).
+  void send(json message) {
+    if (current_ != nullptr) {
+      send_to(*current_, std::move(message));
+    }
+  }
+  static void send_to(Connection& c, json message) {
+    message["id"] = c.next_id();
+    c.send(message.dump(-1, ' ', false, json::error_handler_t::replace));
+  }
+  static void reply(Connection& c, const json& request, json message) {
+    const auto id = request.find("id");
+    message["re"] = id != request.end() && id->is_number_unsigned() ? *id : json(nullptr);
+    send_to(c, std::move(message));
+  }
+  static void ok(Connection& c, const json& request) { reply(c, request, {{"type", "ok"}}); }
+  static void error(Connection& c, const json& request, const std::string& reason) {
+    reply(c, request, {{"type", "error"}, {"reason", reason}});
+  }
+
+  void on_line(Connection& c, std::string_view line) override {
+    std::string why;
+    auto message = remote::parse_line(line, limits_, why);
+    if (!message) {
+      log_.write(LogLevel::Warning, id_,
+                 fmt::format("remote RAP connection from {} closed: a malformed line ({})",
+                             c.peer(), why));
+      c.close_now("a malformed line");
+      return;
+    }
+    try {
+      handle(c, *message);
+    } catch (const BadMessage& e) {
+      error(c, *message, e.what());
+    }
+  }
+
+  void handle(Connection& c, const json& m) {
+    const auto id = m.find("id");
+    if (id == m.end() || !id->is_number_unsigned()) {
+      throw BadMessage("the field 'id' must be an integer of 0 or more");
+    }
+    const std::string& type = remote::string_field(m, "type");
+    if (type == "hello") {
+      hello(c, m);
+      return;
+    }
+    if (std::find(request_types().begin(), request_types().end(), type) == request_types().end()) {
+      const auto best = did_you_mean(type, request_types());
+      throw BadMessage(fmt::format("unknown message type '{}'{}", type,
+                                   best ? fmt::format("; did you mean '{}'?", *best) : ""));
+    }
+    if (!c.welcomed) {
+      throw BadMessage("say hello first");
+    }
+    if (type == "ping") {
+      reply(c, m, {{"type", "pong"}});
+    } else if (type == "answer") {
+      const OfferId offer = remote::unsigned_field(m, "offer");
+      const bool accept = remote::bool_field(m, "accept");
+      if (offers_.erase(offer) == 0) {
+        throw BadMessage(
+            fmt::format("no offer {} is open (answered already, withdrawn, or never made)", offer));
+      }
+      context_->answer(offer, accept);
+      ok(c, m);
+    } else if (type == "observe") {
+      context_->observe(remote::belief_field(m, "belief"));
+      ok(c, m);
+    } else if (type == "progress") {
+      const RoleRef role = held_domain_role(m);
+      const double fraction = remote::number_field(m, "fraction");
+      if (!(fraction >= 0.0 && fraction <= 1.0)) {
+        throw BadMessage(fmt::format("the fraction must be from 0 to 1; found {}", fraction));
+      }
+      context_->progress(role, fraction);
+      ok(c, m);
+    } else if (type == "done") {
+      const RoleRef role = held_domain_role(m);
+      roles_.erase({RoleKind::Domain, role});
+      context_->done(role);
+      ok(c, m);
+    } else if (type == "give_up") {
+      const RoleRef role = held_domain_role(m);
+      std::string reason = m.contains("reason") ? remote::string_field(m, "reason") : "";
+      roles_.erase({RoleKind::Domain, role});
+      context_->give_up(role, std::move(reason));
+      ok(c, m);
+    } else if (type == "failed") {
+      std::string reason = m.contains("reason") ? remote::string_field(m, "reason") : "";
+      roles_.clear();
+      offers_.clear();
+      context_->failed(reason.empty() ? "its remote RAP said it failed" : std::move(reason));
+      ok(c, m);
+    } else if (type == "capability") {
+      const std::string& name = remote::string_field(m, "capability");
+      const double value = remote::number_field(m, "value");
+      if (!(value >= 0.0 && value <= 1.0)) {
+        throw BadMessage(fmt::format("a capability is from 0 to 1; found {}", value));
+      }
+      context_->report_capability(name, value);
+      ok(c, m);
+    } else if (type == "state") {
+      context_->report_state(remote::fields_field(m, "fields"));
+      ok(c, m);
+    } else if (type == "teammates") {
+      json mates = json::array();
+      for (const TeammateView& v : context_->teammates(remote::role_field(m, "role"))) {
+        if (mates.size() < limits_.max_items) {
+          mates.push_back(remote::to_json(v));
+        }
+      }
+      reply(c, m, {{"type", "teammates"}, {"teammates", mates}});
+    } else if (type == "assign") {
+      const RoleRef role = held_allocation_role(m);
+      context_->assign(role, remote::string_field(m, "rap"));
+      ok(c, m);
+    } else if (type == "drop") {
+      const RoleRef role = held_allocation_role(m);
+      roles_.erase({RoleKind::Allocation, role});
+      context_->drop(role);
+      ok(c, m);
+    } else if (type == "hold") {
+      held_allocation_role(m);
+      ok(c, m);
+    } else if (type == "decide") {
+      decide(c, m);
+    }
+  }
+
+  RoleRef held_domain_role(const json& m) {
+    RoleRef role = remote::role_field(m, "role");
+    if (!roles_.contains({RoleKind::Domain, role})) {
+      throw BadMessage(fmt::format("RAP '{}' does not hold the role {}", id_, role.str()));
+    }
+    return role;
+  }
+
+  RoleRef held_allocation_role(const json& m) {
+    RoleRef role = remote::role_field(m, "role");
+    if (!roles_.contains({RoleKind::Allocation, role})) {
+      throw BadMessage(fmt::format("RAP '{}' holds no allocation role for {}", id_, role.str()));
+    }
+    return role;
+  }
+
+  void decide(Connection& c, const json& m) {
+    const std::string& plan = remote::string_field(m, "plan");
+    const auto end_field = m.find("end");
+    std::optional<Termination> end;
+    if (end_field != m.end() && !end_field->is_null()) {
+      if (!end_field->is_string() ||
+          !(end = parse_termination(end_field->get_ref<const std::string&>()))) {
+        throw BadMessage(
+            "the field 'end' must be null, \"achieved\", \"unachievable\" or \"irrelevant\"");
+      }
+    }
+    bool holds = false;
+    for (auto it = roles_.begin(); it != roles_.end();) {
+      if (it->first.first == RoleKind::MetaReasoning && it->first.second.plan == plan) {
+        holds = true;
+        it = roles_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    if (!holds) {
+      throw BadMessage(
+          fmt::format("RAP '{}' holds no meta-reasoning role of plan '{}'", id_, plan));
+    }
+    context_->decide(plan, end);
+    ok(c, m);
+  }
+
+  void hello(Connection& c, const json& m) {
+    if (c.welcomed) {
+      throw BadMessage("this connection said hello already");
+    }
+    auto refuse = [&](const std::string& reason) {
+      log_.write(LogLevel::Warning, id_,
+                 fmt::format("remote RAP connection from {} refused: {}", c.peer(), reason));
+      error(c, m, "refused: " + reason);
+      c.close_after_sending("refused");
+    };
+    const auto protocol = m.find("protocol");
+    if (protocol == m.end() || !protocol->is_number_integer() || *protocol != kProtocol) {
+      refuse(fmt::format("protocol version {} is not spoken here; this proxy speaks {}",
+                         protocol == m.end() ? std::string("(none)") : protocol->dump(),
+                         kProtocol));
+      return;
+    }
+    const auto rap = m.find("rap");
+    const auto key = m.find("key");
+    if (rap == m.end() || !rap->is_string() || key == m.end() || !key->is_string()) {
+      refuse("a hello needs 'rap' and 'key', both strings");
+      return;
+    }
+    if (rap->get_ref<const std::string&>() != id_) {
+      refuse(fmt::format("this proxy serves RAP '{}', not '{}'", id_,
+                         rap->get_ref<const std::string&>()));
+      return;
+    }
+    const std::string& given = key->get_ref<const std::string&>();
+    if (given.size() > kMaxKeyBytes || !same_key(given, key_)) {
+      refuse(fmt::format("wrong key for RAP '{}'", id_));
+      return;
+    }
+    if (current_ != nullptr) {
+      refuse(fmt::format("RAP '{}' is connected already (from {}); one connection per RAP", id_,
+                         current_->peer()));
+      return;
+    }
+    const bool resumed = connected_before_ && !away_;
+    if (away_) {
+      roles_.clear();  // given back when the grace period ended
+    }
+    connected_before_ = true;
+    away_ = false;
+    if (grace_timer_ != 0) {
+      context_->executor().cancel(grace_timer_);
+      grace_timer_ = 0;
+    }
+    c.welcomed = true;
+    current_ = &c;
+    json roles = json::array();
+    for (const auto& [k, role] : roles_) {
+      roles.push_back(remote::to_json(role));
+    }
+    json offers = json::array();
+    for (const auto& [offer, role] : offers_) {
+      offers.push_back({{"offer", offer}, {"role", remote::to_json(role)}});
+    }
+    log_.write(LogLevel::Info, id_,
+               fmt::format("remote RAP connected from {}{}", c.peer(),
+                           resumed ? fmt::format(" (resumed: {} role(s), {} offer(s) open)",
+                                                 roles.size(), offers.size())
+                                   : ""));
+    reply(c, m,
+          {{"type", "welcome"},
+           {"protocol", kProtocol},
+           {"rap", id_},
+           {"resumed", resumed},
+           {"roles", roles},
+           {"offers", offers}});
+  }
+
+  void on_closed(Connection& c, const std::string& why) override {
+    std::shared_ptr<Connection> keep;
+    for (const auto& p : connections_) {
+      if (p.get() == &c) {
+        keep = p;
+      }
+    }
+    connections_.erase(keep);
+    if (current_ != &c) {
+      return;
+    }
+    current_ = nullptr;
+    log_.write(LogLevel::Warning, id_,
+               fmt::format("remote RAP disconnected ({}): its roles are held for {}", why,
+                           format_duration(spec_.grace)));
+    start_grace();
+  }
+
+  void start_grace() {
+    grace_timer_ = context_->executor().schedule_after(spec_.grace, [this] {
+      grace_timer_ = 0;
+      grace_ended();
+    });
+  }
+
+  /// The RAP did not come (back) within the grace period: its roles go back to allocation, its
+  /// open offers are declined, and so is every offer until it connects.
+  void grace_ended() {
+    away_ = true;
+    std::size_t given_up = 0;
+    for (const auto& [k, role] : roles_) {
+      if (k.first == RoleKind::Domain) {
+        context_->give_up(role.role, "its remote RAP did not come back within the grace period");
+        ++given_up;
+      } else if (k.first == RoleKind::Allocation) {
+        context_->drop(role.role);
+      }
+    }
+    roles_.clear();
+    for (const auto& [offer, role] : offers_) {
+      context_->answer(offer, false);
+    }
+    offers_.clear();
+    log_.write(LogLevel::Warning, id_,
+               fmt::format("remote RAP not connected after the grace period of {}: {} role(s) "
+                           "given back to allocation, offers declined until it connects",
+                           format_duration(spec_.grace), given_up));
+  }
+
+  RapId id_;
+  top::RemoteRapSpec spec_;
+  std::string key_;
+  asio::io_context& io_;
+  LogSink& log_;
+  tcp::acceptor acceptor_;
+  remote::LineLimits limits_;
+  RapContext* context_ = nullptr;
+  std::set<std::shared_ptr<Connection>> connections_;
+  Connection* current_ = nullptr;  // the welcomed one, if any
+  std::map<RoleKey, RoleInfo> roles_;
+  std::map<OfferId, RoleInfo> offers_;
+  bool connected_before_ = false;
+  bool away_ = false;  // the grace period ended with no RAP connected
+  Executor::TimerId grace_timer_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<RapAdapter> make_remote_rap(const top::RapSpec& spec, asio::io_context& io,
+                                            LogSink& log) {
+  if (!spec.remote) {
+    throw std::invalid_argument("RAP '" + spec.id + "' has no <RemoteRap>");
+  }
+  return std::make_unique<RemoteRap>(spec, io, log);
+}
+
+}  // namespace rapteam::net
