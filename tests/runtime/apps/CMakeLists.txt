@@ -17,3 +17,40 @@ foreach(transport IN ITEMS memory tcp mqtt)
                    $<TARGET_FILE:rapteam> ${transport})
   set_tests_properties(proxy.processes.${transport} PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
 endforeach()
+
+# The RAP protocol (interfaces/rap-protocol.md): the Python client's own tests (a scripted server),
+# and the client against `rapteam proxy` on loopback, one CTest per case (every wait bounded).
+set(rap_client_dir ${PROJECT_SOURCE_DIR}/interfaces/clients/python)
+add_test(NAME rap_client.python COMMAND Python3::Interpreter -m unittest tests.test_client
+         WORKING_DIRECTORY ${rap_client_dir})
+foreach(case IN ITEMS
+        a_brigade_goes_through_offer_accept_progress_and_done
+        a_rap_with_a_wrong_key_is_refused_and_logged_without_the_key
+        a_second_connection_for_one_rap_is_refused_and_the_first_goes_on
+        a_malformed_line_is_answered_by_a_disconnect_and_nothing_else
+        a_mistake_that_is_json_is_an_error_reply_and_the_connection_stays
+        a_rap_that_reconnects_within_the_grace_period_keeps_its_role
+        a_rap_that_does_not_come_back_within_the_grace_period_is_replaced)
+  add_test(NAME rap_protocol.${case}
+           COMMAND Python3::Interpreter -m unittest tests.test_proxy.AgainstAProxy.test_${case}
+           WORKING_DIRECTORY ${rap_client_dir})
+  set_tests_properties(rap_protocol.${case} PROPERTIES
+    TIMEOUT 60 ENVIRONMENT "RAPTEAM_CLI=$<TARGET_FILE:rapteam>;PYTHONDONTWRITEBYTECODE=1")
+endforeach()
+add_test(NAME rap_protocol.example_exchange
+         COMMAND Python3::Interpreter -m unittest
+                 tests.test_proxy.TheDocumentsExampleExchange.test_the_example_exchange_replays_verbatim
+         WORKING_DIRECTORY ${rap_client_dir})
+set_tests_properties(rap_protocol.example_exchange PROPERTIES
+  TIMEOUT 60 ENVIRONMENT "RAPTEAM_CLI=$<TARGET_FILE:rapteam>;PYTHONDONTWRITEBYTECODE=1")
+# The C++ client's example brigade against a proxy, to the end of its plan.
+if(TARGET remote_rap_brigade)
+  add_test(NAME rap_client.cpp_example
+           COMMAND Python3::Interpreter -m unittest
+                   tests.test_proxy.TheCppClientExample.test_the_cpp_brigade_fights_the_fire_to_the_end
+           WORKING_DIRECTORY ${rap_client_dir})
+  set_tests_properties(rap_client.cpp_example PROPERTIES TIMEOUT 60 ENVIRONMENT
+    "RAPTEAM_CLI=$<TARGET_FILE:rapteam>;RAP_CPP_BRIGADE=$<TARGET_FILE:remote_rap_brigade>;PYTHONDONTWRITEBYTECODE=1")
+endif()
+set_tests_properties(rap_client.python PROPERTIES TIMEOUT 60
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

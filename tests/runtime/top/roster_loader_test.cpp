@@ -310,5 +310,48 @@ TEST(RosterErrors, BadEndpointsAndBrokerSettingsAreLocated) {
                           "listens too (at r.xml:3:46); give each proxy its own port"));
 }
 
+TEST(RosterLoader, ReadsARemoteRapWithItsKeyFileBesideTheRosterAndTheDefaultGrace) {
+  auto loaded = load_roster_from_text(R"(<Roster>
+  <Team Name="T"/>
+  <Rap Id="a" Kind="agent"><Member Team="T"/>
+    <RemoteRap Host="10.0.0.1" Port="7601" KeyFile="keys/a.key" Grace="2.5"/>
+  </Rap>
+  <Rap Id="b" Kind="agent"><Member Team="T"/><RemoteRap Port="0" KeyFile="/etc/b.key"/></Rap>
+  <Rap Id="c" Kind="agent"><Member Team="T"/></Rap>
+</Roster>)",
+                                      "team/r.xml");
+  ASSERT_TRUE(loaded.ok()) << loaded.errors.front().str();
+  const Roster& roster = *loaded.value;
+  const auto& a = roster.find_rap("a")->remote;
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->host, "10.0.0.1");
+  EXPECT_EQ(a->port, 7601);
+  EXPECT_EQ(a->key_file, "team/keys/a.key");
+  EXPECT_EQ(a->grace, std::chrono::milliseconds(2500));
+  const auto& b = roster.find_rap("b")->remote;
+  ASSERT_TRUE(b);
+  EXPECT_EQ(b->host, "127.0.0.1");
+  EXPECT_EQ(b->port, 0);  // a port the system picks
+  EXPECT_EQ(b->key_file, "/etc/b.key");
+  EXPECT_EQ(b->grace, std::chrono::seconds(30));
+  EXPECT_FALSE(roster.find_rap("c")->remote);
+}
+
+TEST(RosterErrors, ARemoteRapWithAnAdapterTwoRemoteRapsOrABadPortAreLocated) {
+  EXPECT_THAT(
+      errors_of(R"(<Roster>
+  <Team Name="T"/>
+  <Rap Id="a" Kind="agent"><Member Team="T"/><RemoteRap Port="70000" KeyFile="k"/></Rap>
+  <Rap Id="c" Kind="agent" Adapter="x"><Member Team="T"/><RemoteRap Port="7" KeyFile="k"/></Rap>
+  <Rap Id="b" Kind="agent"><Member Team="T"/><RemoteRap Port="1" KeyFile="k"/><RemoteRap Port="2" KeyFile="k"/></Rap>
+</Roster>)"),
+      ElementsAre("r.xml:3:63: error: attribute 'Port' of <RemoteRap> must be a whole number "
+                  "from 0 to 65535; found '70000'",
+                  "r.xml:4:58: error: RAP 'c' names Adapter=\"x\" and has a <RemoteRap>: a remote "
+                  "RAP is served by the RAP protocol, not by an adapter in the proxy; remove one",
+                  "r.xml:5:79: error: RAP 'b' has a second <RemoteRap> (the first is at "
+                  "r.xml:5:46); a RAP connects to its proxy once"));
+}
+
 }  // namespace
 }  // namespace rapteam::top

@@ -143,8 +143,12 @@ class AgainstAProxy(unittest.TestCase):
     def test_a_malformed_line_is_answered_by_a_disconnect_and_nothing_else(self) -> None:
         proxy = self.one_brigade()
         port = proxy.port("brigade-1")
+        too_deep = b'{"type":"ping","id":2,"x":' + b"[" * 8 + b"1" + b"]" * 8 + b"}\n"
+        too_long = b'{"type":"ping","id":2,"x":"' + b"s" * 4097 + b'"}\n'
+        too_many = b'{"type":"ping","id":2,"x":[' + b",".join([b"1"] * 4097) + b"]}\n"
         for n, bad in enumerate([b"{\"type\":\"ping\",\"id\":2\n", b"[1,2]\n", b"\xff\xfe\n",
-                                 b"x" * 70000 + b"\n"]):
+                                 b"x" * 70000 + b"\n", too_deep, too_long, too_many,
+                                 b'{"id":1,"id":2,"type":"ping"}\n']):
             client = self.connect(port, cls=Recording)
             before = len(client.all)
             client.send_line(bad)
