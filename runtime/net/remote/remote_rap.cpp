@@ -84,13 +84,16 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
       c->detach();
       c->close_now("the proxy stopped");
     }
-    if (grace_timer_ != 0 && context_ != nullptr) {
-      context_->executor().cancel(grace_timer_);
+    // Through the executor kept at attach(): the context may be gone already (the proxy that owns
+    // both is being destroyed); the executor outlives every proxy on it.
+    if (grace_timer_ != 0 && executor_ != nullptr) {
+      executor_->cancel(grace_timer_);
     }
   }
 
   void attach(RapContext& context) override {
     context_ = &context;
+    executor_ = &context.executor();
     boost::system::error_code ec;
     const auto address = asio::ip::make_address(spec_.host, ec);
     if (ec) {
@@ -391,7 +394,7 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
     connected_before_ = true;
     away_ = false;
     if (grace_timer_ != 0) {
-      context_->executor().cancel(grace_timer_);
+      executor_->cancel(grace_timer_);
       grace_timer_ = 0;
     }
     c.welcomed = true;
@@ -437,7 +440,7 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
   }
 
   void start_grace() {
-    grace_timer_ = context_->executor().schedule_after(spec_.grace, [this] {
+    grace_timer_ = executor_->schedule_after(spec_.grace, [this] {
       grace_timer_ = 0;
       grace_ended();
     });
@@ -475,6 +478,7 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
   tcp::acceptor acceptor_;
   remote::LineLimits limits_;
   RapContext* context_ = nullptr;
+  Executor* executor_ = nullptr;
   std::set<std::shared_ptr<Connection>> connections_;
   Connection* current_ = nullptr;  // the welcomed one, if any
   std::map<RoleKey, RoleInfo> roles_;
