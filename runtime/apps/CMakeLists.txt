@@ -14,7 +14,7 @@ add_executable(rapteam
   proxy_network.cpp
   keys_command.cpp)
 target_link_libraries(rapteam PRIVATE rapteam::command rapteam::harness rapteam::net
-                                      rapteam::net_tcp rapteam::net_mqtt
+                                      rapteam::net_tcp rapteam::net_mqtt rapteam::net_remote
                                       rapteam::net_mqtt_testing fmt::fmt
                                       nlohmann_json::nlohmann_json)
 target_compile_definitions(rapteam PRIVATE RAPTEAM_VERSION="${PROJECT_VERSION}")
