@@ -64,7 +64,7 @@ struct ProxyCommandOptions {
   std::string keys;        // --transport tcp: the folder `rapteam keys` wrote
   bool plain_tcp = false;  // --plain-tcp-for-loopback-benchmarks
   double failure_time = to_seconds(net::ReliableParams{}.failure_time);
-  ProxyJournalOptions journal;  // --journal FILE (proxy_journal.hpp)
+  ProxyJournalOptions journal;   // --journal FILE (proxy_journal.hpp)
   double fault_drop = 0.0;       // --fault-drop: for tests
   double fault_duplicate = 0.0;  // --fault-duplicate
   std::uint64_t fault_seed = 1;  // --fault-seed
