@@ -169,6 +169,21 @@ class RosterReader {
     }
   }
 
+  void web(const Element& c, RapSpec& r) {
+    if (!r.web_token_file.empty()) {
+      errors_.push_back({c.where, fmt::format("RAP '{}' has a second <Web> (the first is at {})",
+                                              r.id, r.web_where.str())});
+      return;
+    }
+    AttributeReader a(c, errors_);
+    const auto file = a.string("TokenFile", Need::Required);
+    a.reject_unread();
+    if (file) {
+      r.web_token_file = beside_roster(c.where, *file);
+      r.web_where = c.where;
+    }
+  }
+
   void remote_rap(const Element& c, RapSpec& r) {
     if (r.remote) {
       errors_.push_back({c.where, fmt::format("RAP '{}' has a second <RemoteRap> (the first is at "
@@ -299,6 +314,8 @@ class RosterReader {
         endpoint(c, r);
       } else if (c.name == "Credentials") {
         credentials(c, r);
+      } else if (c.name == "Web") {
+        web(c, r);
       } else if (c.name == "RemoteRap") {
         remote_rap(c, r);
       } else if (c.name == "Parameter") {

@@ -5,8 +5,9 @@ find_package(Boost 1.74 REQUIRED GLOBAL)
 rapteam_add_library(rapteam_web ALIAS rapteam::web INSTALL SOURCES
   server.cpp
   token.cpp
-  team_view.cpp)
+  team_view.cpp
+  roster_token.cpp)
 target_link_libraries(rapteam_web PUBLIC rapteam::proxy
-  PRIVATE Boost::headers Threads::Threads nlohmann_json::nlohmann_json)
+  PRIVATE Boost::headers Threads::Threads nlohmann_json::nlohmann_json fmt::fmt)
 rapteam_embed_web_assets(rapteam_web FUNCTION common BASE ${CMAKE_CURRENT_SOURCE_DIR}/static
   FILES common.js style.css team.html team.js)

@@ -13,6 +13,8 @@ import argparse
 import os
 import sys
 import tempfile
+import urllib.error
+import urllib.request
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from webdriver import Browser, Program, find_browser, wait_for  # noqa: E402
@@ -122,6 +124,41 @@ def test_sign_in_refused(args, browser):
         assert outcome == "refused", outcome
     finally:
         run.stop()
+
+
+def http_status(url):
+    try:
+        with urllib.request.urlopen(url, timeout=WAIT) as response:
+            return response.status
+    except urllib.error.HTTPError as e:
+        return e.code
+
+
+def test_chief_roster_token_signs_in(args, browser):
+    """The chief's token from his roster entry (the scenario's ChiefTokenFile, given to him as
+    <Web TokenFile>) signs in; another token is refused; the printed address never carries it."""
+    token = "r0ster0token0for0the0chief0only"
+    with tempfile.TemporaryDirectory() as tmp:
+        with open(os.path.join(tmp, "chief.token"), "w") as f:
+            f.write(token + "\n")
+        scenario = os.path.join(tmp, "scenario.xml")
+        with open(scenario, "w") as f:
+            f.write('<Scenario Name="roster token" Seed="1" Steps="200">'
+                    '<City BlocksX="4" BlocksY="2" Generate="false" RefugeCount="0">'
+                    '<Building Block="1 0" Lot="0 0" Area="144" Floors="1" Material="wood"/>'
+                    '</City><Civilians Count="0"/><Team Brigades="2" Robots="0" Paramedics="0"/>'
+                    '<Ignition Step="0" Block="1 0" Lot="0 0"/>'
+                    '<Coordination Chief="web" ChiefTokenFile="chief.token"/></Scenario>')
+        run = Program([args.rapteam, "run", scenario, "--chief=web", "--no-db"])
+        try:
+            address = run.address(r"http://127\.0\.0\.1:\d+/chief\.html\?token=\S+")
+            assert token not in "".join(run.lines), "the roster's token was printed"
+            base = address.split("?")[0]
+            assert http_status(base + "?token=" + token) == 200
+            assert http_status(base + "?token=0123456789abcdef0123456789abcdef") == 401
+            assert http_status(base) == 401
+        finally:
+            run.stop()
 
 
 def test_team_view_shows_plans_and_holders(args, browser):

@@ -5,7 +5,11 @@
 #include <boost/beast/http.hpp>
 #include <gtest/gtest.h>
 
+#include <fstream>
+
+#include <rapteam/core/diagnostic.hpp>
 #include <rapteam/web/assets.hpp>
+#include <rapteam/web/roster_token.hpp>
 #include <rapteam/web/server.hpp>
 
 #include "ws_client.hpp"
@@ -98,6 +102,36 @@ TEST(WebServer, AWebSocketOpensOnlyWithTheToken) {
   io.run_for(std::chrono::seconds(20));
   EXPECT_EQ(refused, 2);
   EXPECT_EQ(received, "echo hi");
+}
+
+TEST(WebRosterToken, TheTokenIsTheFileFirstLineAndAMissingFileIsALocatedError) {
+  top::RapSpec chief;
+  chief.id = "chief";
+  EXPECT_EQ(read_token_file(chief), "");  // no <Web>: the program picks the token
+  chief.web_where = SourceLocation{"r.xml", 3, 46};
+  const std::string file = ::testing::TempDir() + "rapteam-web-token-test.token";
+  {
+    std::ofstream out(file);
+    out << "s3cret-token\r\nsecond line\n";
+  }
+  chief.web_token_file = file;
+  EXPECT_EQ(read_token_file(chief), "s3cret-token");
+  chief.web_token_file = file + ".absent";
+  try {
+    (void)read_token_file(chief);
+    ADD_FAILURE() << "a missing token file was accepted";
+  } catch (const LoadError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1U);
+    EXPECT_EQ(e.diagnostics().front().str(),
+              "r.xml:3:46: error: RAP 'chief': its web token file '" + file +
+                  ".absent' cannot be read");
+  }
+  {
+    std::ofstream out(file);  // empty
+  }
+  chief.web_token_file = file;
+  EXPECT_THROW((void)read_token_file(chief), LoadError);
+  std::remove(file.c_str());
 }
 
 }  // namespace

@@ -93,7 +93,12 @@ void run(const RunArgs& args) {
                        *args.chief),
            2);
     }
+    // The scenario's ChiefTokenFile stays: --chief picks who he is, not how he signs in.
+    auto token_file = std::move(file.team.chief.token_file);
+    const auto token_where = file.team.chief.token_where;
     file.team.chief = *chief;
+    file.team.chief.token_file = std::move(token_file);
+    file.team.chief.token_where = token_where;
   }
   const bool web_chief = file.team.chief.mode == rt::ChiefMode::Web;
   if (!web_chief && (args.pace || args.chief_timeout)) {
@@ -256,7 +261,8 @@ CLI::App* add_run_command(CLI::App& app, std::function<bool()> first) {
   cmd->add_option("--web-port", args->web_port, "--chief=web: its port (0: any free port)")
       ->capture_default_str();
   cmd->add_option("--web-token", args->web_token,
-                  "--chief=web: the sign-in token (default: a new one, printed in the address)");
+                  "--chief=web: the sign-in token (default: the one in the scenario's "
+                  "ChiefTokenFile, else a new one, printed in the address)");
   cmd->add_option("--db", args->db, "SQLite file the run is stored in")->capture_default_str();
   cmd->add_flag("--no-db", args->no_db, "Do not store the run");
   cmd->add_option("--db-wait", args->db_wait_s,

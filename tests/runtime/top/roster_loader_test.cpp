@@ -269,6 +269,35 @@ TEST(RosterLoader, ReadsEndpointsBrokerAndCredentials) {
   EXPECT_TRUE(roster.find_rap("c")->credentials_file.empty());
 }
 
+TEST(RosterLoader, AWebTokenFileIsTakenFromBesideTheRoster) {
+  auto loaded = load_roster_from_text(R"(<Roster>
+  <Team Name="T"/>
+  <Rap Id="chief" Kind="person"><Member Team="T"/><Web TokenFile="keys/chief.token"/></Rap>
+  <Rap Id="b" Kind="agent"><Member Team="T"/></Rap>
+</Roster>)",
+                                      "teams/r.xml");
+  ASSERT_TRUE(loaded.ok()) << loaded.errors.front().str();
+  EXPECT_EQ(loaded.value->find_rap("chief")->web_token_file, "teams/keys/chief.token");
+  EXPECT_EQ(loaded.value->find_rap("chief")->web_where.str(), "teams/r.xml:3:51");
+  EXPECT_TRUE(loaded.value->find_rap("b")->web_token_file.empty());
+}
+
+TEST(RosterErrors, ASecondWebElementOrOneWithoutTokenFileIsLocated) {
+  EXPECT_THAT(errors_of(R"(<Roster>
+  <Team Name="T"/>
+  <Rap Id="a" Kind="person"><Member Team="T"/><Web TokenFile="a"/><Web TokenFile="b"/></Rap>
+</Roster>)"),
+              ElementsAre("r.xml:3:67: error: RAP 'a' has a second <Web> (the first is at "
+                          "r.xml:3:47)"));
+  const auto missing = errors_of(R"(<Roster>
+  <Team Name="T"/>
+  <Rap Id="a" Kind="person"><Member Team="T"/><Web/></Rap>
+</Roster>)");
+  ASSERT_FALSE(missing.empty());
+  EXPECT_NE(missing.front().find("r.xml:3:"), std::string::npos) << missing.front();
+  EXPECT_NE(missing.front().find("TokenFile"), std::string::npos) << missing.front();
+}
+
 TEST(RosterLoader, ABrokerWithoutSettingsIsLoopbackOnMqttsOwnPort) {
   auto loaded = load_roster_from_text(
       R"(<Roster><Team Name="T"/><Broker/><Rap Id="a" Kind="agent"><Member Team="T"/></Rap></Roster>)",

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <climits>
+#include <filesystem>
 #include <map>
 
 #include <fmt/format.h>
@@ -524,6 +525,17 @@ class ScenarioReader {
                                        "autonomous, none; found '{}'",
                                        *text)});
       }
+    }
+    if (auto file = a.string("ChiefTokenFile")) {
+      // A relative path is taken from the scenario file's folder, as the roster takes its files.
+      const std::filesystem::path path(*file);
+      const auto& in = e.where.file;
+      t.chief.token_file = path.is_absolute() || in.empty() || in.front() == '<'
+                               ? *file
+                               : (std::filesystem::path(in).parent_path() / path)
+                                     .lexically_normal()
+                                     .string();
+      t.chief.token_where = e.attribute("ChiefTokenFile")->value_where;
     }
     const xml::RealRange unit{.min = 0, .max = 1};
     auto& p = t.chief.profile;

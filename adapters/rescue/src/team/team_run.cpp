@@ -19,6 +19,7 @@
 #include <rapteam/rescue_team/web_chief.hpp>
 #include <rapteam/sdv_adapter/crowd_rap.hpp>
 #include <rapteam/sdv_adapter/roster_options.hpp>
+#include <rapteam/web/roster_token.hpp>
 
 namespace rapteam::rescue_team {
 
@@ -105,6 +106,11 @@ TeamRun::TeamRun(ScenarioFile file, TeamRunOptions options)
         WebChiefOptions web = *options_.web;
         web.timeout_s = file_.team.chief.timeout_s;
         web.step_seconds = file_.team.step_seconds;
+        if (web.server.token.empty()) {
+          // His roster entry's <Web TokenFile> (from the scenario); `--web-token` overrides it.
+          web.server.token = web::read_token_file(spec);
+          web.show_token = web.server.token.empty();
+        }
         auto chief = std::make_unique<WebChief>(spec.id, journal_, capabilities_, web);
         interactive_ = chief.get();
         web_chief_ = chief.get();

@@ -184,6 +184,8 @@ top::Roster make_roster(const rescue::TeamComposition& team, const TeamParameter
       // A person at a page may walk away: his proxy takes a task back when he is late.
       r.autonomy.perform = top::AutonomyPolicy::Mode::AskThenDecide;
       r.autonomy.timeout = rapteam::seconds(params.chief.timeout_s);
+      r.web_token_file = params.chief.token_file;
+      r.web_where = params.chief.token_where;
     }
     r.parameters.emplace("chief", params.chief.str());
   }
@@ -226,6 +228,9 @@ std::string roster_to_xml(const top::Roster& roster) {
       out += fmt::format(" Timeout=\"{}\"", decimal(to_seconds(r.autonomy.timeout)));
     }
     out += "/>\n";
+    if (!r.web_token_file.empty()) {
+      out += fmt::format("    <Web TokenFile=\"{}\"/>\n", xml_escape(r.web_token_file));
+    }
     for (const auto& [name, value] : r.parameters) {
       out += fmt::format("    <Parameter Name=\"{}\" Value=\"{}\"/>\n", xml_escape(name),
                          xml_escape(value));

@@ -56,8 +56,14 @@ WebChief::WebChief(std::string id, RoleJournal& journal,
   server_ = std::make_unique<web::Server>(options_.server, std::move(assets), std::move(handlers));
   server_->start();
   if (options_.announce != nullptr) {
-    *options_.announce << "fire chief's console: " << server_->url("chief.html") << "\n"
-                       << "team view: " << server_->url("team.html") << "\n"
+    auto address = [this](std::string_view page) {
+      const std::string url = server_->url(page);
+      return options_.show_token ? url
+                                 : url.substr(0, url.find("?token=")) +
+                                       "?token=(the token in your roster's token file)";
+    };
+    *options_.announce << "fire chief's console: " << address("chief.html") << "\n"
+                       << "team view: " << address("team.html") << "\n"
                        << std::flush;
   }
 }

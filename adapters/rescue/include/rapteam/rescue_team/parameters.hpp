@@ -75,6 +75,12 @@ struct ChiefSpec {
   /// Web: the seconds of team time he has for a task before his proxy takes it back
   /// (Perform="ask-then-decide" with this Timeout; the roster default, 30 s).
   double timeout_s = 30.0;
+  /// Web: the file with his sign-in token (the scenario's <Coordination ChiefTokenFile>, from the
+  /// scenario file's folder); the generated roster gives it to him as <Web TokenFile>. Empty:
+  /// none (`--web-token`, or a generated token).
+  std::string token_file;
+  /// Where ChiefTokenFile is written (for an error about its file).
+  SourceLocation token_where;
 
   /// "simulated-a", "simulated-b", "simulated-c", "terminal", "web", "autonomous", "none".
   std::string str() const;

@@ -45,6 +45,9 @@ struct WebChiefOptions {
   bool wait_at_end = true;
   /// Where the console's address (with its token) is printed at start; null: nowhere.
   std::ostream* announce = nullptr;
+  /// false: the address is printed without the token (a token from the roster's file is never
+  /// printed; he has it already).
+  bool show_token = true;
 };
 
 class WebChief final : public RapAdapter, public InteractiveRap {

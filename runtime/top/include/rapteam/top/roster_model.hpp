@@ -132,6 +132,13 @@ struct RapSpec {
   /// <Credentials File="..."/>: the file with its proxy's MQTT user name and password (first line
   /// the user, second the password), relative paths from the roster file's folder; empty: none.
   std::string credentials_file;
+  /// <Web TokenFile="..."/>: the file whose first line is the token a person signs in to this
+  /// RAP's pages with (interfaces/web-api.md); a relative path is taken from the roster file's
+  /// folder; empty: none (the program generates one or is given one). Read where it is used
+  /// (web::read_token_file), never logged.
+  std::string web_token_file;
+  /// Where <Web> is written (for errors about its file).
+  SourceLocation web_where;
   /// <RemoteRap>: the RAP connects over the RAP protocol; empty: its adapter is in the process.
   std::optional<RemoteRapSpec> remote;
   SourceLocation where;
