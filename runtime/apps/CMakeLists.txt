@@ -12,10 +12,11 @@ add_executable(rapteam
   proxy_command.cpp
   proxy_journal.cpp
   proxy_network.cpp
+  proxy_team_view.cpp
   keys_command.cpp)
 target_link_libraries(rapteam PRIVATE rapteam::command rapteam::harness rapteam::net
                                       rapteam::net_tcp rapteam::net_mqtt rapteam::net_remote
-                                      rapteam::net_mqtt_testing fmt::fmt
+                                      rapteam::net_mqtt_testing rapteam::web fmt::fmt
                                       nlohmann_json::nlohmann_json)
 target_compile_definitions(rapteam PRIVATE RAPTEAM_VERSION="${PROJECT_VERSION}")
 # The proxy's journal (rapteam journal, rapteam proxy --journal) where SQLite is built.

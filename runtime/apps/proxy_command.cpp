@@ -19,6 +19,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -42,6 +43,7 @@
 #include "commands.hpp"
 #include "proxy_journal.hpp"
 #include "proxy_network.hpp"
+#include "proxy_team_view.hpp"
 
 namespace rapteam::cli {
 
@@ -69,6 +71,7 @@ struct ProxyCommandOptions {
   double fault_duplicate = 0.0;  // --fault-duplicate
   std::uint64_t fault_seed = 1;  // --fault-seed
   std::optional<double> epoch;   // --epoch: the team's clock epoch, Unix seconds
+  TeamViewOptions web;           // --web-port, --web-address, --web-token-file
 
   NetworkOptions network() const {
     return {roster,
@@ -467,6 +470,16 @@ int run_proxies(const ProxyCommandOptions& o,
                                               network.tcp->local_endpoint(r.proxy->id())->str())
                                 : std::string()));
   }
+  std::unique_ptr<ProxyTeamView> team_view;  // destroyed before the proxies it reads
+  if (o.web.port) {
+    try {
+      team_view = std::make_unique<ProxyTeamView>(o.web, *roster_ptr->find_rap(o.proxies.front()),
+                                                  *running.front().proxy, executor, std::cerr);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rapteam proxy: error: --web-port: %s\n", e.what());
+      return command::kExitFailed;
+    }
+  }
   double last_sense = 0.0;
   for (auto& s : senses) {
     last_sense = std::max(last_sense, s.at);
@@ -595,6 +608,16 @@ void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegist
   cmd->add_option("--grace", options->grace,
                   "Seconds a shutdown waits for the proxies' last messages (default 0.5)")
       ->check(CLI::Range(0.0, 60.0));
+  cmd->add_option("--web-port", options->web.port,
+                  "Serve the read-only team view of the first --proxy on this port (0: any free "
+                  "port; its address is printed)")
+      ->check(CLI::Range(0, 65535));
+  cmd->add_option("--web-address", options->web.address,
+                  "--web-port: the address it listens on (loopback unless told)")
+      ->capture_default_str();
+  cmd->add_option("--web-token-file", options->web.token_file,
+                  "--web-port: the file whose first line is its token (default: the RAP's roster "
+                  "<Web TokenFile>, else a new one, printed in the address)");
   cmd->add_option("--log-level", options->log_level,
                   "Least level logged on stderr (JSON lines): debug, info, warning, error")
       ->check(CLI::IsMember({"debug", "info", "warning", "error"}));

@@ -551,7 +551,7 @@ std::vector<TaskView> Proxy::tasks() const {
   std::vector<TaskView> out;
   out.reserve(impl_->state.tasks.size());
   for (const auto& [role, task] : impl_->state.tasks) {
-    out.push_back(TaskView{role, task.level, task.stage, task.round});
+    out.push_back(TaskView{role, task.level, task.stage, task.round, task.asked});
   }
   return out;
 }

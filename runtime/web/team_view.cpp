@@ -46,7 +46,8 @@ std::string team_view_json(const proxy::Proxy& proxy, double now_s, const Messag
     tasks.push_back({{"role", t.role.str()},
                      {"level", t.level},
                      {"stage", std::string(proxy::to_string(t.stage))},
-                     {"round", t.round}});
+                     {"round", t.round},
+                     {"asked", t.asked}});
   }
   j["tasks"] = std::move(tasks);
   const auto& c = proxy.counters();

@@ -11,7 +11,7 @@ endif()
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND AND RAPTEAM_WITH_SDV AND RAPTEAM_WITH_RESCUE)
   foreach(test IN ITEMS chief_assigns chief_task_taken_back_at_timeout chief_refuses_bad_input
-                        chief_roster_token_signs_in
+                        chief_roster_token_signs_in proxy_serves_its_team_view
                         sign_in_refused team_view_shows_plans_and_holders
                         vote_votel_reaches_another_page)
     add_test(NAME web.browser.${test}

@@ -177,6 +177,67 @@ def test_team_view_shows_plans_and_holders(args, browser):
         run.stop()
 
 
+PROXY_PLANS = """<TeamPlanTemplate Name="Fight Fire">
+  <Team><Id Name="Response Team"></Id></Team>
+  <Precondition><Key Name="location" Type="Input"></Key><Key Name="extinguished" Value="False"></Key></Precondition>
+  <Postcondition Type="achieved"><Key Name="extinguished" Type="True"></Key></Postcondition>
+  <Role Name="FightFire" Label="Primary"></Role>
+</TeamPlanTemplate>
+"""
+
+
+def test_proxy_serves_its_team_view(args, browser):
+    """`rapteam proxy --web-port 0` serves its first proxy's team view, read-only, signed in with
+    the token of the RAP's roster <Web TokenFile> (never printed); another token is refused; the
+    view shows the plan, its holder and the allocation task's asked set."""
+    token = "pr0xy0view0token"
+    with tempfile.TemporaryDirectory() as tmp:
+        with open(os.path.join(tmp, "b1.token"), "w") as f:
+            f.write(token + "\n")
+        os.mkdir(os.path.join(tmp, "plans"))
+        with open(os.path.join(tmp, "plans", "fight.xml"), "w") as f:
+            f.write(PROXY_PLANS)
+        with open(os.path.join(tmp, "team.xml"), "w") as f:
+            f.write('<Roster><Team Name="Response Team" MaxAsked="100%" RecirculationDelay="1"/>'
+                    '<Rap Id="brigade-1" Kind="agent" Adapter="scripted" Capacity="1">'
+                    '<Member Team="Response Team"/><Capability Name="FightFire" Value="0.9"/>'
+                    '<Web TokenFile="b1.token"/></Rap>'
+                    '<Rap Id="brigade-2" Kind="agent" Adapter="scripted" Capacity="1">'
+                    '<Member Team="Response Team"/><Capability Name="FightFire" Value="0.6"/></Rap>'
+                    '</Roster>')
+        run = Program([args.rapteam, "proxy", "--roster", os.path.join(tmp, "team.xml"),
+                       "--plans", os.path.join(tmp, "plans"), "--proxy", "brigade-1",
+                       "--proxy", "brigade-2", "--transport", "memory", "--web-port", "0",
+                       "--duration", str(2 * WAIT),
+                       "--sense", "0.2:brigade-1:Fire:b3:location=b3,extinguished=false"])
+        try:
+            address = run.address(r"http://127\.0\.0\.1:\d+/team\.html\?token=\S+")
+            assert token not in "".join(run.lines), "the roster's token was printed"
+            base = address.split("?")[0]
+            assert http_status(base + "?token=0123456789abcdef") == 401
+            assert http_status(base) == 401
+            browser.get(base + "?token=" + token)
+            plan = wait_for(lambda: browser.js(
+                "const r = [...document.querySelectorAll('#plans tbody tr')].find(r => r.dataset.holders);"
+                "return r ? [r.dataset.plan, r.dataset.holders] : null;"), WAIT,
+                "the plan and its holder in the proxy's team view")
+            assert plan[0] == "Fight Fire[location=b3]", plan
+            assert browser.text("#proxy") == "brigade-1"
+            asked = browser.js("return [...document.querySelectorAll('#tasks thead th')]"
+                               ".map(t => t.textContent).includes('asked');")
+            assert asked, "the tasks table has no asked column"
+            refused = browser.cmd("POST", "/execute/async", {"script": """
+                const done = arguments[arguments.length - 1];
+                const ws = new WebSocket('ws://' + location.host + '/ws?token=' + arguments[0]);
+                ws.onopen = () => ws.send(JSON.stringify({type: 'assign', task: 'x'}));
+                ws.onmessage = (e) => { const m = JSON.parse(e.data);
+                                        if (m.type === 'refused') done(m.message); };
+                setTimeout(() => done(null), 20000);""", "args": [token]})
+            assert refused == "the team view is read-only", refused
+        finally:
+            run.stop()
+
+
 def test_vote_votel_reaches_another_page(args, browser):
     """The voting page loads; a click places a votel that appears on a second page within a
     second; the majority region is drawn; an out-of-range vote is refused on the page."""

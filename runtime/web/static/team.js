@@ -22,7 +22,7 @@
       planRows[i].dataset.plan = p.id;
       planRows[i].dataset.holders = p.roles.map((r) => r.holder).filter((x) => x).join(',');
     });
-    fill('tasks', m.tasks.map((t) => [t.role, String(t.level), t.stage]));
+    fill('tasks', m.tasks.map((t) => [t.role, String(t.level), t.stage, t.asked.join(', ')]));
     fill('counters', Object.entries(m.counters).map(([k, v]) => [k, String(v)]));
     fill('beliefs', m.beliefs.map((b) => [b.class + ' ' + b.id,
       Object.entries(b.fields).map(([k, v]) => k + '=' + v).join(' ')]));

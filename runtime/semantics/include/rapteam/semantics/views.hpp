@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string_view>
+#include <vector>
 
 #include <rapteam/interfaces/message.hpp>
 
@@ -27,6 +28,7 @@ struct TaskView {
   std::uint32_t level = 1;
   TaskStage stage = TaskStage::Deciding;
   std::uint32_t round = 0;  ///< maxAsked = infinite: completed rounds of the capable RAPs
+  std::vector<RapId> asked;  ///< asked(r) at this level, in the order they were asked
 };
 
 /// Counts that summaries and experiments report. Each only grows over a proxy's life.
