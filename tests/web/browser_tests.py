@@ -13,6 +13,8 @@ import argparse
 import os
 import sys
 import tempfile
+import urllib.error
+import urllib.request
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from webdriver import Browser, Program, find_browser, wait_for  # noqa: E402
@@ -124,6 +126,41 @@ def test_sign_in_refused(args, browser):
         run.stop()
 
 
+def http_status(url):
+    try:
+        with urllib.request.urlopen(url, timeout=WAIT) as response:
+            return response.status
+    except urllib.error.HTTPError as e:
+        return e.code
+
+
+def test_chief_roster_token_signs_in(args, browser):
+    """The chief's token from his roster entry (the scenario's ChiefTokenFile, given to him as
+    <Web TokenFile>) signs in; another token is refused; the printed address never carries it."""
+    token = "r0ster0token0for0the0chief0only"
+    with tempfile.TemporaryDirectory() as tmp:
+        with open(os.path.join(tmp, "chief.token"), "w") as f:
+            f.write(token + "\n")
+        scenario = os.path.join(tmp, "scenario.xml")
+        with open(scenario, "w") as f:
+            f.write('<Scenario Name="roster token" Seed="1" Steps="200">'
+                    '<City BlocksX="4" BlocksY="2" Generate="false" RefugeCount="0">'
+                    '<Building Block="1 0" Lot="0 0" Area="144" Floors="1" Material="wood"/>'
+                    '</City><Civilians Count="0"/><Team Brigades="2" Robots="0" Paramedics="0"/>'
+                    '<Ignition Step="0" Block="1 0" Lot="0 0"/>'
+                    '<Coordination Chief="web" ChiefTokenFile="chief.token"/></Scenario>')
+        run = Program([args.rapteam, "run", scenario, "--chief=web", "--no-db"])
+        try:
+            address = run.address(r"http://127\.0\.0\.1:\d+/chief\.html\?token=\S+")
+            assert token not in "".join(run.lines), "the roster's token was printed"
+            base = address.split("?")[0]
+            assert http_status(base + "?token=" + token) == 200
+            assert http_status(base + "?token=0123456789abcdef0123456789abcdef") == 401
+            assert http_status(base) == 401
+        finally:
+            run.stop()
+
+
 def test_team_view_shows_plans_and_holders(args, browser):
     """The team view shows the chief's proxy's plans, their members and their roles' holders."""
     run = chief(args, "--pace", "0.05")
@@ -138,6 +175,67 @@ def test_team_view_shows_plans_and_holders(args, browser):
         shot(args, browser, "web-team.png")
     finally:
         run.stop()
+
+
+PROXY_PLANS = """<TeamPlanTemplate Name="Fight Fire">
+  <Team><Id Name="Response Team"></Id></Team>
+  <Precondition><Key Name="location" Type="Input"></Key><Key Name="extinguished" Value="False"></Key></Precondition>
+  <Postcondition Type="achieved"><Key Name="extinguished" Type="True"></Key></Postcondition>
+  <Role Name="FightFire" Label="Primary"></Role>
+</TeamPlanTemplate>
+"""
+
+
+def test_proxy_serves_its_team_view(args, browser):
+    """`rapteam proxy --web-port 0` serves its first proxy's team view, read-only, signed in with
+    the token of the RAP's roster <Web TokenFile> (never printed); another token is refused; the
+    view shows the plan, its holder and the allocation task's asked set."""
+    token = "pr0xy0view0token"
+    with tempfile.TemporaryDirectory() as tmp:
+        with open(os.path.join(tmp, "b1.token"), "w") as f:
+            f.write(token + "\n")
+        os.mkdir(os.path.join(tmp, "plans"))
+        with open(os.path.join(tmp, "plans", "fight.xml"), "w") as f:
+            f.write(PROXY_PLANS)
+        with open(os.path.join(tmp, "team.xml"), "w") as f:
+            f.write('<Roster><Team Name="Response Team" MaxAsked="100%" RecirculationDelay="1"/>'
+                    '<Rap Id="brigade-1" Kind="agent" Adapter="scripted" Capacity="1">'
+                    '<Member Team="Response Team"/><Capability Name="FightFire" Value="0.9"/>'
+                    '<Web TokenFile="b1.token"/></Rap>'
+                    '<Rap Id="brigade-2" Kind="agent" Adapter="scripted" Capacity="1">'
+                    '<Member Team="Response Team"/><Capability Name="FightFire" Value="0.6"/></Rap>'
+                    '</Roster>')
+        run = Program([args.rapteam, "proxy", "--roster", os.path.join(tmp, "team.xml"),
+                       "--plans", os.path.join(tmp, "plans"), "--proxy", "brigade-1",
+                       "--proxy", "brigade-2", "--transport", "memory", "--web-port", "0",
+                       "--duration", str(2 * WAIT),
+                       "--sense", "0.2:brigade-1:Fire:b3:location=b3,extinguished=false"])
+        try:
+            address = run.address(r"http://127\.0\.0\.1:\d+/team\.html\?token=\S+")
+            assert token not in "".join(run.lines), "the roster's token was printed"
+            base = address.split("?")[0]
+            assert http_status(base + "?token=0123456789abcdef") == 401
+            assert http_status(base) == 401
+            browser.get(base + "?token=" + token)
+            plan = wait_for(lambda: browser.js(
+                "const r = [...document.querySelectorAll('#plans tbody tr')].find(r => r.dataset.holders);"
+                "return r ? [r.dataset.plan, r.dataset.holders] : null;"), WAIT,
+                "the plan and its holder in the proxy's team view")
+            assert plan[0] == "Fight Fire[location=b3]", plan
+            assert browser.text("#proxy") == "brigade-1"
+            asked = browser.js("return [...document.querySelectorAll('#tasks thead th')]"
+                               ".map(t => t.textContent).includes('asked');")
+            assert asked, "the tasks table has no asked column"
+            refused = browser.cmd("POST", "/execute/async", {"script": """
+                const done = arguments[arguments.length - 1];
+                const ws = new WebSocket('ws://' + location.host + '/ws?token=' + arguments[0]);
+                ws.onopen = () => ws.send(JSON.stringify({type: 'assign', task: 'x'}));
+                ws.onmessage = (e) => { const m = JSON.parse(e.data);
+                                        if (m.type === 'refused') done(m.message); };
+                setTimeout(() => done(null), 20000);""", "args": [token]})
+            assert refused == "the team view is read-only", refused
+        finally:
+            run.stop()
 
 
 def test_vote_votel_reaches_another_page(args, browser):
