@@ -1,11 +1,11 @@
 // The web server's sign-in (issue 15): without the token, or with a wrong one, a request gets
 // 401 and no page, and a WebSocket cannot open; with it, the page and the socket work.
+#include <fstream>
+
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <gtest/gtest.h>
-
-#include <fstream>
 
 #include <rapteam/core/diagnostic.hpp>
 #include <rapteam/web/assets.hpp>
@@ -122,9 +122,9 @@ TEST(WebRosterToken, TheTokenIsTheFileFirstLineAndAMissingFileIsALocatedError) {
     ADD_FAILURE() << "a missing token file was accepted";
   } catch (const LoadError& e) {
     ASSERT_EQ(e.diagnostics().size(), 1U);
-    EXPECT_EQ(e.diagnostics().front().str(),
-              "r.xml:3:46: error: RAP 'chief': its web token file '" + file +
-                  ".absent' cannot be read");
+    EXPECT_EQ(
+        e.diagnostics().front().str(),
+        "r.xml:3:46: error: RAP 'chief': its web token file '" + file + ".absent' cannot be read");
   }
   {
     std::ofstream out(file);  // empty

@@ -530,11 +530,10 @@ class ScenarioReader {
       // A relative path is taken from the scenario file's folder, as the roster takes its files.
       const std::filesystem::path path(*file);
       const auto& in = e.where.file;
-      t.chief.token_file = path.is_absolute() || in.empty() || in.front() == '<'
-                               ? *file
-                               : (std::filesystem::path(in).parent_path() / path)
-                                     .lexically_normal()
-                                     .string();
+      t.chief.token_file =
+          path.is_absolute() || in.empty() || in.front() == '<'
+              ? *file
+              : (std::filesystem::path(in).parent_path() / path).lexically_normal().string();
       t.chief.token_where = e.attribute("ChiefTokenFile")->value_where;
     }
     const xml::RealRange unit{.min = 0, .max = 1};

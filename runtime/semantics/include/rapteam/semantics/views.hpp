@@ -27,7 +27,7 @@ struct TaskView {
   RoleRef role;
   std::uint32_t level = 1;
   TaskStage stage = TaskStage::Deciding;
-  std::uint32_t round = 0;  ///< maxAsked = infinite: completed rounds of the capable RAPs
+  std::uint32_t round = 0;   ///< maxAsked = infinite: completed rounds of the capable RAPs
   std::vector<RapId> asked;  ///< asked(r) at this level, in the order they were asked
 };
 
