@@ -406,6 +406,12 @@ void Server::stop() {
     impl->io.stop();
   });
   impl_->thread.join();
+  // io.stop() left the handlers of the operations just closed queued in the io_context, each
+  // holding its session (and the accept handler the Impl, which owns the io_context): a cycle
+  // that would outlive the Server. Run them now, on this thread (the server's is gone): they
+  // see their operations aborted and let go.
+  impl_->io.restart();
+  impl_->io.poll();
   impl_->sessions.clear();
   impl_->stopped = true;
 }
