@@ -8,6 +8,7 @@ rapteam_add_library(rapteam_core ALIAS rapteam::core INSTALL SOURCES
   did_you_mean.cpp
   input_file.cpp
   process_heap.cpp
+  secret_compare.cpp
   xml_escape.cpp)
 target_link_libraries(rapteam_core PUBLIC rapteam::interfaces PRIVATE fmt::fmt)
 

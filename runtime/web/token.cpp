@@ -1,6 +1,7 @@
 // Sign-in tokens: generated from the OS's random source, compared without early exit.
 #include <random>
 
+#include <rapteam/core/secret_compare.hpp>
 #include <rapteam/web/server.hpp>
 
 namespace rapteam::web {
@@ -21,18 +22,7 @@ std::string generate_token() {
 }
 
 bool tokens_equal(std::string_view a, std::string_view b) {
-  // Every byte of the longer one is visited whatever the contents, so the time says nothing of
-  // how much of a guess was right.
-  const std::size_t n = a.size() > b.size() ? a.size() : b.size();
-  unsigned char diff = a.size() == b.size() ? 0 : 1;
-  for (std::size_t i = 0; i < n; ++i) {
-    const unsigned char x = i < a.size() ? static_cast<unsigned char>(a[i]) : 0;
-    const unsigned char y = i < b.size() ? static_cast<unsigned char>(b[i]) : 0;
-    diff = static_cast<unsigned char>(diff | (x ^ y));
-  }
-  // Keep the compiler from turning the loop into an early-exit comparison.
-  volatile unsigned char result = diff;
-  return result == 0;
+  return secrets_equal(a, b);
 }
 
 std::string query_value(std::string_view target, std::string_view name) {

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <rapteam/core/did_you_mean.hpp>
+#include <rapteam/core/secret_compare.hpp>
 #include <rapteam/net/remote_rap.hpp>
 
 #include "connection.hpp"
@@ -29,18 +30,6 @@ using remote::Connection;
 
 constexpr int kProtocol = 1;
 constexpr std::size_t kMaxKeyBytes = 1024;
-
-/// Whether `given` equals `key`, in time that depends on the lengths only, never on where the two
-/// differ (a RAP guessing a key learns nothing from how long a refusal takes).
-bool same_key(std::string_view given, std::string_view key) {
-  unsigned char diff = given.size() == key.size() ? 0 : 1;
-  const std::size_t n = given.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const unsigned char k = key.empty() ? 0 : static_cast<unsigned char>(key[i % key.size()]);
-    diff = static_cast<unsigned char>(diff | (static_cast<unsigned char>(given[i]) ^ k));
-  }
-  return diff == 0;
-}
 
 std::string read_key(const top::RapSpec& spec) {
   std::ifstream in(spec.remote->key_file);
@@ -378,7 +367,7 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
       return;
     }
     const std::string& given = key->get_ref<const std::string&>();
-    if (given.size() > kMaxKeyBytes || !same_key(given, key_)) {
+    if (given.size() > kMaxKeyBytes || !secrets_equal(given, key_)) {
       refuse(fmt::format("wrong key for RAP '{}'", id_));
       return;
     }
