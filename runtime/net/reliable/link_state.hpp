@@ -17,8 +17,9 @@ struct ReliableTransport::Peer {
   // Outgoing: this local proxy to the peer.
   struct Pending {
     Frame frame;
-    Duration backoff;  // the wait before it is sent again
-    TimePoint sent;    // its last transmission
+    Duration backoff;         // the wait before it is sent again
+    TimePoint sent;           // its last transmission
+    bool sent_again = false;  // its acknowledgement is no round-trip sample (Karn's rule)
   };
   std::uint64_t next_seq = 1;
   // Numbered base() .. next_seq - 1 without a gap (acknowledgements are cumulative, so they only
@@ -32,6 +33,15 @@ struct ReliableTransport::Peer {
   // acknowledges, a long queue ahead of a frame is no reason to send it twice.
   TimePoint progress_at = TimePoint::min();
   TimePoint due(const Pending& p) const { return std::max(p.sent, progress_at) + p.backoff; }
+  // The first wait of a new frame (RFC 6298): the smoothed round trip plus four times its
+  // variation, measured on frames sent once, within [retry_initial, retry_max]; doubled (by
+  // retry_factor) each time the timer finds frames to send again, until a sample resets it. Over a
+  // link slower than retry_initial (a loaded machine, a radio, a sanitizer build), frames are not
+  // all sent twice or more, each copy queuing ahead of the acknowledgements that would stop it.
+  Duration rto{};
+  bool measured = false;  // srtt and rttvar hold a sample
+  Duration srtt{};
+  Duration rttvar{};
   bool hello_sent = false;
   TimePoint last_hello = TimePoint::min();
 

@@ -77,6 +77,7 @@ ReliableTransport::Peer& ReliableTransport::peer_of(Local& local, const RapId& l
   auto [it, inserted] = local.peers.try_emplace(peer_id);
   Peer& peer = it->second;
   if (inserted) {
+    peer.rto = params_.retry_initial;
     peer.last_heard = executor_.now();  // silence is counted from first contact
     if (params_.detect_failures) {
       peer.silence_timer = executor_.schedule_after(
@@ -136,7 +137,7 @@ void ReliableTransport::send(Message message) {
   std::uint64_t seq = peer.next_seq++;
   Peer::Pending& pending = peer.unacked.emplace_back(Peer::Pending{
       Frame{FrameKind::Data, local_id, peer_id, params_.incarnation, seq, 0, std::move(message)},
-      params_.retry_initial, executor_.now()});
+      peer.rto, executor_.now()});
   if (peer.retry_timer == 0) {
     arm_retry(local_id, peer_id, peer, peer.due(pending));
   }
@@ -195,10 +196,19 @@ void ReliableTransport::retry(const RapId& local_id, const RapId& peer_id) {
   // most of it unnecessary waiting behind it.
   constexpr int kRetransmitBurst = 64;
   int sent_again = 0;
+  // While the link still holds frames of this peer unwritten, a copy would queue behind its first
+  // one: a frame is sent again then only once retry_max has passed since its last transmission
+  // (in case that copy was lost with a broken connection while newer frames kept the link busy),
+  // and the others are looked at again after retry_initial.
+  const bool link_busy = link_.busy(local_id, peer_id);
   for (Peer::Pending& pending : peer.unacked) {
     if (peer.due(pending) <= now && sent_again == kRetransmitBurst) {
       next = std::min(next, now + std::chrono::milliseconds(1));
       break;
+    }
+    if (peer.due(pending) <= now && link_busy && now - pending.sent < params_.retry_max) {
+      next = std::min(next, now + params_.retry_initial);
+      continue;
     }
     if (peer.due(pending) <= now) {
       ++sent_again;
@@ -211,19 +221,42 @@ void ReliableTransport::retry(const RapId& local_id, const RapId& peer_id) {
           send_control(local_id, peer_id, peer, FrameKind::Hello);
         }
       }
-      pending.backoff =
-          std::min(params_.retry_max,
-                   Duration(static_cast<Duration::rep>(
-                       static_cast<double>(pending.backoff.count()) * params_.retry_factor)));
+      pending.backoff = backed_off(pending.backoff);
       pending.sent = now;
+      pending.sent_again = true;
       ++counters_.retransmissions;
       transmit(peer, pending.frame);
     }
     next = std::min(next, peer.due(pending));
   }
+  if (sent_again > 0) {
+    peer.rto = backed_off(peer.rto);  // RFC 6298 5.5
+  }
   if (!peer.unacked.empty()) {
     arm_retry(local_id, peer_id, peer, next);
   }
+}
+
+Duration ReliableTransport::backed_off(Duration wait) const {
+  return std::min(params_.retry_max,
+                  Duration(static_cast<Duration::rep>(static_cast<double>(wait.count()) *
+                                                      params_.retry_factor)));
+}
+
+void ReliableTransport::sample_round_trip(Peer& peer, Duration sample) {
+  // RFC 6298 2.2 and 2.3, with alpha 1/8 and beta 1/4; a clock granularity of 1 ms.
+  if (!peer.measured) {
+    peer.measured = true;
+    peer.srtt = sample;
+    peer.rttvar = sample / 2;
+  } else {
+    const Duration error = peer.srtt > sample ? peer.srtt - sample : sample - peer.srtt;
+    peer.rttvar = (peer.rttvar * 3 + error) / 4;
+    peer.srtt = (peer.srtt * 7 + sample) / 8;
+  }
+  const Duration wait =
+      peer.srtt + std::max<Duration>(std::chrono::milliseconds(1), peer.rttvar * 4);
+  peer.rto = std::clamp(wait, params_.retry_initial, params_.retry_max);
 }
 
 void ReliableTransport::apply_ack(Peer& peer, std::uint64_t ack) {
@@ -234,8 +267,13 @@ void ReliableTransport::apply_ack(Peer& peer, std::uint64_t ack) {
   if (ack < base) {
     return;
   }
-  peer.unacked.erase(peer.unacked.begin(),
-                     peer.unacked.begin() + static_cast<std::ptrdiff_t>(ack - base + 1));
+  const auto acknowledged = peer.unacked.begin() + static_cast<std::ptrdiff_t>(ack - base + 1);
+  // One sample per acknowledgement, from the newest frame it covers if that was sent only once.
+  const Peer::Pending& newest = *(acknowledged - 1);
+  if (!newest.sent_again) {
+    sample_round_trip(peer, executor_.now() - newest.sent);
+  }
+  peer.unacked.erase(peer.unacked.begin(), acknowledged);
   peer.progress_at = executor_.now();
   if (peer.unacked.empty() && peer.retry_timer != 0) {
     executor_.cancel(peer.retry_timer);

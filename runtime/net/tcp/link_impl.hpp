@@ -98,6 +98,8 @@ class Outgoing : public std::enable_shared_from_this<Outgoing> {
   void finish();
   /// Closes now and forgets the link.
   void detach();
+  /// Frames are queued or being written.
+  bool busy() const { return pending_frames_ > 0 || write_in_flight_; }
 
  private:
   enum class State { Idle, Connecting, Ready, Waiting };

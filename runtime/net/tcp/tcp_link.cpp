@@ -196,6 +196,11 @@ std::optional<Endpoint> TcpLink::local_endpoint(const RapId& local) const {
   return it->second->bound;
 }
 
+bool TcpLink::busy(const RapId& from, const RapId& to) const {
+  auto it = impl_->outgoing.find(std::pair<RapId, RapId>{from, to});
+  return it != impl_->outgoing.end() && it->second->busy();
+}
+
 const TcpLink::Counters& TcpLink::counters() const {
   return impl_->counters;
 }

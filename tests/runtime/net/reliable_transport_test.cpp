@@ -415,6 +415,91 @@ TEST(ReliableTransport, AFrameIsNotSentAgainWhileAcknowledgementsOfTheFramesBefo
   EXPECT_EQ(a.counters().retransmissions, 3u);  // those sent at 0, 50 and 100 ms
 }
 
+// A link whose frames to "b" can be made to wait in this process, as TCP's do behind a write.
+class QueueingLink final : public Link {
+ public:
+  explicit QueueingLink(Link& inner) : inner_(inner) {}
+  void open(const RapId& local, FrameHandler on_frame, PeerHandler on_peer) override {
+    inner_.open(local, std::move(on_frame), std::move(on_peer));
+  }
+  void close(const RapId& local) override { inner_.close(local); }
+  void send(const wire::Frame& frame) override { inner_.send(frame); }
+  bool busy(const RapId&, const RapId& to) const override { return queueing && to == "b"; }
+  bool queueing = false;
+
+ private:
+  Link& inner_;
+};
+
+TEST(ReliableTransport, AFrameIsNotSentAgainWhileTheLinkStillHoldsFramesForItsPeer) {
+  // Before: a frame was sent again on its deadline even while the link had not yet written what
+  // it already held for that peer (TCP behind a slow reader, a sanitizer build, a loaded
+  // machine), so copies queued ahead of newer frames and of the acknowledgements going with
+  // them. Now it waits while the link is busy, but no longer than retry_max since its last
+  // transmission.
+  comm::SimulatedExecutor executor;
+  testing::RecordingLog log;
+  MemoryLink memory(executor, log, milliseconds(1));
+  QueueingLink link(memory);
+  ReliableParams params;
+  params.retry_initial = milliseconds(100);
+  params.retry_max = seconds(1);
+  params.detect_failures = false;
+  ReliableTransport a(executor, link, log, params);
+  params.incarnation = 2;
+  ReliableTransport b(executor, link, log, params);
+  std::vector<int> at_b;
+  a.attach("a", [](Message) {});
+  b.attach("b", [&](Message m) { at_b.push_back(number(m)); });
+  memory.set_silent("b", true);
+  link.queueing = true;
+  a.send(progress("a", "b", 1));
+  const auto retransmissions_at = [&](int ms) {
+    executor.run_until(TimePoint(milliseconds(ms)));
+    return a.counters().retransmissions;
+  };
+  EXPECT_EQ(retransmissions_at(999), 0u);
+  EXPECT_EQ(retransmissions_at(1000), 1u);  // retry_max since it was sent: it may have been lost
+  link.queueing = false;
+  EXPECT_EQ(retransmissions_at(1199), 1u);
+  EXPECT_EQ(retransmissions_at(1200), 2u);  // its own back-off again (200 ms) once the link is free
+  memory.set_silent("b", false);
+  executor.run_for(seconds(3));
+  EXPECT_EQ(at_b, one_to(1));
+}
+
+TEST(ReliableTransport, OnceRoundTripsLongerThanRetryInitialAreMeasuredABurstIsNotSentTwice) {
+  // Before: every frame's first wait was retry_initial, however long the round trip had been
+  // measured to be, so over a slow link (here 300 ms each way against a 100 ms retry_initial; a
+  // loaded machine or a sanitizer build did the same to TCP) a burst was sent two or three times,
+  // each copy queued ahead of the acknowledgements that would have stopped the next. Now the first
+  // wait is the smoothed round trip plus four times its variation (RFC 6298).
+  comm::SimulatedExecutor executor;
+  testing::RecordingLog log;
+  MemoryLink memory(executor, log, milliseconds(300));
+  ReliableParams params;
+  params.retry_initial = milliseconds(100);
+  params.detect_failures = false;
+  ReliableTransport a(executor, memory, log, params);
+  params.incarnation = 2;
+  ReliableTransport b(executor, memory, log, params);
+  std::vector<int> at_b;
+  a.attach("a", [](Message) {});
+  b.attach("b", [&](Message m) { at_b.push_back(number(m)); });
+  for (int i = 1; i <= 5; ++i) {  // one at a time, each acknowledged before the next
+    a.send(progress("a", "b", i));
+    executor.run_for(seconds(2));
+  }
+  const auto learning = a.counters().retransmissions;
+  EXPECT_GT(learning, 0u);  // the first ones were sent again before any round trip was known
+  for (int i = 6; i <= 105; ++i) {
+    a.send(progress("a", "b", i));
+  }
+  executor.run_for(seconds(5));
+  EXPECT_EQ(at_b, one_to(105));
+  EXPECT_EQ(a.counters().retransmissions, learning);
+}
+
 TEST(ReliableTransport, AWholeWindowDueAtOnceIsSentAgainAtMost64FramesAMillisecond) {
   // Before: every due frame went again in one turn, so a long window kept the acknowledgements
   // that made most of it unnecessary unread behind it, turn after turn (a storm under load).

@@ -26,6 +26,8 @@ class FaultInjectingLink final : public Link {
   void open(const RapId& local, FrameHandler on_frame, PeerHandler on_peer) override;
   void close(const RapId& local) override;
   void send(const wire::Frame& frame) override;
+  /// The inner link's: frames held here stand for frames in the network, not in this process.
+  bool busy(const RapId& from, const RapId& to) const override { return inner_.busy(from, to); }
 
   /// From now on frames wait, as while a connection is being re-established...
   void disconnect();

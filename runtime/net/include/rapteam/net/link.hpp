@@ -32,6 +32,14 @@ class Link {
   /// Sends `frame` from `frame.from` (opened here) to `frame.to`, best effort. Never blocks and
   /// never calls a handler itself; a frame that cannot be sent now is dropped or queued.
   virtual void send(const wire::Frame& frame) = 0;
+  /// True while frames from `from` to `to` wait in this process to be written (queued, or a
+  /// write under way): a frame sent again now would only queue behind its first copy, ahead of
+  /// newer frames and the acknowledgements going with them. A link that cannot tell says false.
+  virtual bool busy(const RapId& from, const RapId& to) const {
+    (void)from;
+    (void)to;
+    return false;
+  }
 };
 
 }  // namespace rapteam::net

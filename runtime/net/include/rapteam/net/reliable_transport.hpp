@@ -28,8 +28,10 @@ struct ReliableParams {
   /// late frame of its previous run: it must grow from one run to the next (rapteam proxy uses the
   /// system clock in microseconds). Every proxy attached here uses it.
   std::uint64_t incarnation = 1;
-  /// First retransmission after this, counted from the later of the frame's sending and the last
-  /// acknowledgement of new frames on its link (interfaces/wire-format.md, "Reliability").
+  /// First retransmission after at least this, counted from the later of the frame's sending and
+  /// the last acknowledgement of new frames on its link; once round trips are measured, after
+  /// their smoothed value plus four times their variation when that is longer (RFC 6298;
+  /// interfaces/wire-format.md, "Reliability").
   Duration retry_initial = std::chrono::milliseconds(200);
   double retry_factor = 2.0;                           ///< each later one waits this much more
   Duration retry_max = std::chrono::seconds(5);        ///< ... at most this
@@ -101,6 +103,8 @@ class ReliableTransport final : public Transport {
   void hear(const RapId& local_id, const RapId& peer_id, Peer& peer, std::uint64_t incarnation,
             bool& drop);
   void apply_ack(Peer& peer, std::uint64_t ack);
+  void sample_round_trip(Peer& peer, Duration sample);
+  Duration backed_off(Duration wait) const;
   void establish(Peer& peer, std::uint64_t base);
   void deliver(Local& local, Message message);
   void deliver_ready(Local& local, const RapId& local_id, const RapId& peer_id, Peer& peer);

@@ -99,6 +99,9 @@ class TcpLink final : public Link {
   /// Stops listening for `local`, closes its connections both ways and drops its queued frames.
   void close(const RapId& local) override;
   void send(const wire::Frame& frame) override;
+  /// True while the connection from `from` to `to` has frames queued or a write under way
+  /// (including while it connects or waits to reconnect).
+  bool busy(const RapId& from, const RapId& to) const override;
 
   /// Adds or changes where `peer` listens (config.peers); a connection open to it already
   /// keeps its endpoint until it breaks.
