@@ -48,6 +48,7 @@ rapteam_add_library(rapteam_rescue_team ALIAS rapteam::rescue_team INSTALL
     src/team/team_run.cpp
     src/team/summary_json.cpp
     src/team/run_store.cpp
+    src/team/run_record.cpp
     src/team/experiment.cpp
     src/team/experiment_svg.cpp)
 target_link_libraries(rapteam_rescue_team
@@ -88,3 +89,14 @@ target_include_directories(rapteam_rescue_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(rapteam_rescue_cli PUBLIC rapteam::command PRIVATE rapteam::rescue_team fmt::fmt
                                                  nlohmann_json::nlohmann_json)
 rapteam_set_compile_options(rapteam_rescue_cli)
+
+# The simulator's side of `rapteam run --processes` (`rapteam sim`): the city and the unit and
+# chief adapters, each connected to its proxy in another process as a remote RAP through the C++
+# client of the RAP protocol. Used by the rapteam program only; not installed.
+add_library(rapteam_rescue_remote STATIC
+  src/team/remote/remote_context.cpp
+  src/team/remote/sim_driver.cpp)
+target_include_directories(rapteam_rescue_remote PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/team/remote)
+target_link_libraries(rapteam_rescue_remote PUBLIC rapteam::rescue_team rapteam::rap_client
+                                            PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+rapteam_set_compile_options(rapteam_rescue_remote)

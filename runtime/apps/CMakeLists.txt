@@ -13,7 +13,8 @@ add_executable(rapteam
   proxy_journal.cpp
   proxy_network.cpp
   proxy_team_view.cpp
-  keys_command.cpp)
+  keys_command.cpp
+  scaled_executor.cpp)
 target_link_libraries(rapteam PRIVATE rapteam::command rapteam::harness rapteam::net
                                       rapteam::net_tcp rapteam::net_mqtt rapteam::net_remote
                                       rapteam::net_mqtt_testing rapteam::web fmt::fmt
@@ -31,7 +32,9 @@ foreach(component IN ITEMS sdv camera rescue)
     target_link_libraries(rapteam PRIVATE rapteam_${component}_cli)
     # The component's adapters, registered by main.cpp (rescue_team for rescue).
     if(component STREQUAL "rescue")
-      target_link_libraries(rapteam PRIVATE rapteam_rescue_team)
+      # and the team as many processes: `rapteam sim`, `rapteam run --processes`.
+      target_sources(rapteam PRIVATE sim_command.cpp run_processes.cpp)
+      target_link_libraries(rapteam PRIVATE rapteam_rescue_team rapteam_rescue_remote)
     else()
       target_link_libraries(rapteam PRIVATE rapteam_${component}_adapter)
     endif()

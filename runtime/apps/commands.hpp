@@ -4,11 +4,13 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <rapteam/allocation/capability_model.hpp>
 #include <rapteam/command/command.hpp>
 #include <rapteam/proxy/adapter_registry.hpp>
 
@@ -22,9 +24,14 @@ void add_validate_command(CLI::App& app, std::vector<command::DocumentType> more
 void add_adapters_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegistry> registry);
 void add_test_command(CLI::App& app);   // test_command.cpp
 void add_bench_command(CLI::App& app);  // bench_command.cpp
+/// A capability model read from a file (the rescue team's, from a scenario); throws
+/// std::exception with the reason.
+using CapabilityModelMaker =
+    std::function<std::shared_ptr<const allocation::CapabilityModel>(const std::string& file)>;
 /// `rapteam proxy`: proxies on the real clock, their RAPs made through `adapters`
-/// (proxy_command.cpp).
-void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegistry> adapters);
+/// (proxy_command.cpp); with `capability_models`, --rescue-scenario FILE gives them that model.
+void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegistry> adapters,
+                       CapabilityModelMaker capability_models = {});
 /// `rapteam keys`: the team CA and a TLS certificate per proxy (keys_command.cpp).
 void add_keys_command(CLI::App& app);
 /// `rapteam journal inspect|check FILE`: a proxy's journal (journal_command.cpp; builds with

@@ -22,6 +22,8 @@
 #if RAPTEAM_WITH_RESCUE
 #include <rapteam/rescue_cli/commands.hpp>
 #include <rapteam/rescue_team/adapters.hpp>
+
+#include "commands_processes.hpp"
 #endif
 
 namespace {
@@ -56,9 +58,13 @@ int main(int argc, char** argv) {
   // rescue scenario when this build has the rescue component.
   auto team_run = std::make_shared<rapteam::cli::TeamRunOptions>();
 #if RAPTEAM_WITH_RESCUE
-  CLI::App* run =
-      rapteam::cli::add_run_command(app, [team_run] { return team_run->run_if_asked(); });
+  // --processes: the scenario across processes (run_processes.cpp).
+  auto processes = std::make_shared<rapteam::cli::ProcessRunOptions>();
+  CLI::App* run = rapteam::cli::add_run_command(
+      app, [team_run] { return team_run->run_if_asked(); }, processes->hook(processes));
   team_run->add_to(*run);
+  processes->add_to(*run);
+  rapteam::cli::add_sim_command(app);
   rapteam::cli::add_experiment_command(app);
   rapteam::cli::add_report_command(app);
   documents.push_back(rapteam::cli::scenario_document_type());
@@ -69,7 +75,11 @@ int main(int argc, char** argv) {
   const auto adapters = adapters_of_this_build();
   rapteam::cli::add_validate_command(app, std::move(documents), adapters);
   rapteam::cli::add_adapters_command(app, adapters);
+#if RAPTEAM_WITH_RESCUE
+  rapteam::cli::add_proxy_command(app, adapters, rapteam::cli::rescue_capability_model);
+#else
   rapteam::cli::add_proxy_command(app, adapters);
+#endif
   rapteam::cli::add_test_command(app);
   rapteam::cli::add_bench_command(app);
   rapteam::cli::add_keys_command(app);

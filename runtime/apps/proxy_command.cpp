@@ -13,6 +13,7 @@
 // watches every teammate (--fault-* puts a fault-injecting link under it, for tests). --epoch
 // starts the clock at the time since the team's epoch, so that a team's processes share a clock.
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -44,6 +45,7 @@
 #include "proxy_journal.hpp"
 #include "proxy_network.hpp"
 #include "proxy_team_view.hpp"
+#include "scaled_executor.hpp"
 
 namespace rapteam::cli {
 
@@ -72,6 +74,9 @@ struct ProxyCommandOptions {
   std::uint64_t fault_seed = 1;  // --fault-seed
   std::optional<double> epoch;   // --epoch: the team's clock epoch, Unix seconds
   TeamViewOptions web;           // --web-port, --web-address, --web-token-file
+  double time_scale = 1.0;       // --time-scale: the proxies' clock runs this much faster
+  std::string final_status;      // --final-status FILE
+  std::string capability_file;   // --rescue-scenario FILE (with a capability-model hook)
 
   NetworkOptions network() const {
     return {roster,
@@ -212,6 +217,7 @@ class CountingTransport final : public Transport {
   void detach(const RapId& proxy) override { inner_.detach(proxy); }
   void send(Message message) override {
     ++sent_;
+    ++sent_by_type_[static_cast<std::size_t>(message.type())];
     inner_.send(std::move(message));
   }
   void on_peer_status(const RapId& proxy, PeerHandler handler) override {
@@ -219,8 +225,12 @@ class CountingTransport final : public Transport {
   }
   std::uint64_t sent() const { return sent_; }
   std::uint64_t received() const { return received_; }
+  std::uint64_t sent(MessageType type) const {
+    return sent_by_type_[static_cast<std::size_t>(type)];
+  }
 
  private:
+  std::array<std::uint64_t, kMessageTypeCount> sent_by_type_{};
   Transport& inner_;
   std::uint64_t sent_ = 0;
   std::uint64_t received_ = 0;
@@ -237,8 +247,24 @@ json status_of(const Running& r) {
   for (const auto& [id, plan] : r.proxy->plans()) {
     plans.push_back(
         {{"plan", id},
-         {"state", plan.active() ? std::string("active") : std::string(to_string(*plan.ended))}});
+         {"state", plan.active() ? std::string("active") : std::string(to_string(*plan.ended))},
+         {"roles", plan.plan != nullptr ? plan.plan->roles.size() : 0}});
   }
+  json by_type = json::object();
+  for (std::size_t t = 0; t < kMessageTypeCount; ++t) {
+    if (const auto n = r.transport->sent(static_cast<MessageType>(t)); n > 0) {
+      by_type[std::string(to_string(static_cast<MessageType>(t)))] = n;
+    }
+  }
+  const auto& c = r.proxy->counters();
+  const json counters = {{"plans_instantiated", c.plans_instantiated},
+                         {"roles_accepted", c.roles_accepted},
+                         {"allocation_roles_taken", c.allocation_roles_taken},
+                         {"allocations_performed", c.allocations_performed},
+                         {"escalations", c.escalations},
+                         {"offers_to_rap", c.offers_to_rap},
+                         {"rap_timeouts", c.rap_timeouts},
+                         {"conflicts_resolved", c.conflicts_resolved}};
   json roles = json::array();
   for (const RoleRef& role : r.proxy->roles_held()) {
     roles.push_back(role.str());
@@ -249,11 +275,14 @@ json status_of(const Running& r) {
           {"roles_held", roles},
           {"messages_sent", r.transport->sent()},
           {"messages_received", r.transport->received()},
+          {"messages_by_type", by_type},
+          {"counters", counters},
           {"peers_failed", r.proxy->peers_believed_failed()}};
 }
 
 int run_proxies(const ProxyCommandOptions& o,
-                const std::shared_ptr<const proxy::AdapterRegistry>& registry) {
+                const std::shared_ptr<const proxy::AdapterRegistry>& registry,
+                const CapabilityModelMaker& capability_models) {
   // Usage first (exit 2), then the files' contents (exit 1).
   if (o.proxies.empty()) {
     usage("name the proxies to run: --proxy ID (repeat it for several)");
@@ -301,6 +330,15 @@ int run_proxies(const ProxyCommandOptions& o,
                  errors.size() == 1 ? "" : "s");
     return command::kExitFailed;
   }
+  std::shared_ptr<const allocation::CapabilityModel> capabilities;
+  if (!o.capability_file.empty()) {
+    try {
+      capabilities = capability_models(o.capability_file);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rapteam proxy: error: %s\n", e.what());
+      return command::kExitFailed;
+    }
+  }
   auto roster_ptr = std::make_shared<const top::Roster>(std::move(*roster.value));
   auto team = std::make_shared<const state::TeamContext>(
       std::make_shared<const top::PlanLibrary>(std::move(*library.value)), roster_ptr);
@@ -333,7 +371,11 @@ int run_proxies(const ProxyCommandOptions& o,
   // moment without a timer must not end the run: kept until the shutdown is done.
   auto work = boost::asio::make_work_guard(io);
   net::AsioExecutor executor(io, start);
-  JsonLog log(executor, levels.at(o.log_level));
+  // The team's clock: the real one, or with --time-scale one that runs faster (the links and
+  // the reliable transport stay on the real one: heartbeats and retries are about the network).
+  ScaledExecutor scaled(executor, o.time_scale);
+  Executor& team_clock = o.time_scale == 1.0 ? static_cast<Executor&>(executor) : scaled;
+  JsonLog log(team_clock, levels.at(o.log_level));
   Network network;
   try {
     network = make_network(o.network(), *roster_ptr, io, executor, log);
@@ -370,18 +412,19 @@ int run_proxies(const ProxyCommandOptions& o,
     proxy::ProxyConfig config;
     config.id = id;
     config.team = team;
+    config.capabilities = capabilities;
     r.journal = open_proxy_journal(o.journal, id, *team);
     r.proxy = std::make_unique<proxy::Proxy>(
-        std::move(config), proxy::ProxyServices{executor, *r.transport, log, r.journal.get()},
+        std::move(config), proxy::ProxyServices{team_clock, *r.transport, log, r.journal.get()},
         std::move(adapter));
     running.push_back(std::move(r));
   }
 
   auto print_status = [&](bool final) {
-    if (!o.json) {
+    if (!o.json && !(final && !o.final_status.empty())) {
       return;
     }
-    json line = {{"time", to_seconds(executor.now())}, {"proxies", json::array()}};
+    json line = {{"time", to_seconds(team_clock.now())}, {"proxies", json::array()}};
     if (final) {
       line["final"] = true;
     }
@@ -389,8 +432,20 @@ int run_proxies(const ProxyCommandOptions& o,
       line["proxies"].push_back(status_of(r));
     }
     line["transport"] = network_status(network, o.proxies);
-    std::printf("%s\n", line.dump().c_str());
-    std::fflush(stdout);
+    if (final && !o.final_status.empty()) {
+      // Written whole under another name first, so that a reader never sees half of it.
+      const std::string part = o.final_status + ".part";
+      if (std::FILE* f = std::fopen(part.c_str(), "w")) {
+        std::fprintf(f, "%s\n", line.dump().c_str());
+        std::fclose(f);
+        std::error_code ec;
+        fs::rename(part, o.final_status, ec);
+      }
+    }
+    if (o.json) {
+      std::printf("%s\n", line.dump().c_str());
+      std::fflush(stdout);
+    }
   };
   auto messages = [&] {
     std::uint64_t n = 0;
@@ -474,7 +529,7 @@ int run_proxies(const ProxyCommandOptions& o,
   if (o.web.port) {
     try {
       team_view = std::make_unique<ProxyTeamView>(o.web, *roster_ptr->find_rap(o.proxies.front()),
-                                                  *running.front().proxy, executor, std::cerr);
+                                                  *running.front().proxy, team_clock, std::cerr);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "rapteam proxy: error: --web-port: %s\n", e.what());
       return command::kExitFailed;
@@ -542,7 +597,8 @@ int run_proxies(const ProxyCommandOptions& o,
 
 }  // namespace
 
-void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegistry> adapters) {
+void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegistry> adapters,
+                       CapabilityModelMaker capability_models) {
   auto options = std::make_shared<ProxyCommandOptions>();
   auto* cmd = app.add_subcommand(
       "proxy",
@@ -618,6 +674,21 @@ void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegist
   cmd->add_option("--web-token-file", options->web.token_file,
                   "--web-port: the file whose first line is its token (default: the RAP's roster "
                   "<Web TokenFile>, else a new one, printed in the address)");
+  cmd->add_option("--time-scale", options->time_scale,
+                  "The proxies' clock runs this many times as fast as the real one (their "
+                  "timers, times in messages and logs; heartbeats stay real): `rapteam run "
+                  "--processes` runs 30 s of team time per --step-seconds")
+      ->check(CLI::Range(0.001, 100000.0))
+      ->capture_default_str();
+  cmd->add_option("--final-status", options->final_status,
+                  "FILE: at the end, write the last status line (as --json prints it, with "
+                  "counters and messages by type) to FILE");
+  if (capability_models) {
+    cmd->add_option("--rescue-scenario", options->capability_file,
+                    "SCENARIO.xml: the proxies estimate capabilities with the rescue team's model "
+                    "on this scenario's city (distance and water, docs/rescue.md), as `rapteam "
+                    "run` does; `rapteam run --processes` passes it");
+  }
   cmd->add_option("--log-level", options->log_level,
                   "Least level logged on stderr (JSON lines): debug, info, warning, error")
       ->check(CLI::IsMember({"debug", "info", "warning", "error"}));
@@ -625,8 +696,8 @@ void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegist
       "A shutdown (SIGINT, SIGTERM, --duration, --until-idle) hands every role back to "
       "the team and tells the teammates before the proxies stop; it exits 0.\nSee "
       "docs/deployment.md.");
-  cmd->callback([options, adapters] {
-    const int status = run_proxies(*options, adapters);
+  cmd->callback([options, adapters, capability_models] {
+    const int status = run_proxies(*options, adapters, capability_models);
     if (status != command::kExitOk) {
       throw CLI::RuntimeError(status);
     }

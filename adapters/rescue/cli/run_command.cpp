@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -56,7 +57,7 @@ std::string svg_name(const std::string& prefix, const std::string& what) {
   return fmt::format("{}-{}.svg", prefix, what);
 }
 
-void run(const RunArgs& args) {
+void run(const RunArgs& args, const ProcessRun& processes) {
   if (args.scenario) {
     command::require_readable_files({*args.scenario});
   }
@@ -130,6 +131,73 @@ void run(const RunArgs& args) {
     }
   }
 
+  // Printed, then stored where it can be (see below); `save` stores it.
+  auto report = [&](const rt::RunSummary& summary, double elapsed,
+                    const std::function<SavedRun()>& save, const std::string& extra) {
+    if (args.json) {
+      const SavedRun saved = store ? save() : SavedRun{};
+      auto j = nlohmann::json::parse(rt::summary_to_json(summary));
+      j["elapsed_s"] = elapsed;
+      if (saved.id) {
+        j["run_id"] = *saved.id;
+        j["db"] = saved.db;
+      }
+      std::printf("%s\n", j.dump().c_str());
+      if (store && (!saved.id || saved.set_aside)) {
+        throw CLI::RuntimeError(1);
+      }
+      return;
+    }
+    std::printf("%s", format_summary(summary).c_str());
+    std::printf("  wall time                      %.2f s\n", elapsed);
+    std::printf("%s", extra.c_str());
+    std::fflush(stdout);
+    if (!store) {
+      return;
+    }
+    const SavedRun saved = save();
+    if (saved.id) {
+      std::printf("  stored as run %lld in %s (rapteam report %s --run %lld)\n",
+                  static_cast<long long>(*saved.id), saved.db.c_str(), saved.db.c_str(),
+                  static_cast<long long>(*saved.id));
+    }
+    if (!saved.id || saved.set_aside) {
+      throw CLI::RuntimeError(1);
+    }
+  };
+  if (processes.asked && processes.asked()) {
+    if (args.svg) {
+      fail("run", "--svg draws an in-process run only; leave it out with --processes", 2);
+    }
+    const auto started = std::chrono::steady_clock::now();
+    Progress progress("run");
+    rt::RunRecord record;
+    try {
+      record = processes.run(file, [&](int done, int total, const std::string& what) {
+        progress.update(static_cast<std::size_t>(done), static_cast<std::size_t>(total), what);
+      });
+    } catch (const CLI::RuntimeError&) {
+      throw;
+    } catch (const std::exception& e) {
+      fail("run", e.what());
+    }
+    progress.finish();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const rt::RunSummary summary = record.summary;
+    report(
+        summary, elapsed,
+        [&] {
+          return save_run_or_set_aside(
+              "run", *store, args.db, record,
+              fmt::format("run across processes: {} brigades, maxAsked {}, seed {}, chief {}",
+                          summary.brigades, summary.max_asked, summary.seed, summary.chief),
+              now_stamp());
+        },
+        "");
+    return;
+  }
+
   rt::TeamRunOptions options;
   options.terminal_in = &std::cin;
   options.terminal_out = &std::cerr;
@@ -185,44 +253,14 @@ void run(const RunArgs& args) {
                     summary.max_asked, summary.seed, summary.chief),
         now_stamp());
   };
-  if (args.json) {
-    const SavedRun saved = store ? save() : SavedRun{};
-    auto j = nlohmann::json::parse(rt::summary_to_json(summary));
-    j["elapsed_s"] = elapsed;
-    if (saved.id) {
-      j["run_id"] = *saved.id;
-      j["db"] = saved.db;
-    }
-    std::printf("%s\n", j.dump().c_str());
-    if (store && (!saved.id || saved.set_aside)) {
-      throw CLI::RuntimeError(1);
-    }
-    return;
-  }
-  std::printf("%s", format_summary(summary).c_str());
-  std::printf("  wall time                      %.2f s\n", elapsed);
-  if (args.svg) {
-    std::printf("  SVGs: %s-score.svg and %s-map-step*.svg\n", args.svg->c_str(),
-                args.svg->c_str());
-  }
-  std::fflush(stdout);
-  if (!store) {
-    return;
-  }
-  const SavedRun saved = save();
-  if (saved.id) {
-    std::printf("  stored as run %lld in %s (rapteam report %s --run %lld)\n",
-                static_cast<long long>(*saved.id), saved.db.c_str(), saved.db.c_str(),
-                static_cast<long long>(*saved.id));
-  }
-  if (!saved.id || saved.set_aside) {
-    throw CLI::RuntimeError(1);
-  }
+  report(summary, elapsed, save,
+         args.svg ? fmt::format("  SVGs: {}-score.svg and {}-map-step*.svg\n", *args.svg, *args.svg)
+                  : std::string());
 }
 
 }  // namespace
 
-CLI::App* add_run_command(CLI::App& app, std::function<bool()> first) {
+CLI::App* add_run_command(CLI::App& app, std::function<bool()> first, ProcessRun processes) {
   auto args = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand(
       "run",
@@ -280,11 +318,11 @@ CLI::App* add_run_command(CLI::App& app, std::function<bool()> first) {
       "error (a run the store did not take is printed and kept in a side file), 2 for bad usage "
       "(an unknown option, a value out of range, a missing file).\nSee docs/rescue.md; for a team "
       "of your own, docs/testing-plans.md.");
-  cmd->callback([args, first = std::move(first)] {
+  cmd->callback([args, first = std::move(first), processes = std::move(processes)] {
     if (first && first()) {
       return;
     }
-    run(*args);
+    run(*args, processes);
   });
   return cmd;
 }

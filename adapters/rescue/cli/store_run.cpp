@@ -21,6 +21,12 @@ std::string side_store_name(const std::string& db, const std::string& stamp) {
 SavedRun save_run_or_set_aside(std::string_view command, rt::RunStore& store, const std::string& db,
                                const rt::TeamRun& run, const std::string& label,
                                const std::string& created, std::optional<std::int64_t> experiment) {
+  return save_run_or_set_aside(command, store, db, rt::record_of(run), label, created, experiment);
+}
+
+SavedRun save_run_or_set_aside(std::string_view command, rt::RunStore& store, const std::string& db,
+                               const rt::RunRecord& run, const std::string& label,
+                               const std::string& created, std::optional<std::int64_t> experiment) {
   try {
     return {store.save_run(run, label, created, experiment), db, false};
   } catch (const rt::StoreError& e) {

@@ -32,5 +32,10 @@ SavedRun save_run_or_set_aside(std::string_view command, rescue_team::RunStore& 
                                const std::string& db, const rescue_team::TeamRun& run,
                                const std::string& label, const std::string& created,
                                std::optional<std::int64_t> experiment = std::nullopt);
+/// The same for a run recorded elsewhere (`rapteam run --processes`).
+SavedRun save_run_or_set_aside(std::string_view command, rescue_team::RunStore& store,
+                               const std::string& db, const rescue_team::RunRecord& run,
+                               const std::string& label, const std::string& created,
+                               std::optional<std::int64_t> experiment = std::nullopt);
 
 }  // namespace rapteam::cli::rescue

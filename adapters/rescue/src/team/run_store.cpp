@@ -166,17 +166,23 @@ RunStore::~RunStore() = default;
 std::int64_t RunStore::save_run(const TeamRun& run, const std::string& label,
                                 const std::string& created,
                                 std::optional<std::int64_t> experiment) {
+  return save_run(record_of(run), label, created, experiment);
+}
+
+std::int64_t RunStore::save_run(const RunRecord& run, const std::string& label,
+                                const std::string& created,
+                                std::optional<std::int64_t> experiment) {
   // Another program may hold the store: the whole transaction is tried again, backing off, for
   // options.lock_wait in all (each try itself waits up to lock_wait for the lock).
   return sqlite::retry_while_busy(impl_->options.lock_wait,
                                   [&] { return save_once(run, label, created, experiment); });
 }
 
-std::int64_t RunStore::save_once(const TeamRun& run, const std::string& label,
+std::int64_t RunStore::save_once(const RunRecord& run, const std::string& label,
                                  const std::string& created,
                                  std::optional<std::int64_t> experiment) {
   Statements& s = impl_->s();
-  const RunSummary summary = run.summary();
+  const RunSummary& summary = run.summary;
   Transaction tx(s.db);
   auto& r = s.insert_run;
   if (experiment) {
@@ -192,15 +198,14 @@ std::int64_t RunStore::save_once(const TeamRun& run, const std::string& label,
       .bind(7, std::int64_t{summary.brigades})
       .bind(8, summary.max_asked)
       .bind(9, summary.chief)
-      .bind(10, std::int64_t{run.file().team.chief.mode != ChiefMode::Terminal &&
-                             run.file().team.chief.mode != ChiefMode::Web})
-      .bind(11, run.scenario_xml())
-      .bind(12, run.plans_xml())
-      .bind(13, run.roster_xml())
+      .bind(10, std::int64_t{run.replayable})
+      .bind(11, run.scenario_xml)
+      .bind(12, run.plans_xml)
+      .bind(13, run.roster_xml)
       .bind(14, summary_to_json(summary));
   r.run();
   const std::int64_t id = s.db.last_insert_rowid();
-  for (const auto& step : run.step_samples()) {
+  for (const auto& step : run.steps) {
     const auto& sc = step.score;
     s.insert_step.bind(1, id)
         .bind(2, std::int64_t{sc.step})
@@ -217,11 +222,10 @@ std::int64_t RunStore::save_once(const TeamRun& run, const std::string& label,
         .bind(13, static_cast<std::int64_t>(step.chief_performed))
         .run();
   }
-  const auto units = run.simulation().units();
-  for (const auto& u : run.unit_samples()) {
+  for (const auto& u : run.units) {
     s.insert_unit.bind(1, id)
         .bind(2, std::int64_t{u.step})
-        .bind(3, units[static_cast<std::size_t>(u.unit)].name)
+        .bind(3, run.unit_names.at(static_cast<std::size_t>(u.unit)))
         .bind(4, u.x)
         .bind(5, u.y)
         .bind(6, std::int64_t{u.water})
@@ -229,7 +233,7 @@ std::int64_t RunStore::save_once(const TeamRun& run, const std::string& label,
         .bind(8, std::int64_t{u.broken})
         .run();
   }
-  for (const auto& f : run.fire_changes()) {
+  for (const auto& f : run.fires) {
     s.insert_fire.bind(1, id)
         .bind(2, std::int64_t{f.step})
         .bind(3, std::int64_t{f.building})
@@ -237,7 +241,7 @@ std::int64_t RunStore::save_once(const TeamRun& run, const std::string& label,
         .bind(5, rescue::to_string(f.to))
         .run();
   }
-  for (const auto& e : run.journal().events()) {
+  for (const auto& e : run.role_events) {
     s.insert_event.bind(1, id)
         .bind(2, std::int64_t{e.step})
         .bind(3, e.time_s)

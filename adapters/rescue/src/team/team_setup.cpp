@@ -235,7 +235,29 @@ std::string roster_to_xml(const top::Roster& roster) {
       out += fmt::format("    <Parameter Name=\"{}\" Value=\"{}\"/>\n", xml_escape(name),
                          xml_escape(value));
     }
+    // Where its proxy is reached across processes (none in a generated roster; `rapteam run
+    // --processes` adds them).
+    if (r.endpoint) {
+      out += fmt::format("    <Endpoint Host=\"{}\" Port=\"{}\"/>\n", xml_escape(r.endpoint->host),
+                         r.endpoint->port);
+    }
+    if (!r.credentials_file.empty()) {
+      out += fmt::format("    <Credentials File=\"{}\"/>\n", xml_escape(r.credentials_file));
+    }
+    if (r.remote) {
+      out += fmt::format("    <RemoteRap Host=\"{}\" Port=\"{}\" KeyFile=\"{}\" Grace=\"{}\"/>\n",
+                         xml_escape(r.remote->host), r.remote->port, xml_escape(r.remote->key_file),
+                         decimal(to_seconds(r.remote->grace)));
+    }
     out += "  </Rap>\n";
+  }
+  if (const auto& b = roster.broker()) {
+    out += fmt::format("  <Broker Host=\"{}\" Port=\"{}\" Prefix=\"{}\"", xml_escape(b->host),
+                       b->port, xml_escape(b->prefix));
+    if (!b->ca_file.empty()) {
+      out += fmt::format(" CaFile=\"{}\"", xml_escape(b->ca_file));
+    }
+    out += "/>\n";
   }
   out += "</Roster>\n";
   return out;

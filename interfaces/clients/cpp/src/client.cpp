@@ -1,8 +1,10 @@
+#include <algorithm>
 #include <fstream>
 
 #include <boost/asio/connect.hpp>
 #include <boost/asio/read_until.hpp>
 #include <boost/asio/write.hpp>
+#include <poll.h>
 #include <rapteam_rap/client.hpp>
 
 namespace rapteam_rap {
@@ -45,6 +47,56 @@ json RapClient::read_line() {
                    asio::buffers_begin(in_.data()) + static_cast<std::ptrdiff_t>(n));
   in_.consume(n);
   return json::parse(line);
+}
+
+std::optional<json> RapClient::buffered_line() {
+  const auto begin = asio::buffers_begin(in_.data());
+  const auto end = asio::buffers_end(in_.data());
+  const auto newline = std::find(begin, end, '\n');
+  if (newline == end) {
+    return std::nullopt;
+  }
+  std::string line(begin, newline + 1);
+  in_.consume(line.size());
+  return json::parse(line);
+}
+
+std::optional<json> RapClient::try_next_event() {
+  while (events_.empty()) {
+    std::optional<json> message = buffered_line();
+    if (!message) {
+      // Only what the socket has ready: a non-blocking read of at most that much.
+      boost::system::error_code ec;
+      const std::size_t ready = socket_.available(ec);
+      if (!ec && ready == 0) {
+        // Ready for reading with nothing to read is the peer's close: read to learn which.
+        pollfd fd{socket_.native_handle(), POLLIN, 0};
+        if (::poll(&fd, 1, 0) <= 0 || (fd.revents & (POLLIN | POLLHUP | POLLERR)) == 0) {
+          return std::nullopt;
+        }
+      }
+      if (ec) {
+        throw ConnectionClosed("the connection to the proxy ended: " + ec.message());
+      }
+      const std::size_t room = in_.max_size() - in_.size();
+      if (room == 0) {
+        throw ConnectionClosed("a line from the proxy over the protocol's limit");
+      }
+      auto buffers = in_.prepare(std::min(room, std::max<std::size_t>(ready, 1)));
+      const std::size_t n = socket_.read_some(buffers, ec);
+      if (ec) {
+        throw ConnectionClosed("the connection to the proxy ended: " + ec.message());
+      }
+      in_.commit(n);
+      continue;
+    }
+    if (!message->contains("re")) {
+      events_.push_back(std::move(*message));
+    }
+  }
+  json event = std::move(events_.front());
+  events_.pop_front();
+  return event;
 }
 
 json RapClient::request(const std::string& type, json fields) {

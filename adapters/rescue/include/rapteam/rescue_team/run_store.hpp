@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <rapteam/core/store_error.hpp>
+#include <rapteam/rescue_team/run_record.hpp>
 #include <rapteam/rescue_team/team_run.hpp>
 
 namespace rapteam::rescue_team {
@@ -68,6 +69,9 @@ class RunStore {
   /// Saves a finished (or stopped) run; returns its id.
   std::int64_t save_run(const TeamRun& run, const std::string& label, const std::string& created,
                         std::optional<std::int64_t> experiment = std::nullopt);
+  /// The same for a run recorded elsewhere (`rapteam run --processes`).
+  std::int64_t save_run(const RunRecord& run, const std::string& label, const std::string& created,
+                        std::optional<std::int64_t> experiment = std::nullopt);
 
   std::int64_t begin_experiment(const std::string& parameters_json, const std::string& created);
   void finish_experiment(std::int64_t id, const std::string& results_json);
@@ -85,7 +89,7 @@ class RunStore {
   std::int64_t role_event_count(std::int64_t run) const;
 
  private:
-  std::int64_t save_once(const TeamRun& run, const std::string& label, const std::string& created,
+  std::int64_t save_once(const RunRecord& run, const std::string& label, const std::string& created,
                          std::optional<std::int64_t> experiment);
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -49,6 +49,13 @@ class RapClient {
   /// The next message from the proxy that is not a reply (offer, withdraw, assigned, revoked,
   /// teammate_free), blocking until one comes; throws ConnectionClosed when the connection ends.
   nlohmann::json next_event();
+  /// The next such message if one has arrived already, without blocking: what was read with
+  /// earlier replies first, then whole lines the socket has ready; nullopt if none. For a RAP
+  /// that must act on a clock of its own (a simulator pacing its steps) and waits on
+  /// native_handle() with poll(2) in between. Throws ConnectionClosed when the connection ended.
+  std::optional<nlohmann::json> try_next_event();
+  /// The socket's descriptor, to wait for it to become readable (poll(2)); never read from it.
+  int native_handle() { return socket_.native_handle(); }
 
   void answer(std::uint64_t offer, bool accept);
   void progress(const nlohmann::json& role, double fraction);
@@ -57,6 +64,8 @@ class RapClient {
 
  private:
   nlohmann::json read_line();
+  /// A whole line already buffered, parsed; nullopt if the buffer holds none.
+  std::optional<nlohmann::json> buffered_line();
 
   boost::asio::io_context io_;
   boost::asio::ip::tcp::socket socket_;
