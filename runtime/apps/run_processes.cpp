@@ -362,7 +362,10 @@ rt::RunRecord run_processes(const ProcessRunOptions& o, const rt::ScenarioFile& 
   if (!WIFEXITED(sim_status) || WEXITSTATUS(sim_status) != 0) {
     throw std::runtime_error(fmt::format("the simulator failed ({})", exit_text(sim_status)));
   }
-  // The proxies stop cleanly (SIGTERM), each writing its final status.
+  // The proxies stop cleanly (SIGTERM), all at once, each writing its final status.
+  for (auto& p : proxies) {
+    p->kill(SIGTERM);
+  }
   std::vector<json> figures;
   for (std::size_t i = 0; i < proxies.size(); ++i) {
     proxies[i]->stop(std::chrono::milliseconds(10000));
@@ -379,6 +382,9 @@ rt::RunRecord run_processes(const ProcessRunOptions& o, const rt::ScenarioFile& 
   }
   add_proxy_figures(*record, figures);
   record->roster_xml = roster_xml;
+  // What reached the units by each step's deadline depended on the real clock: a replay of the
+  // scenario in one process is another run.
+  record->replayable = false;
   return std::move(*record);
 }
 

@@ -25,6 +25,7 @@ rapteam_add_test(rapteam_rescue_team_tests
     city_camera_test.cpp
     chief_test.cpp
     run_store_test.cpp
+    run_record_test.cpp
     experiment_svg_test.cpp
     run_store_faults_test.cpp
     team_roster_test.cpp

@@ -84,7 +84,9 @@ void report_run(const rt::RunStore& store, const ReportArgs& args) {
     return;
   }
   if (!stored->replayable) {
-    fail("report", "a person played the fire chief in this run: its maps cannot be replayed");
+    fail("report",
+         "this run cannot be replayed for its maps: a person played the fire chief, or it ran "
+         "across processes on the real clock (rapteam run --processes)");
   }
   // The city map at a step is the replay of the stored scenario to that step; the replay is
   // checked against the stored scores, so a map never shows a different run.

@@ -1,8 +1,10 @@
 # The `rapteam` program as a user runs it: exit statuses, option ranges, and `rapteam run` with a
 # team of one's own (examples/team-run).
 rapteam_add_test(cli_tests
-  SOURCES exit_status_test.cpp team_run_test.cpp
+  SOURCES exit_status_test.cpp team_run_test.cpp scaled_executor_test.cpp
+          ${PROJECT_SOURCE_DIR}/runtime/apps/scaled_executor.cpp
   LIBS rapteam::runtime nlohmann_json::nlohmann_json)
+target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/apps)
 target_compile_definitions(cli_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>"
                            RAPTEAM_WITH_RESCUE=$<BOOL:${RAPTEAM_WITH_RESCUE}>)
 add_dependencies(cli_tests rapteam)
@@ -31,6 +33,22 @@ foreach(transport IN ITEMS tcp mqtt)
                    $<TARGET_FILE:rapteam> ${transport} malformed)
   set_tests_properties(proxy.malformed.${transport} PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
 endforeach()
+
+# `rapteam run --processes` of the default scenario, 20 steps, the simulator and every proxy in a
+# process of its own, over tcp and mqtt: a stored run of 20 steps with sane figures; and SIGTERM
+# stops every process of a run (run_processes_test.py).
+if(RAPTEAM_WITH_RESCUE)
+  foreach(transport IN ITEMS tcp mqtt)
+    add_test(NAME rescue.processes.${transport}
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/run_processes_test.py
+                     $<TARGET_FILE:rapteam> ${transport})
+    set_tests_properties(rescue.processes.${transport} PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+  endforeach()
+  add_test(NAME rescue.processes.sigterm_stops_every_process
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/run_processes_test.py
+                   $<TARGET_FILE:rapteam> tcp stop)
+  set_tests_properties(rescue.processes.sigterm_stops_every_process PROPERTIES TIMEOUT 60)
+endif()
 
 # `rapteam bench allocate --transport memory,tcp,mqtt` with a small team: every transport's run
 # allocates everything and reports its figures (bench_allocate_test.py).

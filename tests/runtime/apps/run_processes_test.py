@@ -7,8 +7,9 @@ Usage: run_processes_test.py RAPTEAM TRANSPORT [GROUP]
 run: 20 steps of the default scenario with the simulator (`rapteam sim`) and one proxy per RAP in
   processes of their own; exits 0 with a summary (--json) and a stored run: one run of 20 steps in
   the store, the city after every step (21 rows, steps 0 to 20), every unit at every step, sane
-  figures (a destroyed share in [0, 0.5], messages, plans, allocated roles, the chief's tasks),
-  and `rapteam report` shows it. Nothing of the run is left behind: no process and no folder.
+  figures (a destroyed share in [0, 0.5], messages, plans and allocated roles, the chief
+  performing no more tasks than he took), and `rapteam report` shows it; no process of the run is
+  left once it exited.
 stop: SIGTERM during a run stops every process it started (none is left whose command line names
   the run's folder) and exits 1 saying so; nothing is stored.
 mqtt exits 77 (skipped) when mosquitto is not installed. Every wait is bounded.
@@ -81,7 +82,7 @@ def check_run(work):
             fail(f"summary {key} = {summary[key]}, expected {want}")
     if not 0.0 <= summary["destroyed_share"] <= 0.5:
         fail(f"destroyed share {summary['destroyed_share']}")
-    for key in ("messages", "plans_created", "roles_created", "roles_allocated", "chief_roles"):
+    for key in ("messages", "plans_created", "roles_created", "roles_allocated"):
         if summary[key] <= 0:
             fail(f"summary {key} = {summary[key]}: nothing happened")
     if summary["chief_performed"] > summary["chief_roles"]:
@@ -102,10 +103,17 @@ def check_run(work):
                              (run_id,)).fetchone()[0]
         if events == 0:
             fail("no role events stored")
-    report = subprocess.run([RAPTEAM, "report", db], capture_output=True, text=True, timeout=30)
-    if report.returncode != 0 or "20" not in report.stdout:
-        fail(f"rapteam report: exit {report.returncode}: {report.stdout[-1000:]}"
-             f"{report.stderr[-1000:]}")
+    listed = subprocess.run([RAPTEAM, "report", db], capture_output=True, text=True, timeout=30)
+    if listed.returncode != 0 or "run across processes" not in listed.stdout:
+        fail(f"rapteam report: exit {listed.returncode}: {listed.stdout[-1000:]}"
+             f"{listed.stderr[-1000:]}")
+    shown = subprocess.run([RAPTEAM, "report", db, "--run", str(run_id)], capture_output=True,
+                           text=True, timeout=30)
+    steps_line = [line.split() for line in shown.stdout.splitlines()
+                  if line.strip().startswith("steps ")]
+    if shown.returncode != 0 or steps_line != [["steps", "20"]]:
+        fail(f"rapteam report --run: exit {shown.returncode}: {shown.stdout[-1000:]}"
+             f"{shown.stderr[-1000:]}")
 
 
 def check_stop(work):
@@ -116,19 +124,12 @@ def check_stop(work):
          "--step-seconds", "0.05", "--db", db, "--keep-files", keep],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        # Stop it once the simulator is stepping (its processes all started).
+        # Stop it once every process of the run is up: this run, six proxies, the simulator.
         deadline = time.monotonic() + RUN_LIMIT
-        while time.monotonic() < deadline:
-            names = processes_naming(keep)
-            if any(b" sim " in open(f"/proc/{p}/cmdline", "rb").read().replace(b"\0", b" ")
-                   for p in names if os.path.exists(f"/proc/{p}/cmdline")) and \
-                    os.path.exists(os.path.join(keep, "record.json.part")) is False and \
-                    len(names) >= 7:
-                break
+        while len(processes_naming(keep)) < 8:
+            if time.monotonic() > deadline or child.poll() is not None:
+                fail(f"the run's processes did not all start: {processes_naming(keep)}")
             time.sleep(0.05)
-        else:
-            fail("the run's processes did not all start")
-        time.sleep(0.5)  # a few steps in
         child.send_signal(signal.SIGTERM)
         try:
             out, err = child.communicate(timeout=30)

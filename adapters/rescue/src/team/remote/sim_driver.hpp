@@ -5,8 +5,8 @@
 // on the real clock: step k is taken, its observations sent, and then the team has until the
 // step's deadline (the start + k x step_real_s) to act; what reached the adapters by then are
 // the units' orders for the next step (a unit whose role came later keeps its order a step
-// longer). A step that could not start before its deadline (a slow machine) starts at once and
-// is counted late. docs/rescue.md, "The team as many processes".
+// longer). A step whose observations could not all be sent before its deadline (a slow machine)
+// goes on at once and is counted late. docs/rescue.md, "The team as many processes".
 #pragma once
 
 #include <chrono>
@@ -73,7 +73,7 @@ class SimDriver {
   bool finished() const { return sim_->finished(); }
   const rescue::Simulation& simulation() const { return *sim_; }
 
-  /// Steps that started after their deadline had passed.
+  /// Steps whose observations were sent only after their deadline had passed.
   int late_steps() const { return late_; }
   /// Requests sent to the proxies, and those they refused (see RemoteContext::refused).
   std::uint64_t requests() const;
