@@ -221,6 +221,18 @@ void add_proxy_figures(rt::RunRecord& record, const std::vector<json>& statuses)
 
 rt::RunRecord run_processes(const ProcessRunOptions& o, const rt::ScenarioFile& file,
                             const std::function<void(int, int, const std::string&)>& progress) {
+  // What the simulator would refuse, refused before anything starts.
+  const auto mode = file.team.chief.mode;
+  if (mode != rt::ChiefMode::Simulated && mode != rt::ChiefMode::None) {
+    throw std::runtime_error(fmt::format(
+        "--processes: the chief '{}' cannot play across processes: simulated-a, simulated-b, "
+        "simulated-c or none",
+        file.team.chief.str()));
+  }
+  if (file.team.crowd.enabled || file.team.camera.enabled) {
+    throw std::runtime_error(
+        "--processes: a scenario with a <Crowd> or a <Camera> runs in one process only");
+  }
   StopSignals signals;
   TempDir dir(o.keep);
   const fs::path& d = dir.path();
