@@ -60,7 +60,16 @@ void ReliableTransport::on_link_peer(const RapId& local_id, const RapId& peer_id
 
 void ReliableTransport::report(const RapId& local_id, const RapId& peer_id, Peer& peer,
                                PeerStatus status) {
-  peer.failed = status == PeerStatus::Failed;
+  const bool failed = status == PeerStatus::Failed;
+  if (failed != peer.failed) {
+    // A failed peer's window no longer counts as awaited; a peer back counts again.
+    if (failed) {
+      awaiting_ -= peer.unacked.size();
+    } else {
+      awaiting_ += peer.unacked.size();
+    }
+  }
+  peer.failed = failed;
   if (status == PeerStatus::Back) {
     log(LogLevel::Info, local_id, fmt::format("{} is back", peer_id));
   }

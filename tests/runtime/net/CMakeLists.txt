@@ -4,6 +4,7 @@ rapteam_add_test(net_test SOURCES
   codec_rejection_test.cpp
   codec_roundtrip_test.cpp
   reliable_transport_test.cpp
+  reliable_window_test.cpp
   two_proxies_test.cpp
   LIBS rapteam::net rapteam::harness nlohmann_json::nlohmann_json fmt::fmt)
 

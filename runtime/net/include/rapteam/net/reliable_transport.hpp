@@ -85,8 +85,9 @@ class ReliableTransport final : public Transport {
   void watch(const RapId& proxy, const RapId& peer);
 
   /// Messages sent and not yet acknowledged, to peers not believed failed (rapteam proxy
-  /// --until-idle is not idle while one is in flight).
-  std::size_t awaiting_acknowledgement() const;
+  /// --until-idle is not idle while one is in flight): the send windows' size, kept as they
+  /// change, so that asking costs nothing however many peers there are.
+  std::size_t awaiting_acknowledgement() const { return awaiting_; }
 
   const ReliableCounters& counters() const { return counters_; }
   const ReliableParams& params() const { return params_; }
@@ -121,6 +122,7 @@ class ReliableTransport final : public Transport {
   std::map<RapId, std::unique_ptr<Local>> locals_;
   std::map<RapId, PeerHandler> peer_handlers_;  // may be set before attach
   ReliableCounters counters_;
+  std::size_t awaiting_ = 0;  // the unacked of every peer not failed, summed
 };
 
 }  // namespace rapteam::net
