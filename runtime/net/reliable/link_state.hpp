@@ -33,6 +33,9 @@ struct ReliableTransport::Peer {
   TimePoint progress_at = TimePoint::min();
   TimePoint due(const Pending& p) const { return std::max(p.sent, progress_at) + p.backoff; }
   bool hello_sent = false;
+  // A Hello owed to a peer heard for the first time (or restarted): it waits, as an Ack would,
+  // for ack_delay or the next frame to it, and carries the acknowledgement (one frame, not two).
+  bool hello_due = false;
   TimePoint last_hello = TimePoint::min();
 
   // Incoming: the peer to this local proxy, for the peer's incarnation heard last.

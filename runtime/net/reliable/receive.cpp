@@ -29,6 +29,10 @@ void ReliableTransport::on_frame(const RapId& local_id, Frame frame) {
     return;
   }
   apply_ack(peer, frame.ack);
+  if (peer.hello_due && peer.hello_sent && frame.ack > 0 && frame.ack < peer.next_seq) {
+    // It acknowledges this run's messages: it knows where the numbering stands already.
+    peer.hello_due = false;
+  }
   switch (frame.kind) {
     case FrameKind::Hello:
     case FrameKind::Heartbeat:
@@ -107,8 +111,10 @@ void ReliableTransport::hear(const RapId& local_id, const RapId& peer_id, Peer& 
     }
   }
   if (first || restarted) {
-    // A new run of the peer learns where this side's numbering stands.
-    send_control(local_id, peer_id, peer, FrameKind::Hello);
+    // A new run of the peer learns where this side's numbering stands: from a Hello that waits
+    // for the acknowledgement of what it sent (the ack timer, or the next frame to it, sends it).
+    peer.hello_due = true;
+    schedule_ack(local_id, peer_id, peer);
   }
 }
 
@@ -177,7 +183,9 @@ void ReliableTransport::schedule_ack(const RapId& local_id, const RapId& peer_id
     }
     Peer& p = pit->second;
     p.ack_timer = 0;
-    if (p.ack_due) {  // nothing carried it meanwhile
+    if (p.hello_due) {  // carries the acknowledgement too
+      send_control(local_id, peer_id, p, FrameKind::Hello);
+    } else if (p.ack_due) {  // nothing carried it meanwhile
       send_control(local_id, peer_id, p, FrameKind::Ack);
     }
   });

@@ -121,7 +121,7 @@ void ReliableTransport::send(Message message) {
                     to_string(message.type()), peer_id, peer.unacked.size()));
     return;
   }
-  if (!peer.hello_sent) {
+  if (!peer.hello_sent || peer.hello_due) {
     send_control(local_id, peer_id, peer, FrameKind::Hello);
   }
   std::uint64_t seq = peer.next_seq++;
@@ -152,6 +152,7 @@ void ReliableTransport::send_control(const RapId& local_id, const RapId& peer_id
   }
   if (kind == FrameKind::Hello) {
     peer.hello_sent = true;
+    peer.hello_due = false;
     peer.last_hello = executor_.now();
     ++counters_.hellos;
   } else if (kind == FrameKind::Heartbeat) {

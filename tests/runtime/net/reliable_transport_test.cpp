@@ -88,6 +88,8 @@ TEST(ReliableTransport, DeliversEveryMessageInOrderOverAPerfectLink) {
 
 TEST(ReliableTransport, AcknowledgementsRideOnDataGoingBackOrFollowAfterTheAckDelay) {
   TwoProcesses net;
+  net.b->watch("b", "a");  // each has heard the other's Hello: no Hello is owed
+  net.executor.run_for(milliseconds(100));
   net.a->send(progress("a", "b", 1));
   net.executor.run_for(milliseconds(5));
   EXPECT_EQ(net.b->counters().acks, 0u);  // waiting for a ride

@@ -106,5 +106,36 @@ TEST(ReliableTransport, AwaitingAcknowledgementForgetsTheWindowsOfAProxyThatDeta
   EXPECT_EQ(net.a->awaiting_acknowledgement(), 1u);
 }
 
+TEST(ReliableTransport, TheHelloAnsweringANewPeerCarriesTheAcknowledgementOfItsFirstMessages) {
+  TwoProcesses net;
+  net.a->send(progress("a", "b", 1));  // a Hello, then the message
+  net.a->send(progress("a", "b", 2));
+  net.executor.run_for(milliseconds(5));
+  EXPECT_EQ(net.b->counters().hellos, 0u);  // b's answer waits the ack delay for a ride
+  net.executor.run_for(milliseconds(500));  // before the first heartbeats
+  // b's one frame back, its Hello, acknowledged both: no standalone Ack, nothing sent again.
+  EXPECT_EQ(net.b->counters().hellos, 1u);
+  EXPECT_EQ(net.b->counters().acks, 0u);
+  EXPECT_EQ(net.memory.frames_sent(), 4u);
+  EXPECT_EQ(net.a->awaiting_acknowledgement(), 0u);
+  EXPECT_EQ(net.a->counters().retransmissions, 0u);
+}
+
+TEST(ReliableTransport, AMessageToANewPeerSentBeforeTheHelloOwedToItGoesAfterThatHello) {
+  TwoProcesses net;
+  net.a->send(progress("a", "b", 1));
+  net.executor.run_for(milliseconds(5));
+  net.b->send(progress("b", "a", 1));  // the Hello owed goes first, with the acknowledgement
+  EXPECT_EQ(net.b->counters().hellos, 1u);
+  net.executor.run_for(seconds(1));
+  EXPECT_EQ(net.b->counters().hellos, 1u);
+  EXPECT_EQ(net.b->counters().acks, 0u);
+  EXPECT_EQ(net.a->awaiting_acknowledgement(), 0u);
+  EXPECT_EQ(net.b->awaiting_acknowledgement(), 0u);
+  EXPECT_EQ(
+      net.a->counters().messages.delivered[static_cast<std::size_t>(MessageType::RoleProgress)],
+      1u);
+}
+
 }  // namespace
 }  // namespace rapteam::net
