@@ -102,6 +102,7 @@ class Outgoing : public std::enable_shared_from_this<Outgoing> {
  private:
   enum class State { Idle, Connecting, Ready, Waiting };
   void connect();
+  void connected(std::uint64_t generation, const error_code& connect_error);
   void on_handshaken(std::uint64_t generation);
   void write_more();
   void read_more(std::uint64_t generation);

@@ -57,6 +57,19 @@ void Outgoing::connect() {
     if (!error && self->generation_ == generation && self->state_ == State::Connecting)
       self->fail(generation, "no connection within the handshake timeout");
   });
+  error_code not_numeric;
+  const auto address = asio::ip::make_address(where_.host, not_numeric);
+  if (!not_numeric) {
+    // A numeric address (loopback's, and a roster's usual) needs no resolver: its thread and
+    // the hand-over to it and back cost more than the connection itself.
+    stream_ = std::make_shared<Stream>(tcp::socket(link_->io), tls_);
+    stream_->socket().async_connect(
+        tcp::endpoint(address, where_.port),
+        [self, generation, stream = stream_](const error_code& connect_error) {
+          self->connected(generation, connect_error);
+        });
+    return;
+  }
   resolver_.async_resolve(
       where_.host, std::to_string(where_.port),
       [self, generation](const error_code& error, const tcp::resolver::results_type& results) {
@@ -66,40 +79,42 @@ void Outgoing::connect() {
           return self->fail(generation,
                             "cannot resolve " + self->where_.str() + ": " + error.message());
         self->stream_ = std::make_shared<Stream>(tcp::socket(self->link_->io), self->tls_);
-        asio::async_connect(
-            self->stream_->socket(), results,
-            [self, generation, stream = self->stream_](const error_code& connect_error,
-                                                       const tcp::endpoint&) {
-              if (self->link_ == nullptr || self->generation_ != generation)
-                return;
-              if (connect_error)
-                return self->fail(generation, "cannot connect: " + connect_error.message());
-              error_code ignored;
-              self->stream_->socket().set_option(tcp::no_delay(true), ignored);
-              auto* tls = self->stream_->tls();
-              if (tls == nullptr)
-                return self->on_handshaken(generation);
-              tls->async_handshake(
-                  asio::ssl::stream_base::client, [self, generation, stream](const error_code& e) {
-                    if (self->link_ == nullptr || self->generation_ != generation)
-                      return;
-                    SSL* ssl = stream->tls()->native_handle();
-                    if (e)
-                      return self->fail(generation,
-                                        "TLS handshake failed: " + handshake_failure(e, ssl));
-                    // The chain verified against the team CA; it must also be the proxy we
-                    // meant, not another member of the team listening there.
-                    std::string why_not;
-                    const auto name = peer_proxy_name(ssl, why_not);
-                    if (!name)
-                      return self->fail(generation, "refused the peer: " + why_not);
-                    if (*name != self->to_)
-                      return self->fail(generation, "refused the peer: its certificate names '" +
-                                                        *name + "', not '" + self->to_ + "'");
-                    self->on_handshaken(generation);
-                  });
-            });
+        asio::async_connect(self->stream_->socket(), results,
+                            [self, generation, stream = self->stream_](
+                                const error_code& connect_error, const tcp::endpoint&) {
+                              self->connected(generation, connect_error);
+                            });
       });
+}
+
+void Outgoing::connected(std::uint64_t generation, const error_code& connect_error) {
+  if (link_ == nullptr || generation_ != generation)
+    return;
+  if (connect_error)
+    return fail(generation, "cannot connect: " + connect_error.message());
+  error_code ignored;
+  stream_->socket().set_option(tcp::no_delay(true), ignored);
+  auto* tls = stream_->tls();
+  if (tls == nullptr)
+    return on_handshaken(generation);
+  tls->async_handshake(asio::ssl::stream_base::client, [self = shared_from_this(), generation,
+                                                        stream = stream_](const error_code& e) {
+    if (self->link_ == nullptr || self->generation_ != generation)
+      return;
+    SSL* ssl = stream->tls()->native_handle();
+    if (e)
+      return self->fail(generation, "TLS handshake failed: " + handshake_failure(e, ssl));
+    // The chain verified against the team CA; it must also be the proxy we meant, not another
+    // member of the team listening there.
+    std::string why_not;
+    const auto name = peer_proxy_name(ssl, why_not);
+    if (!name)
+      return self->fail(generation, "refused the peer: " + why_not);
+    if (*name != self->to_)
+      return self->fail(generation, "refused the peer: its certificate names '" + *name +
+                                        "', not '" + self->to_ + "'");
+    self->on_handshaken(generation);
+  });
 }
 
 void Outgoing::on_handshaken(std::uint64_t generation) {
