@@ -36,7 +36,10 @@ nlohmann::json run_one(const testing::AllocationWorkload& workload, const std::s
                        const std::function<void(std::size_t)>& progress) {
   nlohmann::json out;
   if (transport_named(name) == BenchTransport::Memory) {
+    // Building the team of a hundred proxies is counted too: it takes a few milliseconds.
+    const double cpu_started = process_cpu_seconds();
     out = nlohmann::json::parse(testing::run_allocation_workload(workload, progress).json());
+    out["cpu_seconds"] = process_cpu_seconds() - cpu_started;
   } else {
     const NetworkAllocationResult r = run_allocation_over_network(workload, transport_named(name));
     out = nlohmann::json::parse(r.allocation.json());
@@ -48,6 +51,7 @@ nlohmann::json run_one(const testing::AllocationWorkload& workload, const std::s
     out["cold_seconds"] = r.cold_seconds;
     out["cold_messages"] = r.cold_messages;
     out["setup_seconds"] = r.setup_seconds;
+    out["cpu_seconds"] = r.cpu_seconds;
     out["settled"] = r.settled;
     out.erase("simulated_seconds");  // the real clock: the same as seconds
   }
@@ -183,6 +187,16 @@ void add_bench_command(CLI::App& app) {
             }
           }
           out["wall_time_vs_memory"] = ratio;
+          // On a shared machine the wall clock says as much about the other load: the CPU
+          // time each run took is compared too.
+          nlohmann::json cpu_ratio = nlohmann::json::object();
+          for (const auto& other : runs) {
+            if (other.contains("cpu_seconds") && run.value("cpu_seconds", 0.0) > 0) {
+              cpu_ratio[other.value("transport", "")] =
+                  other["cpu_seconds"].get<double>() / run["cpu_seconds"].get<double>();
+            }
+          }
+          out["cpu_time_vs_memory"] = cpu_ratio;
         }
       }
       std::cout << out.dump() << '\n';

@@ -13,6 +13,7 @@
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 #include <fmt/format.h>
+#include <sys/resource.h>
 
 #include <rapteam/net/asio_executor.hpp>
 #include <rapteam/net/mqtt_link.hpp>
@@ -46,6 +47,17 @@ std::size_t peak_rss_bytes() {
     }
   }
   return 0;
+}
+
+double process_cpu_seconds() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) {
+    return 0;
+  }
+  const auto secs = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) / 1e6;
+  };
+  return secs(usage.ru_utime) + secs(usage.ru_stime);
 }
 
 NetworkAllocationResult run_allocation_over_network(const testing::AllocationWorkload& w,
@@ -183,11 +195,13 @@ NetworkAllocationResult run_allocation_over_network(const testing::AllocationWor
   const auto before = counters.sent;
   const auto frames_before = reliable.counters();
   const auto started = Clock::now();
+  const double cpu_started = process_cpu_seconds();
   for (std::size_t j = 0; j < w.roles; ++j) {
     auto [sensor, fire] = testing::allocation_fire(w, j);
     by_id.at(sensor)->inject(std::move(fire), state::Origin::Rap);
   }
   const auto end = settle(started, [&] { return held() >= w.roles; });
+  out.cpu_seconds = process_cpu_seconds() - cpu_started;
   out.settled = end.has_value();
   const auto last_moved = end.value_or(Clock::now());
 

@@ -28,6 +28,9 @@ struct NetworkAllocationResult {
   /// opened on demand by its first messages (its fires then put out, ending their plans).
   double cold_seconds = 0;
   std::uint64_t cold_messages = 0;
+  /// CPU time (user and system, every thread of this process) the timed round took; the
+  /// broker's, over MQTT, is its own process's and not counted.
+  double cpu_seconds = 0;
   double setup_seconds = 0;  ///< building the team (and, over MQTT, connecting it), not timed
   bool settled = false;      ///< false: the time limit came first
 };
@@ -46,5 +49,8 @@ NetworkAllocationResult run_allocation_over_network(
 
 /// This process's peak resident set (VmHWM of /proc/self/status) in bytes; 0 if unknown.
 std::size_t peak_rss_bytes();
+
+/// The CPU time (user and system) this process has used so far, in seconds.
+double process_cpu_seconds();
 
 }  // namespace rapteam::cli
