@@ -43,6 +43,9 @@ struct ReliableTransport::Peer {
   Duration srtt{};
   Duration rttvar{};
   bool hello_sent = false;
+  // A Hello owed to a peer heard for the first time (or restarted): it waits, as an Ack would,
+  // for ack_delay or the next frame to it, and carries the acknowledgement (one frame, not two).
+  bool hello_due = false;
   TimePoint last_hello = TimePoint::min();
 
   // Incoming: the peer to this local proxy, for the peer's incarnation heard last.

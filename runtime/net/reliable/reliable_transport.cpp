@@ -59,6 +59,9 @@ void ReliableTransport::detach(const RapId& proxy) {
   Local& local = *it->second;
   executor_.cancel(local.heartbeat_timer);
   for (auto& [peer_id, peer] : local.peers) {
+    if (!peer.failed) {
+      awaiting_ -= peer.unacked.size();  // given up
+    }
     send_control(proxy, peer_id, peer, FrameKind::Bye);
     executor_.cancel(peer.ack_timer);
     executor_.cancel(peer.silence_timer);
@@ -98,18 +101,6 @@ void ReliableTransport::watch(const RapId& proxy, const RapId& peer_id) {
   }
 }
 
-std::size_t ReliableTransport::awaiting_acknowledgement() const {
-  std::size_t n = 0;
-  for (const auto& [local_id, local] : locals_) {
-    for (const auto& [peer_id, peer] : local->peers) {
-      if (!peer.failed) {
-        n += peer.unacked.size();
-      }
-    }
-  }
-  return n;
-}
-
 void ReliableTransport::send(Message message) {
   auto type = static_cast<std::size_t>(message.type());
   auto it = locals_.find(message.from);
@@ -131,13 +122,16 @@ void ReliableTransport::send(Message message) {
                     to_string(message.type()), peer_id, peer.unacked.size()));
     return;
   }
-  if (!peer.hello_sent) {
+  if (!peer.hello_sent || peer.hello_due) {
     send_control(local_id, peer_id, peer, FrameKind::Hello);
   }
   std::uint64_t seq = peer.next_seq++;
   Peer::Pending& pending = peer.unacked.emplace_back(Peer::Pending{
       Frame{FrameKind::Data, local_id, peer_id, params_.incarnation, seq, 0, std::move(message)},
       peer.rto, executor_.now()});
+  if (!peer.failed) {
+    ++awaiting_;
+  }
   if (peer.retry_timer == 0) {
     arm_retry(local_id, peer_id, peer, peer.due(pending));
   }
@@ -159,6 +153,7 @@ void ReliableTransport::send_control(const RapId& local_id, const RapId& peer_id
   }
   if (kind == FrameKind::Hello) {
     peer.hello_sent = true;
+    peer.hello_due = false;
     peer.last_hello = executor_.now();
     ++counters_.hellos;
   } else if (kind == FrameKind::Heartbeat) {
@@ -267,13 +262,17 @@ void ReliableTransport::apply_ack(Peer& peer, std::uint64_t ack) {
   if (ack < base) {
     return;
   }
-  const auto acknowledged = peer.unacked.begin() + static_cast<std::ptrdiff_t>(ack - base + 1);
+  const std::uint64_t acknowledged = ack - base + 1;
+  const auto end = peer.unacked.begin() + static_cast<std::ptrdiff_t>(acknowledged);
   // One sample per acknowledgement, from the newest frame it covers if that was sent only once.
-  const Peer::Pending& newest = *(acknowledged - 1);
+  const Peer::Pending& newest = *(end - 1);
   if (!newest.sent_again) {
     sample_round_trip(peer, executor_.now() - newest.sent);
   }
-  peer.unacked.erase(peer.unacked.begin(), acknowledged);
+  peer.unacked.erase(peer.unacked.begin(), end);
+  if (!peer.failed) {
+    awaiting_ -= acknowledged;
+  }
   peer.progress_at = executor_.now();
   if (peer.unacked.empty() && peer.retry_timer != 0) {
     executor_.cancel(peer.retry_timer);
