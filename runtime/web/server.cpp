@@ -1,5 +1,8 @@
-// The web server's implementation: Boost.Beast over one io_context on one thread. Sessions live
-// only on that thread, so nothing here needs a lock but the client count.
+// The web server's implementation: Boost.Beast over one io_context, its own on a thread of its
+// own or a program's. Sessions live only on that io_context's thread, so nothing here needs a
+// lock but the client count. Every session holds the Impl (shared), so that a handler that runs
+// after the Server is gone (on a program's io_context, which goes on) finds it still there; the
+// Impl keeps its connections only weakly, and stop() closes them all, so that no cycle outlives it.
 #include <atomic>
 #include <deque>
 #include <map>
@@ -61,15 +64,23 @@ std::string refusal_page(std::string_view why) {
 
 class WsSession;
 
+// What stop() closes: an HTTP connection or a page's WebSocket.
+struct Connection {
+  virtual ~Connection() = default;
+  virtual void close() = 0;
+};
+
 // A task run every `period` on the server's thread, in step with the clock (no drift).
 struct Ticker : std::enable_shared_from_this<Ticker> {
-  Ticker(asio::io_context& io, std::chrono::milliseconds p, std::function<void()> t)
-      : timer(io), period(p), task(std::move(t)) {
+  Ticker(asio::io_context& io, std::chrono::milliseconds p, std::function<void()> t,
+         const std::shared_ptr<const bool>& stopped)
+      : timer(io), period(p), task(std::move(t)), stopped_(stopped) {
     timer.expires_after(period);
   }
   void arm() {
     timer.async_wait([self = shared_from_this()](beast::error_code ec) {
-      if (ec) {
+      // A wait that completed just before stop() cancelled it still finds the server stopped.
+      if (ec || *self->stopped_) {
         return;
       }
       self->task();
@@ -80,25 +91,53 @@ struct Ticker : std::enable_shared_from_this<Ticker> {
   asio::steady_timer timer;
   std::chrono::milliseconds period;
   std::function<void()> task;
+  std::shared_ptr<const bool> stopped_;
 };
 
 struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
+  explicit Impl(asio::io_context* given)
+      : owned(given == nullptr ? std::make_unique<asio::io_context>(1) : nullptr),
+        io(given == nullptr ? *owned : *given),
+        acceptor(io) {}
   ServerOptions options;
   std::map<std::string, Asset, std::less<>> assets;
   Handlers handlers;
-  asio::io_context io{1};
-  tcp::acceptor acceptor{io};
+  std::unique_ptr<asio::io_context> owned;  // null on a program's io_context
+  asio::io_context& io;
+  tcp::acceptor acceptor;
   std::thread thread;
   std::unordered_map<ClientId, std::shared_ptr<WsSession>> sessions;
+  std::vector<std::weak_ptr<Connection>> connections;  // every one open, for stop()
   std::vector<std::shared_ptr<Ticker>> timers;
   std::atomic<std::size_t> open{0};
   ClientId next = 1;
   std::uint16_t port = 0;
   bool started = false;
-  bool stopped = false;
+  bool stop_called = false;  // by the Server's owner, on its thread
+  // Set on the server's thread by stop(); shared with the tickers.
+  std::shared_ptr<bool> stopped_flag = std::make_shared<bool>(false);
+  bool stopped() const { return *stopped_flag; }
 
   void accept();
   void closed(ClientId id);
+  void keep(const std::shared_ptr<Connection>& c) {
+    std::erase_if(connections, [](const auto& w) { return w.expired(); });
+    connections.push_back(c);
+  }
+  // Closes the listener, the tickers and every connection: on the server's thread.
+  void shut() {
+    *stopped_flag = true;
+    beast::error_code ignored;
+    acceptor.close(ignored);
+    for (auto& t : timers) {
+      t->timer.cancel();
+    }
+    for (auto& w : connections) {
+      if (auto c = w.lock()) {
+        c->close();
+      }
+    }
+  }
   // Which sign-in a request carries: none, a wrong one, or the right one.
   enum class SignIn { missing, wrong, ok, viewer };
   SignIn check(std::string_view given) const {
@@ -115,23 +154,24 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
   }
 };
 
-class WsSession : public std::enable_shared_from_this<WsSession> {
+class WsSession : public Connection, public std::enable_shared_from_this<WsSession> {
  public:
-  WsSession(Server::Impl& server, ClientId id, tcp::socket socket, bool viewer)
-      : server_(server), id_(id), ws_(std::move(socket)), viewer_(viewer) {}
+  WsSession(std::shared_ptr<Server::Impl> server, ClientId id, tcp::socket socket, bool viewer)
+      : server_(std::move(server)), id_(id), ws_(std::move(socket)), viewer_(viewer) {}
 
   void run(http::request<http::string_body> request) {
+    server_->keep(shared_from_this());
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
-    ws_.read_message_max(server_.options.max_message_bytes);
+    ws_.read_message_max(server_->options.max_message_bytes);
     ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
-      if (ec) {
+      if (ec || self->server_->stopped()) {
         return;
       }
-      self->server_.sessions.emplace(self->id_, self);
-      self->server_.open.fetch_add(1);
+      self->server_->sessions.emplace(self->id_, self);
+      self->server_->open.fetch_add(1);
       self->accepted_ = true;
-      if (self->server_.handlers.opened) {
-        self->server_.handlers.opened(self->id_);
+      if (self->server_->handlers.opened) {
+        self->server_->handlers.opened(self->id_);
       }
       self->read();
     });
@@ -151,7 +191,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     }
   }
 
-  void close() {
+  void close() override {
     closing_ = true;
     beast::error_code ignored;
     beast::get_lowest_layer(ws_).socket().shutdown(tcp::socket::shutdown_both, ignored);
@@ -170,8 +210,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
       if (self->viewer_) {
         self->send(std::make_shared<const std::string>(
             R"({"type":"refused","message":"this page is read-only: it signed in with the viewer token"})"));
-      } else if (self->server_.handlers.message && !self->closing_) {
-        self->server_.handlers.message(self->id_, text);
+      } else if (self->server_->handlers.message && !self->closing_ && !self->server_->stopped()) {
+        self->server_->handlers.message(self->id_, text);
       }
       self->read();
     });
@@ -198,10 +238,10 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     }
     reported_ = true;
     closing_ = true;
-    server_.closed(id_);
+    server_->closed(id_);
   }
 
-  Server::Impl& server_;
+  std::shared_ptr<Server::Impl> server_;
   ClientId id_;
   websocket::stream<beast::tcp_stream> ws_;
   beast::flat_buffer buffer_;
@@ -212,10 +252,16 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   bool closing_ = false;
 };
 
-class HttpSession : public std::enable_shared_from_this<HttpSession> {
+class HttpSession : public Connection, public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(Server::Impl& server, tcp::socket socket)
-      : server_(server), stream_(std::move(socket)) {}
+  HttpSession(std::shared_ptr<Server::Impl> server, tcp::socket socket)
+      : server_(std::move(server)), stream_(std::move(socket)) {}
+
+  void close() override {
+    beast::error_code ignored;
+    stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
+    stream_.socket().close(ignored);
+  }
 
   void read() {
     parser_.emplace();
@@ -224,7 +270,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     stream_.expires_after(kHttpTimeout);
     http::async_read(stream_, buffer_, *parser_,
                      [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                       if (ec) {
+                       if (ec || self->server_->stopped()) {
                          return;  // closed, timed out or not HTTP: nothing to answer
                        }
                        self->handle(self->parser_->release());
@@ -235,7 +281,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void handle(http::request<http::string_body> request) {
     const std::string_view target(request.target().data(), request.target().size());
     if (websocket::is_upgrade(request)) {
-      const auto sign_in = server_.check(query_value(target, "token"));
+      const auto sign_in = server_->check(query_value(target, "token"));
       if (sign_in != Server::Impl::SignIn::ok && sign_in != Server::Impl::SignIn::viewer) {
         respond(request, http::status::unauthorized, "text/html; charset=utf-8",
                 refusal_page(sign_in == Server::Impl::SignIn::missing ? "This page has no token."
@@ -244,7 +290,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
         return;
       }
       stream_.expires_never();
-      auto session = std::make_shared<WsSession>(server_, server_.next++, stream_.release_socket(),
+      auto session = std::make_shared<WsSession>(server_, server_->next++, stream_.release_socket(),
                                                  sign_in == Server::Impl::SignIn::viewer);
       session->run(std::move(request));
       return;
@@ -259,7 +305,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       const auto cookie = request[http::field::cookie];
       given = cookie_value(std::string_view(cookie.data(), cookie.size()), kCookie);
     }
-    const auto sign_in = server_.check(given);
+    const auto sign_in = server_->check(given);
     if (sign_in != Server::Impl::SignIn::ok && sign_in != Server::Impl::SignIn::viewer) {
       respond(request, http::status::unauthorized, "text/html; charset=utf-8",
               refusal_page(sign_in == Server::Impl::SignIn::missing ? "This page has no token."
@@ -272,10 +318,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       path.remove_prefix(1);
     }
     if (path.empty()) {
-      path = server_.options.index;
+      path = server_->options.index;
     }
-    const auto asset = server_.assets.find(path);
-    if (asset == server_.assets.end()) {
+    const auto asset = server_->assets.find(path);
+    if (asset == server_->assets.end()) {
       respond(request, http::status::not_found, "text/plain", "no such page\n", false);
       return;
     }
@@ -316,7 +362,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
                       });
   }
 
-  Server::Impl& server_;
+  std::shared_ptr<Server::Impl> server_;
   beast::tcp_stream stream_;
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
@@ -328,7 +374,12 @@ void Server::Impl::accept() {
     if (ec) {
       return;  // closed by stop()
     }
-    std::make_shared<HttpSession>(*self, std::move(s))->read();
+    if (self->stopped()) {
+      return;
+    }
+    auto session = std::make_shared<HttpSession>(self, std::move(s));
+    self->keep(session);
+    session->read();
     self->accept();
   });
 }
@@ -338,13 +389,21 @@ void Server::Impl::closed(ClientId id) {
     return;
   }
   open.fetch_sub(1);
-  if (handlers.closed && !stopped) {
+  if (handlers.closed && !stopped()) {
     handlers.closed(id);
   }
 }
 
 Server::Server(ServerOptions options, std::vector<Asset> assets, Handlers handlers)
-    : impl_(std::make_shared<Impl>()) {
+    : Server(std::move(options), std::move(assets), std::move(handlers), nullptr) {}
+
+Server::Server(ServerOptions options, std::vector<Asset> assets, Handlers handlers,
+               boost::asio::io_context& io)
+    : Server(std::move(options), std::move(assets), std::move(handlers), &io) {}
+
+Server::Server(ServerOptions options, std::vector<Asset> assets, Handlers handlers,
+               boost::asio::io_context* io)
+    : impl_(std::make_shared<Impl>(io)) {
   if (options.token.empty()) {
     options.token = generate_token();
   }
@@ -386,34 +445,40 @@ void Server::start() {
   impl_->port = acceptor.local_endpoint().port();
   impl_->started = true;
   impl_->accept();
-  impl_->thread = std::thread([impl = impl_] { impl->io.run(); });
+  if (impl_->owned) {
+    impl_->thread = std::thread([impl = impl_] { impl->io.run(); });
+  }
 }
 
 void Server::stop() {
-  if (!impl_->started || impl_->stopped) {
+  if (!impl_->started || impl_->stop_called) {
+    return;
+  }
+  impl_->stop_called = true;
+  if (!impl_->owned) {
+    // On the program's thread (or with its io_context not running): closed now; the handlers
+    // of what was closed run when the io_context runs again (or go with it), each holding the
+    // Impl, and see it stopped.
+    impl_->shut();
+    impl_->sessions.clear();
+    impl_->open.store(0);
+    impl_->timers.clear();
     return;
   }
   asio::post(impl_->io, [impl = impl_] {
-    impl->stopped = true;
-    beast::error_code ignored;
-    impl->acceptor.close(ignored);
-    for (auto& t : impl->timers) {
-      t->timer.cancel();
-    }
-    for (auto& [id, s] : impl->sessions) {
-      s->close();
-    }
+    impl->shut();
     impl->io.stop();
   });
   impl_->thread.join();
   // io.stop() left the handlers of the operations just closed queued in the io_context, each
-  // holding its session (and the accept handler the Impl, which owns the io_context): a cycle
-  // that would outlive the Server. Run them now, on this thread (the server's is gone): they
-  // see their operations aborted and let go.
+  // holding its session, which holds the Impl, which owns the io_context: a cycle that would
+  // outlive the Server. Run them now, on this thread (the server's is gone): they see their
+  // operations aborted and let go.
   impl_->io.restart();
   impl_->io.poll();
   impl_->sessions.clear();
-  impl_->stopped = true;
+  impl_->open.store(0);
+  impl_->timers.clear();
 }
 
 std::uint16_t Server::port() const {
@@ -454,15 +519,19 @@ void Server::broadcast(std::string text) {
 }
 
 void Server::post(std::function<void()> task) {
-  asio::post(impl_->io, std::move(task));
+  asio::post(impl_->io, [impl = impl_, task = std::move(task)] {
+    if (!impl->stopped()) {
+      task();
+    }
+  });
 }
 
 void Server::every(std::chrono::milliseconds period, std::function<void()> task) {
   asio::post(impl_->io, [impl = impl_, period, task = std::move(task)]() mutable {
-    if (impl->stopped) {
+    if (impl->stopped()) {
       return;
     }
-    auto ticker = std::make_shared<Ticker>(impl->io, period, std::move(task));
+    auto ticker = std::make_shared<Ticker>(impl->io, period, std::move(task), impl->stopped_flag);
     impl->timers.push_back(ticker);
     ticker->arm();
   });

@@ -1,6 +1,7 @@
 // The web server's sign-in (issue 15): without the token, or with a wrong one, a request gets
 // 401 and no page, and a WebSocket cannot open; with it, the page and the socket work.
 #include <fstream>
+#include <thread>
 
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core.hpp>
@@ -102,6 +103,59 @@ TEST(WebServer, AWebSocketOpensOnlyWithTheToken) {
   io.run_for(std::chrono::seconds(20));
   EXPECT_EQ(refused, 2);
   EXPECT_EQ(received, "echo hi");
+}
+
+// `rapteam proxy` runs its web pages on the io_context of its proxies: the handlers run on the
+// thread that runs it, and once stopped the server calls no handler and accepts nothing more,
+// while the io_context goes on.
+TEST(WebServer, OnAGivenIoContextItServesOnThatThreadAndAfterStopCallsNoHandler) {
+  boost::asio::io_context io;
+  ServerOptions options;
+  options.token = "0123456789abcdef";
+  options.index = "team.html";
+  std::thread::id handled_on;
+  int messages = 0;
+  Handlers handlers;
+  Server* self = nullptr;
+  handlers.message = [&](ClientId client, std::string_view text) {
+    handled_on = std::this_thread::get_id();
+    ++messages;
+    self->send(client, "echo " + std::string(text));
+  };
+  Server server(options, assets::common(), std::move(handlers), io);
+  self = &server;
+  server.start();
+  std::string received;
+  auto page = std::make_shared<WsClient>(io, server.port(), "/ws?token=0123456789abcdef");
+  page->start(
+      [&](bool ok) {
+        ASSERT_TRUE(ok);
+        page->send("hi");
+      },
+      [&](const std::string& text) {
+        received = text;
+        server.stop();  // on the io_context's thread, a page still open
+        page->send("after stop");
+      });
+  // Ends once the stopped server's connections closed; bounded in any case.
+  io.run_for(std::chrono::seconds(20));
+  EXPECT_EQ(received, "echo hi");
+  EXPECT_EQ(handled_on, std::this_thread::get_id());
+  EXPECT_EQ(messages, 1);
+  EXPECT_EQ(server.clients(), 0U);
+  io.restart();
+  int answers = 0;
+  bool opened = false;
+  auto late = std::make_shared<WsClient>(io, server.port(), "/ws?token=0123456789abcdef");
+  late->start(
+      [&](bool ok) {
+        ++answers;
+        opened = ok;
+      },
+      {});
+  io.run_for(std::chrono::seconds(20));
+  EXPECT_EQ(answers, 1);
+  EXPECT_FALSE(opened);
 }
 
 TEST(WebRosterToken, TheTokenIsTheFileFirstLineAndAMissingFileIsALocatedError) {

@@ -13,6 +13,10 @@
 #include <string_view>
 #include <vector>
 
+namespace boost::asio {
+class io_context;  // Boost.Asio's; declared here so that this header stays cheap
+}  // namespace boost::asio
+
 namespace rapteam::web {
 
 /// One static file a server ships: `path` without the leading slash ("chief.html").
@@ -41,7 +45,8 @@ struct ServerOptions {
 /// Identifies one open WebSocket (one page); never reused within a server.
 using ClientId = std::uint64_t;
 
-/// Called on the server's own thread, one at a time, in the order things happened.
+/// Called on the server's thread (its own, or the thread that runs the io_context it was given),
+/// one at a time, in the order things happened; never after stop().
 struct Handlers {
   /// A signed-in page opened its WebSocket.
   std::function<void(ClientId)> opened;
@@ -51,8 +56,11 @@ struct Handlers {
   std::function<void(ClientId)> closed;
 };
 
-/// The server runs one io_context on one thread of its own; the handlers run there, and so do
-/// the tasks given to post() and every(). send() and broadcast() may be called from any thread.
+/// The server runs on one io_context: by default one of its own, on one thread of its own; or,
+/// constructed with one, on a program's (a proxy's: `rapteam proxy` runs its proxies and their
+/// web pages on one io_context), whose thread is then the server's thread. The handlers run
+/// there, and so do the tasks given to post() and every(). send() and broadcast() may be called
+/// from any thread.
 ///
 /// Sign-in: an HTTP request is served only if its query carries `token=TOKEN` or its cookie
 /// `rapteam_token` does (a page signed in by URL gets the cookie, so that its scripts load);
@@ -61,6 +69,11 @@ struct Handlers {
 class Server {
  public:
   Server(ServerOptions options, std::vector<Asset> assets, Handlers handlers);
+  /// A server on `io` (which must outlive every handler the server queued on it: destroy the
+  /// io_context after the server, as its owner does when it returns). start() starts no thread;
+  /// stop() and the destructor must run on io's thread or while io is not running.
+  Server(ServerOptions options, std::vector<Asset> assets, Handlers handlers,
+         boost::asio::io_context& io);
   ~Server();
   Server(const Server&) = delete;
   Server& operator=(const Server&) = delete;
@@ -68,7 +81,9 @@ class Server {
   /// Binds and listens, then serves on the server's thread. Throws std::runtime_error naming the
   /// address when it cannot bind.
   void start();
-  /// Closes every connection and joins the thread. Idempotent; the destructor calls it.
+  /// Closes the listener and every connection (pages and HTTP requests alike), and with a thread
+  /// of its own joins it. After it no handler and no task of post() or every() runs. Idempotent;
+  /// the destructor calls it.
   void stop();
 
   [[nodiscard]] std::uint16_t port() const;
@@ -92,6 +107,8 @@ class Server {
   struct Impl;  // server.cpp's (named here so that its sessions can refer to it)
 
  private:
+  Server(ServerOptions options, std::vector<Asset> assets, Handlers handlers,
+         boost::asio::io_context* io);
   std::shared_ptr<Impl> impl_;
 };
 
