@@ -187,6 +187,7 @@ struct Proxy::Impl {
   }
   std::vector<Message> outbox;
   std::vector<Action> actions;
+  std::vector<Message> observed;  // what the input being handled sent, for the observer
 };
 
 void Proxy::Hooks::send(Message message) {
@@ -195,6 +196,9 @@ void Proxy::Hooks::send(Message message) {
     return;
   }
   message.from = proxy_.config_.id;
+  if (proxy_.services_.observer != nullptr) {
+    impl.observed.push_back(message);
+  }
   if (proxy_.services_.journal == nullptr) {
     // Nothing to commit first: sent at once, as the rules make it.
     proxy_.services_.transport.send(std::move(message));
@@ -302,6 +306,7 @@ void Proxy::start() {
     }
     act();
   }
+  impl_->observed.clear();  // the observer hears of inputs handled from now on
 }
 
 void Proxy::recover(JournalContents contents) {
@@ -368,6 +373,11 @@ void Proxy::run(Event event) {
     }
   }
   act();
+  if (services_.observer != nullptr) {
+    std::vector<Message> sent = std::move(impl.observed);
+    impl.observed.clear();
+    services_.observer->handled(event, sent);
+  }
 }
 
 void Proxy::act() {

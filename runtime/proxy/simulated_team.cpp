@@ -28,7 +28,9 @@ std::unique_ptr<Proxy> SimulatedTeam::make_proxy(std::size_t index,
   journals_[index] = options_.journals ? options_.journals(spec) : nullptr;
   ProxyConfig config{spec.id, context_, options_.params, options_.capabilities};
   return std::make_unique<Proxy>(
-      std::move(config), ProxyServices{executor_, transport_, *log_, journals_[index].get()},
+      std::move(config),
+      ProxyServices{executor_, transport_, *log_, journals_[index].get(),
+                    options_.observers ? options_.observers(spec) : nullptr},
       std::move(adapter));
 }
 

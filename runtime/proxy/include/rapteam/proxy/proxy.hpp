@@ -40,7 +40,19 @@ struct ProxyConfig {
   std::shared_ptr<const allocation::CapabilityModel> capabilities;  ///< null: the roster's
 };
 
-/// The seams a proxy is given: time and timers, the network, the log, and optionally a journal.
+/// Told of every input a proxy handled (its rules fired, its state settled, its effects acted):
+/// what a live view of the team (rapteam::web's team view) or a trace is fed by.
+class EventObserver {
+ public:
+  virtual ~EventObserver() = default;
+  /// On the proxy's executor, right after `event` was handled; `sent` are the messages its
+  /// handling sent, in order. Never called for the inputs a journal replays at start(). May read
+  /// the proxy's queries; must not call into the proxy otherwise.
+  virtual void handled(const Event& event, const std::vector<Message>& sent) = 0;
+};
+
+/// The seams a proxy is given: time and timers, the network, the log, and optionally a journal
+/// and an observer.
 struct ProxyServices {
   Executor& executor;
   Transport& transport;
@@ -49,6 +61,8 @@ struct ProxyServices {
   /// acts on it, and start() first recovers what it holds (docs/journal.md). Must outlive the
   /// proxy.
   EventJournal* journal = nullptr;
+  /// Null: nobody watches. Must outlive the proxy.
+  EventObserver* observer = nullptr;
 };
 
 class Proxy {

@@ -33,6 +33,9 @@ struct SimulatedTeamOptions {
   /// when the team is built and again for each restart(), so that a restarted proxy reads the
   /// same journal anew.
   std::function<std::unique_ptr<EventJournal>(const top::RapSpec&)> journals;
+  /// Null, or the observer of each RAP's proxy (ProxyServices::observer; null for none), which
+  /// must outlive the team.
+  std::function<EventObserver*(const top::RapSpec&)> observers;
 };
 
 class SimulatedTeam {
