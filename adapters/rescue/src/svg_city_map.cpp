@@ -17,6 +17,7 @@ constexpr std::string_view kRefugeColour = "#2fa86a";
 // Fire brigades are drawn in cyan, a hue no building state uses: red would read as a building in
 // inferno (or a burning one), the very thing a brigade is sent to.
 constexpr std::string_view kBrigadeColour = "#00c8e6";
+constexpr std::string_view kCameraColour = "#d000d0";
 constexpr std::string_view kStreetColour = "#f2f2f2";
 constexpr std::string_view kBlockColour = "#e1e1dc";
 
@@ -158,6 +159,19 @@ void write_city_map_svg(std::ostream& out, const Simulation& sim, const CityMapO
     out << "</g>\n";
   }
 
+  if (options.camera_frame) {
+    // What the camera sees now, clipped to the city (a frame may reach past its edge).
+    const CityRect& f = *options.camera_frame;
+    const double x0 = std::clamp(f.xmin, 0.0, city.width_m());
+    const double x1 = std::clamp(f.xmax, 0.0, city.width_m());
+    const double y0 = std::clamp(f.ymin, 0.0, city.height_m());
+    const double y1 = std::clamp(f.ymax, 0.0, city.height_m());
+    out << "<rect id=\"camera-frame\" x=\"" << px(x0) << "\" y=\"" << py(y1) << "\" width=\""
+        << len(x1 - x0) << "\" height=\"" << len(y1 - y0) << "\" fill=\"none\" stroke=\""
+        << kCameraColour << "\" stroke-width=\"2\" stroke-dasharray=\"6 3\"><title>the camera's "
+        << "frame</title></rect>\n";
+  }
+
   if (options.show_legend) {
     const double top = kHeader + map_h + 10;
     double x = 8;
@@ -181,6 +195,9 @@ void write_city_map_svg(std::ostream& out, const Simulation& sim, const CityMapO
     swatch("#ff4fa3", "found", top + 22);
     swatch("#22c322", "rescued", top + 22);
     swatch("#000000", "dead", top + 22);
+    if (options.camera_frame) {
+      swatch(kCameraColour, "camera's frame", top + 22);
+    }
   }
   svg::end_document(out);
 }

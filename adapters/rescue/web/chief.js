@@ -12,6 +12,7 @@
   const api = rapteam.connect((m) => {
     if (m.type === 'state') {
       last = m;
+      window.rapteamState = m;  // the last state received: for tests and the browser's console
       received = performance.now();
       draw(m);
     }

@@ -138,6 +138,14 @@ std::optional<camera::Frame> CityCamera::frame() const {
   return director_->last()->result.frame;
 }
 
+std::optional<camera::Box> CityCamera::frame_box() const {
+  const auto seen = frame();
+  if (!seen) {
+    return std::nullopt;
+  }
+  return camera::frame_box(director_->options().camera, *seen);
+}
+
 bool CityCamera::sees(rescue::BuildingId building) const {
   const auto seen = frame();
   if (!seen) {

@@ -185,6 +185,7 @@ TeamRun::TeamRun(ScenarioFile file, TeamRunOptions options)
     // The console's "last messages": every delivery, as the team view shows it.
     messages_ = std::make_unique<web::MessageLog>();
     web_chief_->set_world(sim_.get(), team_.get(), messages_.get());
+    web_chief_->set_camera(camera_.get());
   }
   team_->transport().on_delivery([this](const Message& m) {
     if (const auto* pass = std::get_if<msg::AllocationPass>(&m.body)) {

@@ -278,6 +278,22 @@ void WebChief::publish(bool over) {
     std::ostringstream map;
     rescue::CityMapOptions map_options;
     map_options.width_px = 640;
+    // The camera's frame (the director's latest), in the city's metres, and drawn on the map.
+    const auto frame = camera_ != nullptr ? camera_->frame_box() : std::nullopt;
+    if (frame) {
+      const camera::Frame f = *camera_->frame();
+      j["camera"] = {{"x", f.x},
+                     {"y", f.y},
+                     {"z", f.z},
+                     {"xmin", frame->xmin},
+                     {"ymin", frame->ymin},
+                     {"xmax", frame->xmax},
+                     {"ymax", frame->ymax}};
+      map_options.camera_frame =
+          rescue::CityRect{frame->xmin, frame->ymin, frame->xmax, frame->ymax};
+    } else {
+      j["camera"] = nullptr;
+    }
     rescue::write_city_map_svg(map, *sim_, map_options);
     j["map"] = map.str();
     const auto& s = sim_->score();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <ostream>
 #include <span>
 #include <string>
@@ -9,6 +10,14 @@
 
 namespace rapteam::rescue {
 
+/// A rectangle of the city, in metres (x east, y north).
+struct CityRect {
+  double xmin = 0;
+  double ymin = 0;
+  double xmax = 0;
+  double ymax = 0;
+};
+
 /// How to draw the city map.
 struct CityMapOptions {
   double width_px = 1200.0;  ///< the map is scaled to this width; the height follows
@@ -17,6 +26,9 @@ struct CityMapOptions {
   bool show_units = true;
   bool show_civilians = true;
   bool show_legend = true;
+  /// The camera's frame (the camera over the city, docs/rescue.md): a dashed magenta outline,
+  /// `id="camera-frame"`, clipped to the city and drawn on top of everything else. None: no frame.
+  std::optional<CityRect> camera_frame;
 };
 
 /// Writes the city as it is now as a standalone SVG document: buildings coloured by fire state

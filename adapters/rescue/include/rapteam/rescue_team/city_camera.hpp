@@ -80,6 +80,9 @@ class CityCamera final : public FireWatcher {
 
   /// The director's latest frame, if a period ran.
   [[nodiscard]] std::optional<camera::Frame> frame() const;
+  /// What the director's latest frame covers of the city, in metres (camera::frame_box), if a
+  /// period ran.
+  [[nodiscard]] std::optional<camera::Box> frame_box() const;
   /// Whether `building`'s centre is inside the director's latest frame.
   [[nodiscard]] bool sees(rescue::BuildingId building) const;
   /// The director (null before its adapter was made, or without one) and the simulated camera.

@@ -24,6 +24,7 @@
 #include <rapteam/rescue/simulation.hpp>
 #include <rapteam/rescue_team/capability_model.hpp>
 #include <rapteam/rescue_team/chief.hpp>
+#include <rapteam/rescue_team/city_camera.hpp>
 #include <rapteam/rescue_team/role_journal.hpp>
 #include <rapteam/web/server.hpp>
 #include <rapteam/web/team_view.hpp>
@@ -61,6 +62,8 @@ class WebChief final : public RapAdapter, public InteractiveRap {
   /// What the pages show besides his tasks: the city and the team. Both must outlive him.
   void set_world(const rescue::Simulation* sim, proxy::SimulatedTeam* team,
                  const web::MessageLog* messages);
+  /// The camera over the city, whose frame the map shows (null: none). Must outlive him.
+  void set_camera(const CityCamera* camera) { camera_ = camera; }
   /// As SimulatedChief::set_watcher.
   void set_watcher(FireWatcher* watcher) { watcher_ = watcher; }
 
@@ -105,6 +108,7 @@ class WebChief final : public RapAdapter, public InteractiveRap {
   const rescue::Simulation* sim_ = nullptr;
   proxy::SimulatedTeam* team_ = nullptr;
   const web::MessageLog* messages_ = nullptr;
+  const CityCamera* camera_ = nullptr;
   std::vector<Task> pending_;
   std::deque<std::string> notices_;
   std::deque<Decision> decisions_;
