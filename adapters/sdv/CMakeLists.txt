@@ -27,10 +27,11 @@ target_link_libraries(rapteam_sdv PUBLIC rapteam::core
 # instruction set its clones are built for: no fused multiply-add (src/convolution.hpp).
 set_source_files_properties(src/convolution.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
-add_library(rapteam_sdv_cli STATIC cli/sdv_command.cpp cli/vote_command.cpp cli/vote_server.cpp)
+add_library(rapteam_sdv_cli STATIC cli/sdv_command.cpp cli/vote_command.cpp cli/vote_server.cpp
+  cli/vote_json.cpp)
 target_include_directories(rapteam_sdv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
 target_link_libraries(rapteam_sdv_cli PUBLIC rapteam::command rapteam::sdv rapteam::web
-  PRIVATE nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json)
 # The voting page (issue 15): plain HTML and JS, compiled in.
 rapteam_embed_web_assets(rapteam_sdv_cli FUNCTION vote_pages BASE ${CMAKE_CURRENT_SOURCE_DIR}/web
   FILES vote.html vote.js)

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <rapteam/sdv/store.hpp>
+#include <rapteam/sdv_cli/vote_json.hpp>
 #include <rapteam/sdv_cli/vote_server.hpp>
 #include <rapteam/web/assets.hpp>
 
@@ -23,18 +24,8 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::size_t kMaxVoterName = 40;
 constexpr std::size_t kRanked = 50;
 constexpr std::size_t kPlotted = 200;  // voters whose scores the history keeps per period
-
-bool valid_name(const std::string& name) {
-  if (name.empty() || name.size() > kMaxVoterName) {
-    return false;
-  }
-  return std::all_of(name.begin(), name.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_' || c == '.';
-  });
-}
 
 }  // namespace
 
@@ -94,19 +85,7 @@ struct VoteServer::State {
     return j.dump();
   }
 
-  json ranking() const {
-    auto out = json::array();
-    for (const auto& [voter, score] : crowd->leadership().ranking()) {
-      if (out.size() >= kRanked) {
-        break;
-      }
-      out.push_back({{"voter", voter},
-                     {"low_pass", score.low_pass},
-                     {"moving_average", score.moving_average},
-                     {"images", score.images_voted}});
-    }
-    return out;
-  }
+  json ranking() const { return ranking_json(crowd->leadership(), kRanked); }
 
   void refuse(web::ClientId client, const std::string& why) {
     refused.fetch_add(1);
@@ -121,7 +100,7 @@ struct VoteServer::State {
     }
     const std::string type = j["type"];
     if (type == "join") {
-      if (!j.contains("voter") || !j["voter"].is_string() || !valid_name(j["voter"])) {
+      if (!j.contains("voter") || !j["voter"].is_string() || !valid_voter_name(j["voter"])) {
         refuse(client, "a voter's name is 1 to 40 letters, digits, '-', '_' or '.'");
         return;
       }
@@ -177,38 +156,7 @@ struct VoteServer::State {
     batch = json::array();
   }
 
-  json regions_json(const sdv::Consensus& c) const {
-    auto regions = json::array();
-    std::vector<json> runs(c.regions.size() + 1, json::array());
-    for (int r = 0; r < c.rows; ++r) {
-      int c0 = 0;
-      while (c0 < c.cols) {
-        const int label = c.labels[static_cast<std::size_t>(r * c.cols + c0)];
-        int c1 = c0;
-        while (c1 + 1 < c.cols &&
-               c.labels[static_cast<std::size_t>(r * c.cols + c1 + 1)] == label) {
-          ++c1;
-        }
-        if (label > 0 && static_cast<std::size_t>(label) < runs.size()) {
-          runs[static_cast<std::size_t>(label)].push_back({r, c0, c1});
-        }
-        c0 = c1 + 1;
-      }
-    }
-    for (const auto& region : c.regions) {
-      regions.push_back({{"label", region.label},
-                         {"votes", region.votes},
-                         {"area", region.area},
-                         {"runs", std::move(runs[static_cast<std::size_t>(region.label)])}});
-    }
-    return {{"type", "consensus"},
-            {"period", period},
-            {"cols", c.cols},
-            {"rows", c.rows},
-            {"regions", std::move(regions)},
-            {"majority", c.majority ? json(*c.majority) : json()},
-            {"collaboration", c.collaboration}};
-  }
+  json regions_json(const sdv::Consensus& c) const { return consensus_json(c, period); }
 
   void live_consensus() {
     if (!changed || crowd->session() == nullptr || crowd->session()->voters() == 0) {

@@ -110,6 +110,8 @@
       open = m.open;
     }
     if (m.type === 'period') {
+      // A crowd RAP's proxy asks a new question each period (the role it was given).
+      if (m.question) document.getElementById('question').textContent = m.question;
       rapteam.clear(document.getElementById('votels'));
       rapteam.clear(document.getElementById('regions'));
       votels.clear();
