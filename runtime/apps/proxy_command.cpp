@@ -44,6 +44,9 @@
 #include "proxy_journal.hpp"
 #include "proxy_network.hpp"
 #include "proxy_team_view.hpp"
+#if RAPTEAM_WITH_SDV
+#include "proxy_crowd_page.hpp"
+#endif
 
 namespace rapteam::cli {
 
@@ -66,12 +69,13 @@ struct ProxyCommandOptions {
   std::string keys;        // --transport tcp: the folder `rapteam keys` wrote
   bool plain_tcp = false;  // --plain-tcp-for-loopback-benchmarks
   double failure_time = to_seconds(net::ReliableParams{}.failure_time);
-  ProxyJournalOptions journal;   // --journal FILE (proxy_journal.hpp)
-  double fault_drop = 0.0;       // --fault-drop: for tests
-  double fault_duplicate = 0.0;  // --fault-duplicate
-  std::uint64_t fault_seed = 1;  // --fault-seed
-  std::optional<double> epoch;   // --epoch: the team's clock epoch, Unix seconds
-  TeamViewOptions web;           // --web-port, --web-address, --web-token-file
+  ProxyJournalOptions journal;                  // --journal FILE (proxy_journal.hpp)
+  double fault_drop = 0.0;                      // --fault-drop: for tests
+  double fault_duplicate = 0.0;                 // --fault-duplicate
+  std::uint64_t fault_seed = 1;                 // --fault-seed
+  std::optional<double> epoch;                  // --epoch: the team's clock epoch, Unix seconds
+  TeamViewOptions web;                          // --web-port, --web-address, --web-token-file
+  std::optional<std::uint16_t> crowd_web_port;  // --crowd-web-port: the crowd RAPs' voting pages
 
   NetworkOptions network() const {
     return {roster,
@@ -352,6 +356,17 @@ int run_proxies(const ProxyCommandOptions& o,
     return command::kExitFailed;
   }
 
+  // The team view (--web-port) is fed by the proxies' events: its observers exist before them,
+  // and it outlives them.
+  std::unique_ptr<ProxyTeamView> team_view;
+  if (o.web.port) {
+    try {
+      team_view = std::make_unique<ProxyTeamView>(o.web, *roster_ptr, o.proxies, executor, io);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rapteam proxy: error: --web-port: %s\n", e.what());
+      return command::kExitFailed;
+    }
+  }
   std::vector<Running> running;
   for (const auto& id : o.proxies) {
     const top::RapSpec& spec = *roster_ptr->find_rap(id);
@@ -372,7 +387,9 @@ int run_proxies(const ProxyCommandOptions& o,
     config.team = team;
     r.journal = open_proxy_journal(o.journal, id, *team);
     r.proxy = std::make_unique<proxy::Proxy>(
-        std::move(config), proxy::ProxyServices{executor, *r.transport, log, r.journal.get()},
+        std::move(config),
+        proxy::ProxyServices{executor, *r.transport, log, r.journal.get(),
+                             team_view ? team_view->observer(id) : nullptr},
         std::move(adapter));
     running.push_back(std::move(r));
   }
@@ -470,16 +487,51 @@ int run_proxies(const ProxyCommandOptions& o,
                                               network.tcp->local_endpoint(r.proxy->id())->str())
                                 : std::string()));
   }
-  std::unique_ptr<ProxyTeamView> team_view;  // destroyed before the proxies it reads
-  if (o.web.port) {
+  if (team_view) {
     try {
-      team_view = std::make_unique<ProxyTeamView>(o.web, *roster_ptr->find_rap(o.proxies.front()),
-                                                  *running.front().proxy, executor, std::cerr);
+      std::vector<const proxy::Proxy*> shown;
+      for (const auto& r : running) {
+        shown.push_back(r.proxy.get());
+      }
+      team_view->serve(shown, std::cerr);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "rapteam proxy: error: --web-port: %s\n", e.what());
       return command::kExitFailed;
     }
   }
+#if RAPTEAM_WITH_SDV
+  // The voting page of every crowd RAP run here (--crowd-web-port), on the proxies' io_context;
+  // destroyed before the proxies, whose RAPs they listen to.
+  std::vector<std::unique_ptr<ProxyCrowdPage>> crowd_pages;
+  if (o.crowd_web_port) {
+    std::vector<Running*> crowds;
+    for (auto& r : running) {
+      if (dynamic_cast<sdv_adapter::CrowdRap*>(r.proxy->adapter()) != nullptr) {
+        crowds.push_back(&r);
+      }
+    }
+    if (crowds.empty()) {
+      usage("--crowd-web-port: no --proxy here is a crowd RAP (Adapter=\"sdv.crowd\")");
+    }
+    if (crowds.size() > 1 && *o.crowd_web_port != 0) {
+      usage(
+          fmt::format("--crowd-web-port {}: {} crowd RAPs run here and each needs a port of its "
+                      "own: give 0 (free ports, each printed)",
+                      *o.crowd_web_port, crowds.size()));
+    }
+    try {
+      for (Running* r : crowds) {
+        crowd_pages.push_back(std::make_unique<ProxyCrowdPage>(
+            CrowdPageOptions{o.web.address, *o.crowd_web_port},
+            *roster_ptr->find_rap(r->proxy->id()),
+            *dynamic_cast<sdv_adapter::CrowdRap*>(r->proxy->adapter()), executor, io, std::cerr));
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rapteam proxy: error: --crowd-web-port: %s\n", e.what());
+      return command::kExitFailed;
+    }
+  }
+#endif
   double last_sense = 0.0;
   for (auto& s : senses) {
     last_sense = std::max(last_sense, s.at);
@@ -609,11 +661,20 @@ void add_proxy_command(CLI::App& app, std::shared_ptr<const proxy::AdapterRegist
                   "Seconds a shutdown waits for the proxies' last messages (default 0.5)")
       ->check(CLI::Range(0.0, 60.0));
   cmd->add_option("--web-port", options->web.port,
-                  "Serve the read-only team view of the first --proxy on this port (0: any free "
-                  "port; its address is printed)")
+                  "Serve the read-only team view of every --proxy on this port, on the proxies' "
+                  "io_context (0: any free port; each view's address is printed: "
+                  "team.html?proxy=ID)")
       ->check(CLI::Range(0, 65535));
+#if RAPTEAM_WITH_SDV
+  cmd->add_option("--crowd-web-port", options->crowd_web_port,
+                  "Serve the voting page of the crowd RAP (Adapter=\"sdv.crowd\") run here on "
+                  "this port, on the proxies' io_context (0: any free port; its address is "
+                  "printed); its token is the crowd RAP's roster <Web TokenFile>, else a new one")
+      ->check(CLI::Range(0, 65535));
+#endif
   cmd->add_option("--web-address", options->web.address,
-                  "--web-port: the address it listens on (loopback unless told)")
+                  "--web-port, --crowd-web-port: the address they listen on (loopback unless "
+                  "told)")
       ->capture_default_str();
   cmd->add_option("--web-token-file", options->web.token_file,
                   "--web-port: the file whose first line is its token (default: the RAP's roster "

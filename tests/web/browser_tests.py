@@ -49,6 +49,9 @@ def test_chief_assigns(args, browser):
         distance = browser.js(
             "return document.querySelector('.task tr[data-brigade] td:nth-child(2)').textContent;")
         assert distance.endswith(" m") or distance == "?", distance
+        # A scenario without a camera: the state says so and the map draws no frame.
+        assert browser.js("return window.rapteamState.camera === null;")
+        assert browser.js("return document.getElementById('camera-frame') === null;")
         shot(args, browser, "web-chief.png")
         browser.js("document.querySelector('.task[data-task=\"' + arguments[0] + '\"] "
                    "tr[data-brigade=\"' + arguments[1] + '\"] button.assign').click();", task, brigade)
@@ -177,6 +180,34 @@ def test_team_view_shows_plans_and_holders(args, browser):
         run.stop()
 
 
+SCENARIOS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "plans", "rescue",
+                         "scenarios")
+
+
+def test_chief_map_shows_camera_frame(args, browser):
+    """With a camera over the city (the scenario's <Camera>), the state the console receives
+    carries the director's latest frame, inside the city, and the map draws it."""
+    run = Program([args.rapteam, "run", os.path.join(SCENARIOS, "city-camera.xml"),
+                   "--chief=web", "--no-db", "--steps", "200", "--pace", "0.05"])
+    try:
+        browser.get(run.address(CHIEF_URL))
+        frame = wait_for(lambda: browser.js(
+            "const s = window.rapteamState; return s && s.camera ? s.camera : null;"),
+            WAIT, "the camera's frame in the console's state")
+        assert 0 <= frame["x"] <= 2500 and 0 <= frame["y"] <= 1000, frame
+        assert 25 <= frame["z"] <= 100, frame
+        # A 4:3 frame of size z is 4z x 3z m around its centre.
+        assert abs(frame["xmax"] - frame["xmin"] - 4 * frame["z"]) < 1e-6, frame
+        assert abs(frame["ymax"] - frame["ymin"] - 3 * frame["z"]) < 1e-6, frame
+        assert abs((frame["xmin"] + frame["xmax"]) / 2 - frame["x"]) < 1e-6, frame
+        wait_for(lambda: browser.js(
+            "const r = document.querySelector('#map #camera-frame');"
+            "return r && Number(r.getAttribute('width')) > 0;"), WAIT, "the frame on the map")
+        shot(args, browser, "web-chief-camera.png")
+    finally:
+        run.stop()
+
+
 PROXY_PLANS = """<TeamPlanTemplate Name="Fight Fire">
   <Team><Id Name="Response Team"></Id></Team>
   <Precondition><Key Name="location" Type="Input"></Key><Key Name="extinguished" Value="False"></Key></Precondition>
@@ -211,7 +242,8 @@ def test_proxy_serves_its_team_view(args, browser):
                        "--duration", str(2 * WAIT),
                        "--sense", "0.2:brigade-1:Fire:b3:location=b3,extinguished=false"])
         try:
-            address = run.address(r"http://127\.0\.0\.1:\d+/team\.html\?token=\S+")
+            address = run.address(
+                r"http://127\.0\.0\.1:\d+/team\.html\?proxy=brigade-1&token=\S+")
             assert token not in "".join(run.lines), "the roster's token was printed"
             base = address.split("?")[0]
             assert http_status(base + "?token=0123456789abcdef") == 401
@@ -234,6 +266,123 @@ def test_proxy_serves_its_team_view(args, browser):
                                         if (m.type === 'refused') done(m.message); };
                 setTimeout(() => done(null), 20000);""", "args": [token]})
             assert refused == "the team view is read-only", refused
+        finally:
+            run.stop()
+
+
+def proxy_team(tmp, rosters_extra=""):
+    os.mkdir(os.path.join(tmp, "plans"))
+    with open(os.path.join(tmp, "plans", "fight.xml"), "w") as f:
+        f.write(PROXY_PLANS)
+    with open(os.path.join(tmp, "team.xml"), "w") as f:
+        f.write('<Roster><Team Name="Response Team" MaxAsked="100%" RecirculationDelay="1"/>'
+                '<Rap Id="brigade-1" Kind="agent" Adapter="scripted" Capacity="1">'
+                '<Member Team="Response Team"/><Capability Name="FightFire" Value="0.9"/></Rap>'
+                '<Rap Id="brigade-2" Kind="agent" Adapter="scripted" Capacity="1">'
+                '<Member Team="Response Team"/><Capability Name="FightFire" Value="0.6"/></Rap>'
+                + rosters_extra + '</Roster>')
+
+
+def test_proxy_team_view_of_each_proxy(args, browser):
+    """`rapteam proxy --web-port` serves the view of every proxy it runs (team.html?proxy=ID),
+    fed by its events: the last messages show, and a plan that starts later appears on the open
+    page without a reload; a proxy not run there is refused with a did-you-mean."""
+    with tempfile.TemporaryDirectory() as tmp:
+        proxy_team(tmp)
+        run = Program([args.rapteam, "proxy", "--roster", os.path.join(tmp, "team.xml"),
+                       "--plans", os.path.join(tmp, "plans"), "--proxy", "brigade-1",
+                       "--proxy", "brigade-2", "--transport", "memory", "--web-port", "0",
+                       "--duration", str(2 * WAIT),
+                       "--sense", "0.2:brigade-1:Fire:b3:location=b3,extinguished=false",
+                       "--sense", "4:brigade-1:Fire:b4:location=b4,extinguished=false"])
+        try:
+            run.address(r"team view of brigade-1: http://127\.0\.0\.1:\d+/team\.html\?proxy=brigade-1&token=[0-9a-f]+")
+            url = run.address(r"http://127\.0\.0\.1:\d+/team\.html\?proxy=brigade-2&token=[0-9a-f]+")
+            browser.get(url)
+            wait_for(lambda: browser.text("#proxy") == "brigade-2", WAIT, "brigade-2's view")
+            links = browser.js("return [...document.querySelectorAll('#proxies a')].map(a => a.dataset.proxy);")
+            assert links == ["brigade-1", "brigade-2"], links
+            plan = wait_for(lambda: browser.js(
+                "const r = [...document.querySelectorAll('#plans tbody tr')]"
+                ".find(r => r.dataset.plan === 'Fight Fire[location=b3]');"
+                "return r ? r.dataset.plan : null;"), WAIT, "brigade-2's plan of b3")
+            assert plan
+            messages = wait_for(lambda: browser.text("#messages"), WAIT, "brigade-2's last messages")
+            assert "brigade-1 -> brigade-2" in messages, messages
+            # b4 burns at 4 s: brigade-2's proxy hears of it, and the open page is sent the change.
+            wait_for(lambda: browser.js(
+                "return [...document.querySelectorAll('#plans tbody tr')]"
+                ".some(r => r.dataset.plan === 'Fight Fire[location=b4]');"), WAIT,
+                "the plan of b4, pushed to the open page")
+            browser.get(url.replace("proxy=brigade-2", "proxy=brigade-3"))
+            refusal = wait_for(lambda: browser.js(
+                "const r = document.getElementById('refusal'); return r.hidden ? null : r.textContent;"),
+                WAIT, "the refusal of a proxy not run here")
+            assert "no proxy 'brigade-3' runs here; did you mean 'brigade-1'?" in refusal, refusal
+        finally:
+            run.stop()
+
+
+CROWD_PLANS = """<TeamPlanTemplate Name="Decide Direction">
+  <Team><Id Name="Response Team"/></Team>
+  <Precondition Class="Step"><Key Name="step" Type="Input"/><Key Name="decided" Value="false"/></Precondition>
+  <Postcondition Type="achieved" Class="Consensus"><Key Name="decided" Value="true"/></Postcondition>
+  <Role Name="DecideDirection" Priority="0.9"/>
+</TeamPlanTemplate>
+"""
+
+
+def test_crowd_proxy_serves_its_voting_page(args, browser):
+    """`rapteam proxy --crowd-web-port 0` serves the voting page of the crowd RAP it runs, signed
+    in with the crowd's roster <Web TokenFile>: the period its proxy opened for the role shows
+    with its question, a click is a vote the crowd RAP counts, and the votel reaches a second
+    page."""
+    token = "cr0wd0v0ters0token"
+    with tempfile.TemporaryDirectory() as tmp:
+        with open(os.path.join(tmp, "crowd.token"), "w") as f:
+            f.write(token + "\n")
+        proxy_team(tmp, '<Rap Id="audience" Kind="person" Adapter="sdv.crowd">'
+                        '<Member Team="Response Team"/><Capability Name="DecideDirection" Value="1"/>'
+                        '<Parameter Name="period" Value="' + str(2 * WAIT) + '"/>'
+                        '<Web TokenFile="crowd.token"/></Rap>')
+        with open(os.path.join(tmp, "plans", "decide.xml"), "w") as f:
+            f.write(CROWD_PLANS)
+        run = Program([args.rapteam, "proxy", "--roster", os.path.join(tmp, "team.xml"),
+                       "--plans", os.path.join(tmp, "plans"), "--proxy", "audience",
+                       "--transport", "memory", "--crowd-web-port", "0",
+                       "--duration", str(3 * WAIT),
+                       "--sense", "0.2:audience:Step:s1:step=1,decided=false"])
+        try:
+            address = run.address(r"voting page of audience: http://127\.0\.0\.1:\d+/vote\.html\?token=\S+")
+            assert token not in "".join(run.lines), "the roster's token was printed"
+            base = address.split(": ", 1)[1].split("?")[0]
+            assert http_status(base + "?token=0123456789abcdef") == 401
+            url = base + "?token=" + token
+            first = browser.handle()
+            browser.get(url)
+            question = wait_for(lambda: (browser.text("#question") or "").startswith("DecideDirection")
+                                and browser.text("#question"), WAIT, "the crowd's question")
+            assert "Decide Direction[step=1]" in question, question
+            assert "left to vote" in wait_for(lambda: browser.text("#countdown"), WAIT, "the countdown")
+            second = browser.new_tab()
+            browser.switch(second)
+            browser.get(url)
+            wait_for(lambda: (browser.text("#question") or "").startswith("DecideDirection"), WAIT,
+                     "the second page")
+            browser.switch(first)
+            voter = browser.js("return document.getElementById('voter').value;")
+            browser.click("#board")
+            wait_for(lambda: browser.js("return window.rapteamVotes.sent[1];"), WAIT, "the vote")
+            browser.switch(second)
+            wait_for(lambda: browser.js("return window.rapteamVotes.seen[arguments[0]];", voter),
+                     WAIT, "the votel on the second page")
+            wait_for(lambda: browser.js("return document.getElementById('majority') !== null;"),
+                     WAIT, "the majority region on the second page")
+            browser.js("rapteamApi.send({type: 'vote', x: -5, y: 10});")
+            refusal = wait_for(lambda: browser.js(
+                "const r = document.getElementById('refusal'); return r.hidden ? null : r.textContent;"),
+                WAIT, "the refusal of a vote off the image")
+            assert "must lie on the image" in refusal, refusal
         finally:
             run.stop()
 

@@ -1,8 +1,11 @@
 // The team view: a proxy's plans with their members and roles' holders, its allocation tasks,
-// counters, last messages and blackboard, redrawn on every "team" message (read-only).
+// counters, last messages and blackboard, redrawn on every "team" message (read-only). Where a
+// server shows several proxies (`rapteam proxy --web-port`), `?proxy=ID` picks one and a
+// "proxies" message lists them as links.
 'use strict';
 (() => {
   const h = rapteam.html;
+  const shown = new URLSearchParams(location.search).get('proxy');
   function fill(id, rows) {
     const body = document.querySelector('#' + id + ' tbody');
     rapteam.clear(body);
@@ -12,6 +15,17 @@
     }
   }
   rapteam.connect((m) => {
+    if (m.type === 'proxies') {
+      const nav = document.getElementById('proxies');
+      rapteam.clear(nav);
+      for (const id of m.proxies) {
+        const link = h('a', {href: 'team.html?proxy=' + encodeURIComponent(id) + '&token=' +
+            encodeURIComponent(rapteam.token)}, id, nav);
+        link.dataset.proxy = id;
+        if (id === m.shown) link.className = 'shown';
+      }
+      nav.hidden = m.proxies.length < 2;
+    }
     if (m.type !== 'team') return;
     document.getElementById('proxy').textContent = m.proxy;
     document.getElementById('time').textContent = 't = ' + m.time.toFixed(0) + ' s';
@@ -27,5 +41,6 @@
     fill('beliefs', m.beliefs.map((b) => [b.class + ' ' + b.id,
       Object.entries(b.fields).map(([k, v]) => k + '=' + v).join(' ')]));
     document.getElementById('messages').textContent = m.messages.join('\n');
-  }, (api) => api.send({type: 'hello', page: 'team'}));
+  }, (api) => api.send(shown ? {type: 'hello', page: 'team', proxy: shown}
+                                : {type: 'hello', page: 'team'}));
 })();
