@@ -1,5 +1,6 @@
 // A voting period: votes only while open, later votels replace earlier ones, early close.
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -59,6 +60,52 @@ TEST(SdvVotingSession, ClosingEarlyShortensTheVotingTime) {
 TEST(SdvVotingSession, RejectsAPeriodWithoutDuration) {
   EXPECT_THROW(VotingSession(options(), 0.0, 0.0), std::invalid_argument);
   EXPECT_THROW(VotingSession(options(), std::nan(""), 10.0), std::invalid_argument);
+}
+
+// The refreshing form must give exactly the analysis consensus() gives, whatever `out` held:
+// a display reuses one Consensus across refreshes, over ensembles that grow and shrink.
+void expect_same(const Consensus& a, const Consensus& b) {
+  EXPECT_EQ(a.threshold, b.threshold);
+  EXPECT_EQ(a.cut.level, b.cut.level);
+  EXPECT_EQ(a.majority, b.majority);
+  EXPECT_EQ(a.collaboration, b.collaboration);
+  EXPECT_EQ(a.cols, b.cols);
+  EXPECT_EQ(a.rows, b.rows);
+  EXPECT_EQ(a.labels, b.labels);
+  ASSERT_EQ(a.regions.size(), b.regions.size());
+  for (std::size_t i = 0; i < a.regions.size(); ++i) {
+    EXPECT_EQ(a.regions[i].label, b.regions[i].label);
+    EXPECT_EQ(a.regions[i].cells, b.regions[i].cells);
+    EXPECT_EQ(a.regions[i].votes, b.regions[i].votes);
+    EXPECT_EQ(a.regions[i].volume, b.regions[i].volume);
+    EXPECT_EQ(a.regions[i].density_ratio, b.regions[i].density_ratio);
+  }
+}
+
+TEST(SdvVotingSession, TheRefreshingConsensusEqualsTheFreshOneWhateverItHeldBefore) {
+  VotingSession s(options(), 0.0, 60.0);
+  Consensus shown;
+  s.consensus(shown);  // no votes yet: no regions
+  expect_same(shown, s.consensus());
+  EXPECT_TRUE(shown.regions.empty());
+  // Three clusters apart, then everyone moves to one: the reused value had more regions than
+  // the new analysis has, and a stale region or label would show.
+  const Point clusters[] = {{40, 40}, {280, 40}, {160, 200}};
+  for (int i = 0; i < 30; ++i) {
+    const Point c = clusters[i % 3];
+    s.cast("v" + std::to_string(i), {c.x + i % 5, c.y + i % 4}, 1.0 + i * 0.1);
+  }
+  s.consensus(shown);
+  expect_same(shown, s.consensus());
+  EXPECT_EQ(shown.regions.size(), 3u);
+  for (int i = 0; i < 30; ++i) {
+    s.cast("v" + std::to_string(i), {100.0 + i % 3, 120.0 + i % 2}, 10.0 + i * 0.1);
+  }
+  s.consensus(shown);
+  expect_same(shown, s.consensus());
+  EXPECT_EQ(shown.regions.size(), 1u);
+  ASSERT_TRUE(shown.majority.has_value());
+  EXPECT_EQ(shown.region(*shown.majority).votes, 30);
 }
 
 TEST(SdvCrowd, RunsPeriodsOneAtATimeAndKeepsScores) {

@@ -62,6 +62,12 @@ Consensus VotingSession::consensus() const {
   return find_consensus(ensemble_, options_.consensus);
 }
 
+void VotingSession::consensus(Consensus& out) const {
+  // The session's own finder keeps the cut's and the labelling's working memory between calls,
+  // and `out` keeps its label grid and region list: a refresh allocates nothing once warm.
+  finder_.find(ensemble_, options_.consensus, out);
+}
+
 ImageOutcome VotingSession::close(double now) {
   if (closed_) {
     throw VotingClosed("the voting period is already closed");

@@ -59,6 +59,8 @@ class VotingSession {
   /// The consensus of the votels so far.
   [[nodiscard]] Consensus consensus() const;
   /// The same into `out`, reusing its memory: for a display that refreshes every second.
+  /// Whatever `out` held before is replaced entirely. Uses the session's working memory, so two
+  /// threads must not call it on one session at the same time (consensus() above may).
   void consensus(Consensus& out) const;
   [[nodiscard]] const Ensemble& ensemble() const { return ensemble_; }
   /// Voters with a votel.
