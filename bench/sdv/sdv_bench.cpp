@@ -7,6 +7,8 @@
 //   BM_AnalyzeRequest:  analyze_request on the parsed input `rapteam sdv` reads for the same
 //                       crowd (rapteam_sdv_workload N): exactly what the command's elapsed_us
 //                       times.
+//   BM_AnalyzeRequestCold: the same with every cache emptied before each iteration (untimed),
+//                       as the command, which runs it once after a parse, finds them.
 //   BM_ReplaceVoters:   voter replacement alone, by the parser's voter numbers (fourth round).
 //   BM_ReplaceVotersHashed, BM_AnalyzeRequestHashed: replacement by name (hash-tag buckets),
 //                       alone and with the analysis: what the command timed before the fourth
@@ -165,6 +167,29 @@ BENCHMARK(BM_AnalyzeRequest)
     ->RangeMultiplier(10)
     ->Range(100, 1'000'000)
     ->Unit(benchmark::kMicrosecond);
+
+// BM_AnalyzeRequest as the command runs it: once, with nothing of it in the caches. Before each
+// iteration (untimed) 64 MiB is written, more than every cache of this machine, so the request's
+// positions and voter numbers and the analysis's buffers come from memory, as they do in
+// `rapteam sdv`, where the parse has filled the caches with its JSON document since the parser
+// wrote them. The difference from BM_AnalyzeRequest is what cold caches cost (docs/sdv.md).
+void BM_AnalyzeRequestCold(benchmark::State& state) {
+  AnalysisRequest& request = parsed_crowd(static_cast<std::size_t>(state.range(0)));
+  std::vector<std::uint64_t> evict(std::size_t{8} << 20);
+  std::uint64_t round = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::fill(evict.begin(), evict.end(), ++round);
+    benchmark::ClobberMemory();
+    state.ResumeTiming();
+    replace_voters(request);
+    ImageAnalysis analysis = analyze_request(request);
+    benchmark::DoNotOptimize(analysis.in_majority.data());
+  }
+  benchmark::DoNotOptimize(evict.data());
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_AnalyzeRequestCold)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond);
 
 // Voter replacement alone (the part of BM_AnalyzeRequest that the parser did, untimed, before).
 void BM_ReplaceVoters(benchmark::State& state) {
