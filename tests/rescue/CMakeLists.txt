@@ -22,6 +22,7 @@ rapteam_add_test(rapteam_rescue_team_tests
     scenario_file_test.cpp
     capability_model_test.cpp
     team_scenario_test.cpp
+    brigade_water_test.cpp
     city_camera_test.cpp
     chief_test.cpp
     run_store_test.cpp

@@ -196,9 +196,20 @@ Order BrigadeAdapter::next_order() {
   }
   if (role_) {
     if (auto b = bound_building(role_->binding)) {
+      // A role taken with an empty tank: the capability it was taken with counted the empty tank
+      // ("it can still come", capability_model.hpp), so the brigade refills and then comes.
+      // Ordered to the fire dry, it would run out at once and give the role up again, and the
+      // role would go round the other refilling brigades step after step (issue 11).
+      if (water_ <= 0 || (refill_first_ && water_ < tank_)) {
+        refill_first_ = true;
+        refilling_ = true;
+        return rescue::order::Refill{rescue::kNone};
+      }
+      refill_first_ = false;
       return rescue::order::Extinguish{*b, 0};
     }
   }
+  refill_first_ = false;
   if (refilling_ || water_ < params_.refill_below * tank_) {
     refilling_ = true;
     return rescue::order::Refill{rescue::kNone};

@@ -58,8 +58,10 @@ class UnitAdapter : public RapAdapter {
 
 /// A fire brigade: reports the fires it sees (the nearest few) and the fires it sees are out, its
 /// position and water; fights the fire of its role; refills when its tank runs dry (giving the
-/// role up, so that a brigade with water takes over); patrols its strip of the city otherwise, to
-/// find fires ("the fire brigades can search the city", seed 003 section 2).
+/// role up, so that a brigade with water takes over); a role it takes with an empty tank it keeps,
+/// refilling first and coming after (its capability counted the empty tank, capability_model.hpp);
+/// patrols its strip of the city otherwise, to find fires ("the fire brigades can search the
+/// city", seed 003 section 2).
 class BrigadeAdapter final : public UnitAdapter {
  public:
   /// `patrol`: buildings whose entrances it visits in turn while it has nothing to do.
@@ -76,6 +78,7 @@ class BrigadeAdapter final : public UnitAdapter {
   std::size_t next_waypoint_ = 0;
   std::set<rescue::BuildingId> burning_;  // fires reported as burning and not yet seen out
   bool refilling_ = false;
+  bool refill_first_ = false;  // holds a role taken with an empty tank: refills, then goes
   int water_ = 0;
   int tank_ = 0;
 };
