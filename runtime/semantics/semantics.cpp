@@ -96,6 +96,9 @@ void Semantics::settle() {
     changes_.pop_front();
     dispatch(change);
   }
+  if (!rendezvous_due_.empty()) {
+    tell_rendezvous();
+  }
   settling_ = false;
 }
 

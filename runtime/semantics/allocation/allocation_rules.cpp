@@ -168,6 +168,9 @@ void Semantics::pass_on(AllocationTask& task) {
     return;
   }
   const RapId& target = team_.roster().raps()[*choice].id;
+  // The plan's rendezvous teammate, not yet told of the plan (establish): this pass tells it,
+  // with the plan's members, and it joins as a plan-established would have made it join.
+  std::erase(rendezvous_due_, std::pair<std::string, std::size_t>(plan->id, *choice));
   msg::AllocationPass pass{plan->descriptor(), task.role.label, task.level, task.asked, task.round};
   state_.team.note_pass(task.role, *choice, effects_.now());
   const RoleRef role = task.role;
@@ -479,9 +482,19 @@ void Semantics::on_allocation_pass(const RapId& from, const msg::AllocationPass&
     effects_.send(Message{{}, from, msg::PlanEnded{pass.plan.id, *how, {my_id(), from}, {}}});
     return;
   }
-  state::PlanInstance* plan = join(pass.plan, from, false);
+  // The plan's rendezvous teammate may hear of the plan first by this pass, which then stands in
+  // for the plan-established its instantiator did not send (establish): it joins as a member.
+  const top::PlanTemplate* templ = team_.plans().find(pass.plan.template_name);
+  const bool meets_here = templ != nullptr && rendezvous(*templ, pass.plan.id) == state_.me.index;
+  state::PlanInstance* plan = join(pass.plan, from, meets_here);
   if (plan == nullptr) {
     return;
+  }
+  if (meets_here) {
+    check_postconditions(*plan);  // as on a plan-established: it may know the plan is over
+    if (!plan->active()) {
+      return;
+    }
   }
   auto index = plan->role_index(pass.label);
   const top::TeamSpec* team = team_of(*plan);

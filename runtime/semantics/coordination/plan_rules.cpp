@@ -160,13 +160,15 @@ void Semantics::establish(state::PlanInstance& plan) {
     // instantiates this plan (the roster's member list, the same everywhere, indexed by a stable
     // hash of the plan id), is told instead; it becomes a member of each of their instances, so
     // their claims on roles meet there and conflicts are resolved as if the team had been told.
-    // One message per instantiation, and O(1) work, whatever the team's size.
-    const auto& raps = team_.roster().raps();
+    // One message per instantiation, and O(1) work, whatever the team's size. It is sent when
+    // this event is handled (tell_rendezvous), not now: when the plan's first role-allocation
+    // pass goes to that teammate (select starts its ties there), the pass carries the plan and
+    // its members, and the plan-established would tell it nothing new (issue 11).
     const std::size_t meet =
         members[detail::stable_hash(plan.id, plan.plan->team) % members.size()];
     if (meet != state_.me.index) {
-      plan.members.insert(raps[meet].id);
-      effects_.send(Message{{}, raps[meet].id, msg::PlanEstablished{plan.descriptor()}});
+      plan.members.insert(team_.roster().raps()[meet].id);
+      rendezvous_due_.emplace_back(plan.id, meet);
     }
     return;
   }
@@ -181,6 +183,28 @@ void Semantics::establish(state::PlanInstance& plan) {
   const PlanDescriptor descriptor = plan.descriptor();
   for (const RapId& rap : recipients) {
     effects_.send(Message{{}, rap, msg::PlanEstablished{descriptor}});
+  }
+}
+
+std::optional<std::size_t> Semantics::rendezvous(const top::PlanTemplate& plan,
+                                                 const std::string& plan_id) const {
+  const auto& members = team_.roster().members(plan.team);
+  if (members.size() < 2 || communicate(team_.roster().find_team(plan.team), members.size() - 1)) {
+    return std::nullopt;
+  }
+  return members[detail::stable_hash(plan_id, plan.team) % members.size()];
+}
+
+void Semantics::tell_rendezvous() {
+  const auto due = std::move(rendezvous_due_);
+  rendezvous_due_.clear();
+  for (const auto& [id, meet] : due) {
+    const state::PlanInstance* plan = state_.plans.find(id);
+    if (plan == nullptr || !plan->active()) {
+      continue;  // it ended while this event was handled: its plan-ended told the teammate
+    }
+    effects_.send(
+        Message{{}, team_.roster().raps()[meet].id, msg::PlanEstablished{plan->descriptor()}});
   }
 }
 

@@ -180,5 +180,42 @@ TEST_F(MessageEconomy, CapabilityReportsAreRateBoundedPerProxyAndTheLastChangeSt
       << "the report that went is the last change";
 }
 
+// In a team too large to announce plans to, the instantiator tells one teammate, the plan's
+// rendezvous, where simultaneous instantiations meet (docs/communication.md). select starts its
+// ties there, so the plan's first role-allocation pass usually goes to that teammate; the pass
+// carries the plan and its members, and a plan-established beside it would tell it nothing new.
+// Before issue 11 both were sent (`rapteam bench allocate --observer`: 3.36 messages per role).
+TEST_F(MessageEconomy, APassToThePlansRendezvousTeammateStandsInForItsPlanEstablished) {
+  constexpr int kBrigades = 30;
+  std::string roster = R"(<Roster><Team Name="Response Team" MaxAsked="100%"/>)";
+  roster += R"(<Rap Id="observer" Kind="agent" Adapter="scripted" Capacity="1">)"
+            R"(<Member Team="Response Team"/></Rap>)";
+  for (int i = 10; i < 10 + kBrigades; ++i) {
+    roster += R"(<Rap Id="brigade-)" + std::to_string(i) +
+              R"(" Kind="agent" Adapter="scripted" Capacity="1"><Member Team="Response Team"/>)"
+              R"(<Capability Name="FightFire" Value="0.5"/></Rap>)";
+  }
+  roster += "</Roster>";
+  load(roster, kFightFire);
+  sense("observer", fire("b3"));
+  settle();
+  const auto holder_id = holder("observer", "Fight Fire", at("b3"), "Primary");
+  ASSERT_TRUE(holder_id.has_value());
+  EXPECT_EQ(messages(MessageType::PlanEstablished), 0u);
+  EXPECT_EQ(messages(MessageType::AllocationPass), 1u);
+  EXPECT_EQ(messages(MessageType::RoleAccepted), 1u);
+  EXPECT_EQ(team().messages(), 2u) << "one pass and one claim for the role";
+  // The holder is the rendezvous (the observer told nobody else) and a member of the plan, as a
+  // plan-established would have made it: it ends the plan when it is told the fire is out.
+  const auto& plans = team().proxy(*holder_id).plans();
+  const auto plan = plans.find("Fight Fire[location=b3]");
+  ASSERT_NE(plan, plans.end());
+  EXPECT_TRUE(plan->second.member);
+  sense("observer", fire("b3", /*extinguished=*/true));
+  settle();
+  EXPECT_TRUE(team().active_plans("Fight Fire").empty());
+  EXPECT_FALSE(rap(*holder_id).holds(kPrimary));
+}
+
 }  // namespace
 }  // namespace rapteam::testing

@@ -300,6 +300,14 @@ class Semantics {
   void start_plans(const state::BeliefRecord& record);
   void instantiate(const top::PlanTemplate& plan, Binding binding, const std::string& parent);
   void establish(state::PlanInstance& plan);
+  /// The plan's rendezvous teammate (roster index) as a member of the plan's team sees it: where
+  /// simultaneous instantiations meet in a team the plan is not announced to
+  /// (docs/communication.md); nullopt when it is announced.
+  std::optional<std::size_t> rendezvous(const top::PlanTemplate& plan,
+                                        const std::string& plan_id) const;
+  /// Tells the rendezvous teammates still due their plan-established (establish), at the end of
+  /// settle: those a role-allocation pass of the plan already reached are not told again.
+  void tell_rendezvous();
   state::PlanInstance* join(const PlanDescriptor& descriptor, const RapId& from, bool member);
   void start_roles(state::PlanInstance& plan);
   void start_subplans(state::PlanInstance& plan);
@@ -465,6 +473,9 @@ class Semantics {
   Effects& effects_;
   std::deque<Change> changes_;
   bool settling_ = false;
+  // Plans whose rendezvous teammate (roster index) is yet to be told (establish); emptied by
+  // tell_rendezvous.
+  std::vector<std::pair<std::string, std::size_t>> rendezvous_due_;
   TimePoint passes_expired_at_{};
 };
 
