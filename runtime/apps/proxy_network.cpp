@@ -7,11 +7,11 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 
 #include <fmt/format.h>
 
+#include <rapteam/core/secret_file.hpp>
 #include <rapteam/net/tls_config.hpp>
 
 namespace rapteam::cli {
@@ -21,26 +21,30 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+/// MQTT's limit on a user name and on a password (a two-byte length).
+constexpr std::size_t kMaxCredentialBytes = 65535;
+
 /// A proxy's MQTT user name (first line) and password (second line) from its <Credentials File>.
 /// A trailing carriage return is not part of either (a file written on Windows).
 net::MqttCredentials read_credentials(const top::RapSpec& spec) {
-  std::ifstream in(spec.credentials_file);
-  net::MqttCredentials c;
   auto error = [&](const std::string& why) {
     return NetworkError{{{spec.where, fmt::format("RAP '{}': its credentials file '{}' {}", spec.id,
                                                   spec.credentials_file, why)}}};
   };
-  if (!in) {
-    throw error("cannot be read");
-  }
-  if (!std::getline(in, c.username) || !std::getline(in, c.password)) {
-    throw error("must hold the user name on its first line and the password on its second");
-  }
-  for (std::string* s : {&c.username, &c.password}) {
-    if (!s->empty() && s->back() == '\r') {
-      s->pop_back();
+  std::vector<std::string> lines;
+  try {
+    lines = read_secret_lines(spec.credentials_file, 2, kMaxCredentialBytes);
+  } catch (const SecretFileError& e) {
+    switch (e.problem()) {
+      case SecretFileError::Problem::Unreadable:
+        throw error("cannot be read");
+      case SecretFileError::Problem::TooLong:
+        throw error(fmt::format("has a line over {} bytes (MQTT's limit)", kMaxCredentialBytes));
+      default:
+        throw error("must hold the user name on its first line and the password on its second");
     }
   }
+  net::MqttCredentials c{std::move(lines[0]), std::move(lines[1])};
   if (c.username.empty()) {
     throw error("has an empty user name on its first line");
   }

@@ -9,6 +9,7 @@ rapteam_add_library(rapteam_core ALIAS rapteam::core INSTALL SOURCES
   input_file.cpp
   process_heap.cpp
   secret_compare.cpp
+  secret_file.cpp
   xml_escape.cpp)
 target_link_libraries(rapteam_core PUBLIC rapteam::interfaces PRIVATE fmt::fmt)
 

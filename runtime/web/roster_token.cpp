@@ -1,9 +1,8 @@
 // Reading a person's sign-in token from the file their roster entry names.
-#include <fstream>
-
 #include <fmt/format.h>
 
 #include <rapteam/core/diagnostic.hpp>
+#include <rapteam/core/secret_file.hpp>
 #include <rapteam/web/roster_token.hpp>
 
 namespace rapteam::web {
@@ -20,20 +19,15 @@ std::string read_token_file(const top::RapSpec& rap) {
     return LoadError({{rap.web_where, fmt::format("RAP '{}': its web token file '{}' {}", rap.id,
                                                   rap.web_token_file, why)}});
   };
-  std::ifstream in(rap.web_token_file);
-  if (!in) {
-    throw error("cannot be read");
-  }
-  std::string token;
-  std::getline(in, token);
-  if (!token.empty() && token.back() == '\r') {
-    token.pop_back();
-  }
-  if (token.empty() || token.size() > kMaxTokenBytes) {
+  try {
+    return read_secret_line(rap.web_token_file, kMaxTokenBytes);
+  } catch (const SecretFileError& e) {
+    if (e.problem() == SecretFileError::Problem::Unreadable) {
+      throw error("cannot be read");
+    }
     throw error(
         fmt::format("must hold the token (1 to {} bytes) on its first line", kMaxTokenBytes));
   }
-  return token;
 }
 
 }  // namespace rapteam::web
