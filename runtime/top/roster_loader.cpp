@@ -198,9 +198,20 @@ class RosterReader {
     const auto port = a.integer("Port", {.min = 0, .max = 65535}, Need::Required);
     const auto key = a.string("KeyFile", Need::Required);
     spec.grace = a.seconds("Grace").value_or(spec.grace);
+    spec.websocket_host = a.string("WebSocketHost").value_or(spec.websocket_host);
+    const auto ws_port = a.integer("WebSocketPort", {.min = 0, .max = 65535});
+    spec.hello_deadline =
+        a.seconds("HelloDeadline", {.min = 0, .min_exclusive = true}).value_or(spec.hello_deadline);
+    if (const auto n = a.integer("MaxAwaitingHello", {.min = 1, .max = 10000})) {
+      spec.max_awaiting_hello = static_cast<std::size_t>(*n);
+    }
+    spec.silent_after = a.seconds("SilentAfter").value_or(spec.silent_after);
     a.reject_unread();
     if (!port || !key) {
       return;
+    }
+    if (ws_port) {
+      spec.websocket_port = static_cast<std::uint16_t>(*ws_port);
     }
     if (!r.adapter.empty()) {
       errors_.push_back(

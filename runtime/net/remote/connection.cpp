@@ -1,36 +1,63 @@
 #include "connection.hpp"
 
+#include <deque>
 #include <utility>
 
 #include <boost/asio/post.hpp>
 #include <boost/asio/read_until.hpp>
+#include <boost/asio/streambuf.hpp>
 #include <boost/asio/write.hpp>
 
 namespace rapteam::net::remote {
 
 namespace asio = boost::asio;
 
-Connection::Connection(asio::ip::tcp::socket socket, std::size_t max_line_bytes, Handler& handler)
-    // The buffer's bound is the line limit: room for the longest line and its "\r\n", so that a
-    // longer one fails the read (asio::error::not_found) before it is all in memory.
-    : socket_(std::move(socket)), in_(max_line_bytes + 2), handler_(&handler) {
+std::string peer_of(const asio::ip::tcp::socket& socket) {
   boost::system::error_code ec;
-  // Lines are small and each is a message someone waits for: no Nagle delay (with the peer's
-  // delayed acknowledgement it held an offer back some 40 ms).
-  socket_.set_option(asio::ip::tcp::no_delay(true), ec);
-  const auto remote = socket_.remote_endpoint(ec);
-  peer_ =
-      ec ? std::string("?") : remote.address().to_string() + ":" + std::to_string(remote.port());
+  const auto remote = socket.remote_endpoint(ec);
+  return ec ? std::string("?") : remote.address().to_string() + ":" + std::to_string(remote.port());
 }
 
-void Connection::start() {
-  read();
-}
+namespace {
 
-void Connection::read() {
+class TcpConnection final : public Connection {
+ public:
+  TcpConnection(asio::ip::tcp::socket socket, std::size_t max_line_bytes, Handler& handler)
+      // The buffer's bound is the line limit: room for the longest line and its "\r\n", so that a
+      // longer one fails the read (asio::error::not_found) before it is all in memory.
+      : Connection(peer_of(socket), handler), socket_(std::move(socket)), in_(max_line_bytes + 2) {
+    boost::system::error_code ec;
+    // Lines are small and each is a message someone waits for: no Nagle delay (with the peer's
+    // delayed acknowledgement it held an offer back some 40 ms).
+    socket_.set_option(asio::ip::tcp::no_delay(true), ec);
+  }
+
+  void start() override { read(); }
+  void send(std::string line) override;
+  void close_after_sending(std::string why) override;
+  void close_now(std::string why) override;
+  const char* carrier() const override { return "TCP"; }
+
+ private:
+  std::shared_ptr<TcpConnection> self() {
+    return std::static_pointer_cast<TcpConnection>(shared_from_this());
+  }
+  void read();
+  void write();
+  void finish(std::string why);
+
+  asio::ip::tcp::socket socket_;
+  asio::streambuf in_;
+  std::deque<std::string> out_;
+  bool writing_ = false;
+  bool closing_ = false;
+  bool finished_ = false;
+  std::string close_why_;
+};
+
+void TcpConnection::read() {
   asio::async_read_until(
-      socket_, in_, '\n',
-      [self = shared_from_this()](const boost::system::error_code& ec, std::size_t n) {
+      socket_, in_, '\n', [self = self()](const boost::system::error_code& ec, std::size_t n) {
         if (self->finished_ || self->closing_) {
           return;
         }
@@ -49,8 +76,8 @@ void Connection::read() {
         if (!line.empty() && line.back() == '\r') {
           line.pop_back();
         }
-        if (self->handler_ != nullptr) {
-          self->handler_->on_line(*self, line);
+        if (self->handler() != nullptr) {
+          self->handler()->on_line(*self, line);
         }
         if (!self->finished_ && !self->closing_) {
           self->read();
@@ -58,7 +85,7 @@ void Connection::read() {
       });
 }
 
-void Connection::send(std::string line) {
+void TcpConnection::send(std::string line) {
   if (finished_ || closing_) {
     return;
   }
@@ -69,7 +96,7 @@ void Connection::send(std::string line) {
   }
 }
 
-void Connection::write() {
+void TcpConnection::write() {
   if (out_.empty()) {
     writing_ = false;
     if (closing_) {
@@ -81,7 +108,7 @@ void Connection::write() {
   }
   writing_ = true;
   asio::async_write(socket_, asio::buffer(out_.front()),
-                    [self = shared_from_this()](const boost::system::error_code& ec, std::size_t) {
+                    [self = self()](const boost::system::error_code& ec, std::size_t) {
                       if (self->finished_) {
                         return;
                       }
@@ -94,7 +121,7 @@ void Connection::write() {
                     });
 }
 
-void Connection::close_after_sending(std::string why) {
+void TcpConnection::close_after_sending(std::string why) {
   if (finished_ || closing_) {
     return;
   }
@@ -105,12 +132,12 @@ void Connection::close_after_sending(std::string why) {
   }
 }
 
-void Connection::close_now(std::string why) {
+void TcpConnection::close_now(std::string why) {
   out_.clear();
   finish(std::move(why));
 }
 
-void Connection::finish(std::string why) {
+void TcpConnection::finish(std::string why) {
   if (finished_) {
     return;
   }
@@ -118,11 +145,19 @@ void Connection::finish(std::string why) {
   boost::system::error_code ignored;
   socket_.close(ignored);
   // Reported from a handler of its own, so that the handler never sees it inside on_line.
-  asio::post(socket_.get_executor(), [self = shared_from_this(), why = std::move(why)] {
-    if (self->handler_ != nullptr) {
-      self->handler_->on_closed(*self, why);
+  asio::post(socket_.get_executor(), [self = self(), why = std::move(why)] {
+    if (self->handler() != nullptr) {
+      self->handler()->on_closed(*self, why);
     }
   });
+}
+
+}  // namespace
+
+std::shared_ptr<Connection> make_tcp_connection(asio::ip::tcp::socket socket,
+                                                std::size_t max_line_bytes,
+                                                Connection::Handler& handler) {
+  return std::make_shared<TcpConnection>(std::move(socket), max_line_bytes, handler);
 }
 
 }  // namespace rapteam::net::remote

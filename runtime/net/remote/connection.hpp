@@ -1,17 +1,19 @@
-// One TCP connection of the RAP protocol: lines in (each handed to a handler, at most
-// max_line_bytes long), lines out (queued, written in order), and one report when it ends. Runs
-// on one io_context thread; nothing here is thread-safe, nor needs to be.
+// One connection of the RAP protocol, whatever carries it: messages in (each handed to a handler,
+// at most max_message_bytes long), messages out (queued, written in order), and one report when
+// it ends. Over TCP a message is a line (make_tcp_connection); over WebSocket it is a text message
+// (make_ws_connection, ws_connection.hpp). Runs on one io_context thread; nothing here is
+// thread-safe, nor needs to be.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <string>
 #include <string_view>
 
 #include <boost/asio/ip/tcp.hpp>
-#include <boost/asio/streambuf.hpp>
+
+#include <rapteam/interfaces/executor.hpp>
 
 namespace rapteam::net::remote {
 
@@ -20,45 +22,52 @@ class Connection : public std::enable_shared_from_this<Connection> {
   class Handler {
    public:
     virtual ~Handler() = default;
-    /// A line without its '\n' (and without a '\r' before it).
+    /// A message: over TCP a line without its '\n' (and without a '\r' before it).
     virtual void on_line(Connection& connection, std::string_view line) = 0;
     /// The connection ended (`why` for the log); called once, never from inside a call of ours.
     virtual void on_closed(Connection& connection, const std::string& why) = 0;
   };
 
-  Connection(boost::asio::ip::tcp::socket socket, std::size_t max_line_bytes, Handler& handler);
+  virtual ~Connection() = default;
 
-  /// Starts reading lines.
-  void start();
-  /// Queues `line` and a '\n'. Ignored once the connection is closing.
-  void send(std::string line);
+  /// Starts reading messages (over WebSocket: after the opening handshake).
+  virtual void start() = 0;
+  /// Queues one message (over TCP a '\n' is added). Ignored once the connection is closing.
+  virtual void send(std::string line) = 0;
   /// Writes what is queued, then closes (a refused hello: the error reaches the RAP first).
-  void close_after_sending(std::string why);
+  virtual void close_after_sending(std::string why) = 0;
   /// Closes now; nothing queued is written (a malformed line: a disconnect and nothing else).
-  void close_now(std::string why);
+  virtual void close_now(std::string why) = 0;
   /// No more calls to the handler (it is going away).
   void detach() { handler_ = nullptr; }
 
   std::string peer() const { return peer_; }
+  /// "TCP" or "WebSocket", for the log.
+  virtual const char* carrier() const = 0;
   /// The number for the next message this side sends (interfaces/rap-protocol.md: ids).
   std::uint64_t next_id() { return next_id_++; }
+
+  // The adapter's bookkeeping of this connection.
   bool welcomed = false;
+  TimePoint last_heard{};             ///< when the last message came, on the proxy's clock
+  Executor::TimerId hello_timer = 0;  ///< closes it if no hello came in time
+
+ protected:
+  Connection(std::string peer, Handler& handler) : peer_(std::move(peer)), handler_(&handler) {}
+  Handler* handler() const { return handler_; }
 
  private:
-  void read();
-  void write();
-  void finish(std::string why);
-
-  boost::asio::ip::tcp::socket socket_;
-  boost::asio::streambuf in_;
-  std::deque<std::string> out_;
   std::string peer_;
   Handler* handler_;
   std::uint64_t next_id_ = 1;
-  bool writing_ = false;
-  bool closing_ = false;
-  bool finished_ = false;
-  std::string close_why_;
 };
+
+/// "ADDRESS:PORT" of the socket's peer, or "?".
+std::string peer_of(const boost::asio::ip::tcp::socket& socket);
+
+/// The RAP protocol over TCP: one message per line.
+std::shared_ptr<Connection> make_tcp_connection(boost::asio::ip::tcp::socket socket,
+                                                std::size_t max_line_bytes,
+                                                Connection::Handler& handler);
 
 }  // namespace rapteam::net::remote

@@ -1,7 +1,7 @@
 // The proxy's side of the RAP protocol (interfaces/rap-protocol.md). The session state (the roles
 // the RAP holds, the offers open) lives here, not in a connection, so that a RAP that reconnects
 // within the grace period finds it in its welcome.
-#include <fstream>
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <set>
@@ -13,11 +13,13 @@
 
 #include <rapteam/core/did_you_mean.hpp>
 #include <rapteam/core/secret_compare.hpp>
+#include <rapteam/core/secret_file.hpp>
 #include <rapteam/net/remote_rap.hpp>
 
 #include "connection.hpp"
 #include "line_json.hpp"
 #include "rap_json.hpp"
+#include "ws_connection.hpp"
 
 namespace rapteam::net {
 namespace {
@@ -32,21 +34,17 @@ constexpr int kProtocol = 1;
 constexpr std::size_t kMaxKeyBytes = 1024;
 
 std::string read_key(const top::RapSpec& spec) {
-  std::ifstream in(spec.remote->key_file);
-  std::string key;
-  if (!in || !std::getline(in, key)) {
-    throw std::runtime_error(
-        fmt::format("its key file '{}' cannot be read", spec.remote->key_file));
-  }
-  if (!key.empty() && key.back() == '\r') {
-    key.pop_back();
-  }
-  if (key.empty() || key.size() > kMaxKeyBytes) {
+  try {
+    return read_secret_line(spec.remote->key_file, kMaxKeyBytes);
+  } catch (const SecretFileError& e) {
+    if (e.problem() == SecretFileError::Problem::Unreadable) {
+      throw std::runtime_error(
+          fmt::format("its key file '{}' cannot be read", spec.remote->key_file));
+    }
     throw std::runtime_error(
         fmt::format("its key file '{}' must hold the key (1 to {} bytes) on its first line",
                     spec.remote->key_file, kMaxKeyBytes));
   }
-  return key;
 }
 
 const std::vector<std::string>& request_types() {
@@ -64,14 +62,19 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
         key_(read_key(spec)),
         io_(io),
         log_(log),
-        acceptor_(io) {}
+        acceptor_(io),
+        ws_acceptor_(io) {}
 
   ~RemoteRap() override {
     boost::system::error_code ignored;
     acceptor_.close(ignored);
+    ws_acceptor_.close(ignored);
     for (const auto& c : connections_) {
       c->detach();
       c->close_now("the proxy stopped");
+      if (c->hello_timer != 0 && executor_ != nullptr) {
+        executor_->cancel(c->hello_timer);
+      }
     }
     // Through the executor kept at attach(): the context may be gone already (the proxy that owns
     // both is being destroyed); the executor outlives every proxy on it.
@@ -83,28 +86,17 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
   void attach(RapContext& context) override {
     context_ = &context;
     executor_ = &context.executor();
-    boost::system::error_code ec;
-    const auto address = asio::ip::make_address(spec_.host, ec);
-    if (ec) {
-      throw std::runtime_error(
-          fmt::format("<RemoteRap Host=\"{}\">: not an IP address", spec_.host));
+    listen(acceptor_, spec_.host, spec_.port, "Host", "remote RAP server");
+    if (spec_.websocket_port) {
+      listen(ws_acceptor_, spec_.websocket_host, *spec_.websocket_port, "WebSocketHost",
+             "remote RAP WebSocket server");
     }
-    const tcp::endpoint where(address, spec_.port);
-    acceptor_.open(where.protocol());
-    acceptor_.set_option(tcp::acceptor::reuse_address(true));
-    acceptor_.bind(where, ec);
-    if (ec) {
-      throw std::runtime_error(fmt::format("the remote RAP server cannot listen on {}:{}: {}",
-                                           spec_.host, spec_.port, ec.message()));
-    }
-    acceptor_.listen();
-    const auto local = acceptor_.local_endpoint();
-    log_.write(LogLevel::Info, id_,
-               fmt::format("remote RAP server listening on {}:{}", local.address().to_string(),
-                           local.port()));
     // The RAP has the grace period to connect the first time, as after a disconnection.
     start_grace();
-    accept();
+    accept(acceptor_, false);
+    if (ws_acceptor_.is_open()) {
+      accept(ws_acceptor_, true);
+    }
   }
 
   void offer(OfferId offer, const RoleInfo& role) override {
@@ -148,19 +140,81 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
   using RoleKey = std::pair<RoleKind, RoleRef>;
   static RoleKey key(const RoleInfo& role) { return {role.kind, role.role}; }
 
-  void accept() {
-    acceptor_.async_accept([this](const boost::system::error_code& ec, tcp::socket socket) {
-      if (ec == asio::error::operation_aborted || !acceptor_.is_open()) {
+  void listen(tcp::acceptor& acceptor, const std::string& host, std::uint16_t port,
+              const char* attribute, const char* what) {
+    boost::system::error_code ec;
+    const auto address = asio::ip::make_address(host, ec);
+    if (ec) {
+      throw std::runtime_error(
+          fmt::format("<RemoteRap {}=\"{}\">: not an IP address", attribute, host));
+    }
+    const tcp::endpoint where(address, port);
+    acceptor.open(where.protocol());
+    acceptor.set_option(tcp::acceptor::reuse_address(true));
+    acceptor.bind(where, ec);
+    if (ec) {
+      throw std::runtime_error(
+          fmt::format("the {} cannot listen on {}:{}: {}", what, host, port, ec.message()));
+    }
+    acceptor.listen();
+    const auto local = acceptor.local_endpoint();
+    log_.write(LogLevel::Info, id_,
+               fmt::format("{} listening on {}:{}", what, local.address().to_string(),
+                           local.port()));
+  }
+
+  void accept(tcp::acceptor& acceptor, bool websocket) {
+    acceptor.async_accept([this, &acceptor, websocket](const boost::system::error_code& ec,
+                                                       tcp::socket socket) {
+      if (ec == asio::error::operation_aborted || !acceptor.is_open()) {
         return;
       }
       if (!ec) {
-        Connection::Handler& handler = *this;
-        auto c = std::make_shared<Connection>(std::move(socket), limits_.max_line_bytes, handler);
-        connections_.insert(c);
-        c->start();
+        admit(std::move(socket), websocket);
       }
-      accept();
+      accept(acceptor, websocket);
     });
+  }
+
+  /// A new connection: closed at once when too many await their hello already (each costs a
+  /// socket and a buffer, and none has shown it knows the key), else given the hello deadline.
+  void admit(tcp::socket socket, bool websocket) {
+    const auto awaiting = static_cast<std::size_t>(
+        std::count_if(connections_.begin(), connections_.end(),
+                      [](const std::shared_ptr<Connection>& c) { return !c->welcomed; }));
+    if (awaiting >= spec_.max_awaiting_hello) {
+      log_.write(LogLevel::Warning, id_,
+                 fmt::format("remote RAP connection from {} closed at once: {} connection(s) "
+                             "await their hello already, the most allowed",
+                             remote::peer_of(socket), awaiting));
+      boost::system::error_code ignored;
+      socket.close(ignored);
+      return;
+    }
+    Connection::Handler& handler = *this;
+    auto c = websocket ? remote::make_ws_connection(std::move(socket), limits_.max_line_bytes,
+                                                    spec_.hello_deadline, handler)
+                       : remote::make_tcp_connection(std::move(socket), limits_.max_line_bytes,
+                                                     handler);
+    connections_.insert(c);
+    c->hello_timer = executor_->schedule_after(
+        spec_.hello_deadline, [this, weak = std::weak_ptr<Connection>(c)] {
+          const auto late = weak.lock();
+          if (!late) {
+            return;
+          }
+          late->hello_timer = 0;
+          if (late->welcomed) {
+            return;
+          }
+          const std::string reason =
+              fmt::format("no hello within {}", format_duration(spec_.hello_deadline));
+          log_.write(LogLevel::Warning, id_,
+                     fmt::format("remote RAP connection from {} closed: {}", late->peer(), reason));
+          send_to(*late, {{"type", "error"}, {"re", nullptr}, {"reason", reason}});
+          late->close_after_sending(reason);
+        });
+    c->start();
   }
 
   /// A message to the welcomed RAP, numbered; nothing when none is connected (the session state
@@ -185,6 +239,7 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
   }
 
   void on_line(Connection& c, std::string_view line) override {
+    c.last_heard = executor_->now();
     std::string why;
     auto message = remote::parse_line(line, limits_, why);
     if (!message) {
@@ -372,9 +427,24 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
       return;
     }
     if (current_ != nullptr) {
-      refuse(fmt::format("RAP '{}' is connected already (from {}); one connection per RAP", id_,
-                         current_->peer()));
-      return;
+      // One connection per RAP, but a half-open one (its RAP crashed, its network went, and TCP
+      // has not noticed yet) must not keep the RAP out: a silent one gives way to the RAP that
+      // proved it holds the key.
+      const Duration quiet = executor_->now() - current_->last_heard;
+      if (quiet < spec_.silent_after) {
+        refuse(fmt::format("RAP '{}' is connected already (from {}, heard from {} ago); one "
+                           "connection per RAP",
+                           id_, current_->peer(), format_duration(quiet)));
+        return;
+      }
+      log_.write(LogLevel::Warning, id_,
+                 fmt::format("remote RAP connection from {} replaced by one from {}: silent for "
+                             "{} (at least {})",
+                             current_->peer(), c.peer(), format_duration(quiet),
+                             format_duration(spec_.silent_after)));
+      Connection* old = current_;
+      current_ = nullptr;  // so that its end starts no grace period
+      old->close_now("replaced by a new connection");
     }
     const bool resumed = connected_before_ && !away_;
     if (away_) {
@@ -387,6 +457,10 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
       grace_timer_ = 0;
     }
     c.welcomed = true;
+    if (c.hello_timer != 0) {
+      executor_->cancel(c.hello_timer);
+      c.hello_timer = 0;
+    }
     current_ = &c;
     json roles = json::array();
     for (const auto& [k, role] : roles_) {
@@ -397,7 +471,7 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
       offers.push_back({{"offer", offer}, {"role", remote::to_json(role)}});
     }
     log_.write(LogLevel::Info, id_,
-               fmt::format("remote RAP connected from {}{}", c.peer(),
+               fmt::format("remote RAP connected from {} over {}{}", c.peer(), c.carrier(),
                            resumed ? fmt::format(" (resumed: {} role(s), {} offer(s) open)",
                                                  roles.size(), offers.size())
                                    : ""));
@@ -418,6 +492,10 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
       }
     }
     connections_.erase(keep);
+    if (c.hello_timer != 0) {
+      executor_->cancel(c.hello_timer);
+      c.hello_timer = 0;
+    }
     if (current_ != &c) {
       return;
     }
@@ -465,6 +543,7 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
   asio::io_context& io_;
   LogSink& log_;
   tcp::acceptor acceptor_;
+  tcp::acceptor ws_acceptor_;  // open when the roster gives WebSocketPort
   remote::LineLimits limits_;
   RapContext* context_ = nullptr;
   Executor* executor_ = nullptr;

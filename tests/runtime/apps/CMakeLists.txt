@@ -67,7 +67,8 @@ foreach(case IN ITEMS
         a_malformed_line_is_answered_by_a_disconnect_and_nothing_else
         a_mistake_that_is_json_is_an_error_reply_and_the_connection_stays
         a_rap_that_reconnects_within_the_grace_period_keeps_its_role
-        a_rap_that_does_not_come_back_within_the_grace_period_is_replaced)
+        a_rap_that_does_not_come_back_within_the_grace_period_is_replaced
+        a_brigade_over_websocket_goes_through_offer_accept_progress_and_done)
   add_test(NAME rap_protocol.${case}
            COMMAND Python3::Interpreter -m unittest tests.test_proxy.AgainstAProxy.test_${case}
            WORKING_DIRECTORY ${rap_client_dir})

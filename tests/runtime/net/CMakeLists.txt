@@ -14,3 +14,4 @@ rapteam_add_fuzz_target(fuzz_wire_decode
 
 add_subdirectory(tcp)
 add_subdirectory(mqtt)
+add_subdirectory(remote)

@@ -382,5 +382,42 @@ TEST(RosterErrors, ARemoteRapWithAnAdapterTwoRemoteRapsOrABadPortAreLocated) {
                   "r.xml:5:46); a RAP connects to its proxy once"));
 }
 
+TEST(RosterLoader, ARemoteRapsWebSocketAndConnectionLimitsHaveLoopbackAndDocumentedDefaults) {
+  auto loaded = load_roster_from_text(R"(<Roster>
+  <Team Name="T"/>
+  <Rap Id="a" Kind="agent"><Member Team="T"/>
+    <RemoteRap Port="7601" KeyFile="k" WebSocketHost="0.0.0.0" WebSocketPort="7611"
+               HelloDeadline="1.5" MaxAwaitingHello="2" SilentAfter="20"/>
+  </Rap>
+  <Rap Id="b" Kind="agent"><Member Team="T"/><RemoteRap Port="0" KeyFile="k"/></Rap>
+  <Rap Id="c" Kind="agent"><Member Team="T"/><RemoteRap Port="0" KeyFile="k" WebSocketPort="0"/></Rap>
+</Roster>)",
+                                      "r.xml");
+  ASSERT_TRUE(loaded.ok()) << loaded.errors.front().str();
+  const auto& a = *loaded.value->find_rap("a")->remote;
+  EXPECT_EQ(a.websocket_host, "0.0.0.0");
+  EXPECT_EQ(a.websocket_port, std::optional<std::uint16_t>(7611));
+  EXPECT_EQ(a.hello_deadline, std::chrono::milliseconds(1500));
+  EXPECT_EQ(a.max_awaiting_hello, 2u);
+  EXPECT_EQ(a.silent_after, std::chrono::seconds(20));
+  const auto& b = *loaded.value->find_rap("b")->remote;
+  EXPECT_FALSE(b.websocket_port);  // no WebSocket unless asked for
+  EXPECT_EQ(b.websocket_host, "127.0.0.1");
+  EXPECT_EQ(b.hello_deadline, std::chrono::seconds(5));
+  EXPECT_EQ(b.max_awaiting_hello, 8u);
+  EXPECT_EQ(b.silent_after, std::chrono::seconds(10));
+  EXPECT_EQ(loaded.value->find_rap("c")->remote->websocket_port,
+            std::optional<std::uint16_t>(0));
+}
+
+TEST(RosterErrors, ARemoteRapsHelloDeadlineAndCapMustBePositive) {
+  EXPECT_THAT(
+      errors_of(R"(<Roster>
+  <Team Name="T"/>
+  <Rap Id="a" Kind="agent"><Member Team="T"/><RemoteRap Port="0" KeyFile="k" HelloDeadline="0" MaxAwaitingHello="0" WebSocketPort="-1"/></Rap>
+</Roster>)"),
+      ::testing::SizeIs(3));
+}
+
 }  // namespace
 }  // namespace rapteam::top

@@ -24,6 +24,7 @@ PLAN_FILE = os.path.join(SOURCE, "examples", "remote-rap", "fight-fire.xml")
 PLAN = "Fight Fire[location=b3]"
 ROLE = PLAN + "/Primary"
 LISTENING = re.compile(r"remote RAP server listening on ([0-9.]+):([0-9]+)")
+WS_LISTENING = re.compile(r"remote RAP WebSocket server listening on ([0-9.]+):([0-9]+)")
 
 
 def _die_with_parent() -> None:
@@ -34,12 +35,13 @@ def _die_with_parent() -> None:
 
 
 def remote_rap(rap: str, capability: float, key_file: str, grace: float = 30.0,
-               policy: str = "ask") -> str:
+               policy: str = "ask", websocket: bool = False) -> str:
+    ws = ' WebSocketPort="0"' if websocket else ""
     return f"""  <Rap Id="{rap}" Kind="agent" Capacity="1">
     <Member Team="Response Team"/>
     <Capability Name="FightFire" Value="{capability}"/>
     <Autonomy Policy="{policy}"/>
-    <RemoteRap Host="127.0.0.1" Port="0" KeyFile="{key_file}" Grace="{grace}"/>
+    <RemoteRap Host="127.0.0.1" Port="0" KeyFile="{key_file}" Grace="{grace}"{ws}/>
   </Rap>
 """
 
@@ -118,15 +120,19 @@ class Proxy:
                     return None
                 self._log_changed.wait(left)
 
-    def port(self, rap: str) -> int:
+    def port(self, rap: str, pattern: "re.Pattern[str]" = LISTENING) -> int:
         entry = self.wait_log(lambda e: e.get("proxy") == rap and
-                              LISTENING.search(e.get("message", "")) is not None)
+                              pattern.search(e.get("message", "")) is not None)
         if entry is None:
             raise AssertionError(f"{rap}'s proxy never said where it listens:\n" +
                                  "".join(self.log))
-        match = LISTENING.search(entry["message"])
+        match = pattern.search(entry["message"])
         assert match is not None
         return int(match.group(2))
+
+    def ws_port(self, rap: str) -> int:
+        """Where a remote RAP's proxy serves the protocol over WebSocket."""
+        return self.port(rap, WS_LISTENING)
 
     def wait_status(self, predicate: Callable[[Dict[str, Any]], bool],
                     timeout: float = DEADLINE) -> Optional[Dict[str, Any]]:

@@ -18,6 +18,7 @@ from rapteam_rap import (Assigned, ConnectionClosed, Offer, ProtocolError, RapCl
 
 from .proxy_fixture import (DEADLINE, PLAN, RAPTEAM, ROLE, SOURCE, Proxy, holds, local_rap,
                             plan_state, remote_rap, temp_folder, write_key)
+from .ws_client import WebSocket
 
 KEY = "k3y-for-tests-only-9d1f"
 FIRE = {"location": "b3", "extinguished": False}
@@ -208,6 +209,61 @@ class AgainstAProxy(unittest.TestCase):
         late = self.connect(port)
         self.assertFalse(late.resumed)
         self.assertEqual(late.held_roles(), [])
+
+    def test_a_brigade_over_websocket_goes_through_offer_accept_progress_and_done(self) -> None:
+        key_file = write_key(self.folder, "brigade-1.key", KEY)
+        proxy = self.start(["brigade-1"],
+                           remote_rap("brigade-1", 0.9, key_file, websocket=True))
+        ws = WebSocket("127.0.0.1", proxy.ws_port("brigade-1"), DEADLINE)
+        self.addCleanup(ws.close)
+        received: List[Dict[str, Any]] = []
+
+        def until(kind: str) -> Dict[str, Any]:
+            while True:
+                m = ws.receive()
+                self.assertIsNotNone(m, f"closed before a {kind}: {received}")
+                assert m is not None
+                received.append(m)
+                if m["type"] == kind:
+                    return m
+                self.assertNotEqual(m["type"], "error", m)
+
+        def request(message: Dict[str, Any]) -> Dict[str, Any]:
+            ws.send(message)
+            reply = until("ok")
+            self.assertEqual(reply["re"], message["id"])
+            return reply
+
+        wrong = WebSocket("127.0.0.1", proxy.ws_port("brigade-1"), DEADLINE)
+        wrong.send({"type": "hello", "id": 1, "protocol": 1, "rap": "brigade-1", "key": "nope"})
+        refused = wrong.receive()
+        self.assertIsNotNone(refused)
+        assert refused is not None
+        self.assertIn("wrong key", refused["reason"])
+        self.assertIsNone(wrong.receive())  # then closed
+        wrong.close()
+
+        ws.send({"type": "hello", "id": 1, "protocol": 1, "rap": "brigade-1", "key": KEY})
+        self.assertFalse(until("welcome")["resumed"])
+        request({"type": "observe", "id": 2,
+                 "belief": {"class": "Fire", "id": "b3", "fields": FIRE}})
+        offer = until("offer")
+        self.assertEqual(offer["role"]["label"], "Primary")
+        request({"type": "answer", "id": 3, "offer": offer["offer"], "accept": True})
+        until("assigned")
+        self.assertIsNotNone(proxy.wait_status(lambda s: holds(s, "brigade-1")))
+        ref = {"plan": PLAN, "label": "Primary"}
+        request({"type": "progress", "id": 4, "role": ref, "fraction": 0.5})
+        request({"type": "done", "id": 5, "role": ref})
+        request({"type": "observe", "id": 6,
+                 "belief": {"class": "Fire", "id": "b3", "fields": OUT}})
+        self.assertIsNotNone(proxy.wait_status(
+            lambda s: plan_state(s, "brigade-1") == "achieved" and not holds(s, "brigade-1")))
+        # A malformed message: closed with 1008 and nothing else.
+        ws.send_text('{"type":"ping","id":7')
+        self.assertIsNone(ws.receive())
+        self.assertEqual(ws.close_code, 1008)
+        self.assertEqual(proxy.stop(), 0)
 
     def test_round_trip_of_an_offer_and_its_answer(self) -> None:
         """Not a check: prints the figures of the closing note (observe to offer, answer to its

@@ -99,7 +99,8 @@ struct BrokerSpec {
 
 /// <RemoteRap Host="127.0.0.1" Port="7601" KeyFile="brigade-1.key" Grace="30"/> in a <Rap>: the
 /// RAP is a program of its own that connects to its proxy over the RAP protocol
-/// (interfaces/rap-protocol.md) at Host:Port, with the key in KeyFile.
+/// (interfaces/rap-protocol.md) at Host:Port (and over WebSocket at WebSocketHost:WebSocketPort),
+/// with the key in KeyFile.
 struct RemoteRapSpec {
   std::string host = "127.0.0.1";  ///< loopback unless the roster says otherwise
   std::uint16_t port = 0;          ///< 0: a port the system picks (logged); else 1 to 65535
@@ -109,6 +110,18 @@ struct RemoteRapSpec {
   /// How long a disconnected RAP's roles are held for it to reconnect before they go back to
   /// allocation.
   Duration grace = std::chrono::seconds(30);
+  /// The same protocol over WebSocket (browser clients) on websocket_host:websocket_port: none
+  /// unless the roster gives WebSocketPort (0: a port the system picks, logged).
+  std::optional<std::uint16_t> websocket_port;
+  std::string websocket_host = "127.0.0.1";
+  /// A connection that has not said hello this long after it was accepted is closed.
+  Duration hello_deadline = std::chrono::seconds(5);
+  /// Connections accepted and not yet welcomed, at most; one more is closed at once.
+  std::size_t max_awaiting_hello = 8;
+  /// The welcomed connection counts as silent once nothing came from it for this long; a hello
+  /// with the right key then replaces it rather than being refused (a half-open connection must
+  /// not keep its RAP out).
+  Duration silent_after = std::chrono::seconds(10);
   SourceLocation where;
 };
 

@@ -1,8 +1,11 @@
 // The remote-RAP adapter: a RapAdapter whose RAP is a program of its own, connected to the proxy
-// over the RAP protocol (interfaces/rap-protocol.md: line-delimited JSON over TCP). It listens on
-// the address of the RAP's <RemoteRap> roster element, checks the key of each hello against the
-// key file's, serves one connection at a time, and holds the RAP's roles for the grace period
-// after a disconnection before giving them back to allocation.
+// over the RAP protocol (interfaces/rap-protocol.md: line-delimited JSON over TCP, or one JSON
+// message per WebSocket text message). It listens on the addresses of the RAP's <RemoteRap>
+// roster element, closes connections that do not say hello within the hello deadline (and any
+// over the cap on connections awaiting hello), checks the key of each hello against the key
+// file's, serves one connection at a time (a silent one gives way to a hello with the right key),
+// and holds the RAP's roles for the grace period after a disconnection before giving them back to
+// allocation.
 #pragma once
 
 #include <memory>
