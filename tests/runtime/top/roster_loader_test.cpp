@@ -416,7 +416,12 @@ TEST(RosterErrors, ARemoteRapsHelloDeadlineAndCapMustBePositive) {
   <Team Name="T"/>
   <Rap Id="a" Kind="agent"><Member Team="T"/><RemoteRap Port="0" KeyFile="k" HelloDeadline="0" MaxAwaitingHello="0" WebSocketPort="-1"/></Rap>
 </Roster>)"),
-      ::testing::SizeIs(3));
+      ElementsAre("r.xml:3:93: error: attribute 'HelloDeadline' of <RemoteRap> must be a number "
+                  "greater than 0 and at most 1000000000; found '0'",
+                  "r.xml:3:114: error: attribute 'MaxAwaitingHello' of <RemoteRap> must be a "
+                  "whole number from 1 to 10000; found '0'",
+                  "r.xml:3:132: error: attribute 'WebSocketPort' of <RemoteRap> must be a whole "
+                  "number from 0 to 65535; found '-1'"));
 }
 
 }  // namespace

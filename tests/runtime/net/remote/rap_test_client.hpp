@@ -56,6 +56,7 @@ class RapTestClient : public std::enable_shared_from_this<RapTestClient> {
       return true;
     }
     if (!handshake) {
+      watch_raw();  // only to see the proxy end it
       return true;
     }
     std::optional<bool> shaken;
@@ -133,6 +134,18 @@ class RapTestClient : public std::enable_shared_from_this<RapTestClient> {
         });
   }
 
+  void watch_raw() {
+    beast_socket().async_read_some(
+        boost::asio::buffer(raw_),
+        [self = shared_from_this()](const boost::system::error_code& ec, std::size_t) {
+          if (ec) {
+            self->closed_ = true;
+            return;
+          }
+          self->watch_raw();
+        });
+  }
+
   void read_message() {
     ws_.async_read(buffer_, [self = shared_from_this()](boost::beast::error_code ec, std::size_t) {
       if (ec) {
@@ -174,6 +187,7 @@ class RapTestClient : public std::enable_shared_from_this<RapTestClient> {
   boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
   boost::asio::streambuf line_;
   boost::beast::flat_buffer buffer_;
+  char raw_[256];
   std::deque<Out> out_;
   std::deque<std::string> in_;
   bool closed_ = false;
