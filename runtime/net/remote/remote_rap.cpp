@@ -158,22 +158,22 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
     }
     acceptor.listen();
     const auto local = acceptor.local_endpoint();
-    log_.write(LogLevel::Info, id_,
-               fmt::format("{} listening on {}:{}", what, local.address().to_string(),
-                           local.port()));
+    log_.write(
+        LogLevel::Info, id_,
+        fmt::format("{} listening on {}:{}", what, local.address().to_string(), local.port()));
   }
 
   void accept(tcp::acceptor& acceptor, bool websocket) {
-    acceptor.async_accept([this, &acceptor, websocket](const boost::system::error_code& ec,
-                                                       tcp::socket socket) {
-      if (ec == asio::error::operation_aborted || !acceptor.is_open()) {
-        return;
-      }
-      if (!ec) {
-        admit(std::move(socket), websocket);
-      }
-      accept(acceptor, websocket);
-    });
+    acceptor.async_accept(
+        [this, &acceptor, websocket](const boost::system::error_code& ec, tcp::socket socket) {
+          if (ec == asio::error::operation_aborted || !acceptor.is_open()) {
+            return;
+          }
+          if (!ec) {
+            admit(std::move(socket), websocket);
+          }
+          accept(acceptor, websocket);
+        });
   }
 
   /// A new connection: closed at once when too many await their hello already (each costs a
@@ -192,10 +192,10 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
       return;
     }
     Connection::Handler& handler = *this;
-    auto c = websocket ? remote::make_ws_connection(std::move(socket), limits_.max_line_bytes,
-                                                    spec_.hello_deadline, handler)
-                       : remote::make_tcp_connection(std::move(socket), limits_.max_line_bytes,
-                                                     handler);
+    auto c = websocket
+                 ? remote::make_ws_connection(std::move(socket), limits_.max_line_bytes,
+                                              spec_.hello_deadline, handler)
+                 : remote::make_tcp_connection(std::move(socket), limits_.max_line_bytes, handler);
     connections_.insert(c);
     c->hello_timer = executor_->schedule_after(
         spec_.hello_deadline, [this, weak = std::weak_ptr<Connection>(c)] {
@@ -432,9 +432,10 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
       // proved it holds the key.
       const Duration quiet = executor_->now() - current_->last_heard;
       if (quiet < spec_.silent_after) {
-        refuse(fmt::format("RAP '{}' is connected already (from {}, heard from {} ago); one "
-                           "connection per RAP",
-                           id_, current_->peer(), format_duration(quiet)));
+        refuse(
+            fmt::format("RAP '{}' is connected already (from {}, heard from {} ago); one "
+                        "connection per RAP",
+                        id_, current_->peer(), format_duration(quiet)));
         return;
       }
       log_.write(LogLevel::Warning, id_,

@@ -406,8 +406,7 @@ TEST(RosterLoader, ARemoteRapsWebSocketAndConnectionLimitsHaveLoopbackAndDocumen
   EXPECT_EQ(b.hello_deadline, std::chrono::seconds(5));
   EXPECT_EQ(b.max_awaiting_hello, 8u);
   EXPECT_EQ(b.silent_after, std::chrono::seconds(10));
-  EXPECT_EQ(loaded.value->find_rap("c")->remote->websocket_port,
-            std::optional<std::uint16_t>(0));
+  EXPECT_EQ(loaded.value->find_rap("c")->remote->websocket_port, std::optional<std::uint16_t>(0));
 }
 
 TEST(RosterErrors, ARemoteRapsHelloDeadlineAndCapMustBePositive) {
