@@ -47,6 +47,19 @@ void run_inspect(const JournalOptions& o) {
                         {"by_kind", kinds},
                         {"sent_through", s.sent_through},
                         {"last_unsent", s.last_unsent}};
+    nlohmann::json links = nlohmann::json::array();
+    for (const auto& l : s.links) {
+      links.push_back({{"peer", l.peer},
+                       {"next_seq", l.next_seq},
+                       {"acked", l.acked},
+                       {"unacked", l.unacked},
+                       {"peer_incarnation", l.incarnation},
+                       {"expected", l.expected}});
+    }
+    j["links"] = links;
+    if (s.incarnation) {
+      j["incarnation"] = *s.incarnation;
+    }
     if (s.first_at_us) {
       j["first_at_s"] = static_cast<double>(*s.first_at_us) / 1e6;
       j["last_at_s"] = static_cast<double>(*s.last_at_us) / 1e6;
@@ -69,6 +82,18 @@ void run_inspect(const JournalOptions& o) {
   std::printf("messages handed to the transport through input %llu%s\n",
               static_cast<unsigned long long>(s.sent_through),
               s.last_unsent ? "; the last input's messages are sent again on restart" : "");
+  if (s.incarnation) {
+    std::printf("transport: incarnation %llu\n", static_cast<unsigned long long>(*s.incarnation));
+  }
+  for (const auto& l : s.links) {
+    std::printf(
+        "  link %s: out next %llu, acknowledged through %llu, %llu unacknowledged; in "
+        "from run %llu, next expected %llu\n",
+        l.peer.c_str(), static_cast<unsigned long long>(l.next_seq),
+        static_cast<unsigned long long>(l.acked), static_cast<unsigned long long>(l.unacked),
+        static_cast<unsigned long long>(l.incarnation),
+        static_cast<unsigned long long>(l.expected));
+  }
 }
 
 void run_check(const JournalOptions& o) {

@@ -334,9 +334,19 @@ int run_proxies(const ProxyCommandOptions& o,
   auto work = boost::asio::make_work_guard(io);
   net::AsioExecutor executor(io, start);
   JsonLog log(executor, levels.at(o.log_level));
+  // Opened before the network: a proxy started again on its journal runs as the incarnation it
+  // ran as, and its transport keeps its delivery state there (docs/journal.md).
+  ProxyJournal journal;
+  if (!o.journal.file.empty()) {
+    journal = open_proxy_journal(o.journal, o.proxies.front(), *team);
+  }
+  NetworkOptions network_options = o.network();
+  if (journal.incarnation) {
+    network_options.incarnation = *journal.incarnation;
+  }
   Network network;
   try {
-    network = make_network(o.network(), *roster_ptr, io, executor, log);
+    network = make_network(network_options, *roster_ptr, io, executor, log);
   } catch (const NetworkUsageError& e) {
     usage(e.message);  // exit 2
   } catch (const NetworkError& e) {
@@ -370,7 +380,10 @@ int run_proxies(const ProxyCommandOptions& o,
     proxy::ProxyConfig config;
     config.id = id;
     config.team = team;
-    r.journal = open_proxy_journal(o.journal, id, *team);
+    r.journal = std::move(journal.events);  // the one --proxy of --journal
+    if (network.reliable && journal.delivery != nullptr) {
+      network.reliable->keep_delivery_state(id, *journal.delivery);
+    }
     r.proxy = std::make_unique<proxy::Proxy>(
         std::move(config), proxy::ProxyServices{executor, *r.transport, log, r.journal.get()},
         std::move(adapter));

@@ -26,17 +26,21 @@ void add_proxy_journal_options(CLI::App& cmd, ProxyJournalOptions& options) {
 #endif
 }
 
-std::unique_ptr<proxy::EventJournal> open_proxy_journal(const ProxyJournalOptions& options,
-                                                        const RapId& proxy,
-                                                        const state::TeamContext& team) {
+ProxyJournal open_proxy_journal(const ProxyJournalOptions& options, const RapId& proxy,
+                                const state::TeamContext& team) {
   if (options.file.empty()) {
-    return nullptr;
+    return {};
   }
 #if RAPTEAM_WITH_JOURNAL
   try {
-    return std::make_unique<journal::SqliteJournal>(
+    auto j = std::make_unique<journal::SqliteJournal>(
         options.file, journal::identity_of(proxy, team),
         journal::Options{options.sync == "full" ? journal::Sync::Full : journal::Sync::Normal});
+    ProxyJournal out;
+    out.delivery = j.get();
+    out.incarnation = j->incarnation();
+    out.events = std::move(j);
+    return out;
   } catch (const journal::JournalError& e) {
     std::fprintf(stderr, "rapteam proxy: error: %s\n", e.what());
     throw CLI::RuntimeError(command::kExitFailed);
@@ -44,7 +48,7 @@ std::unique_ptr<proxy::EventJournal> open_proxy_journal(const ProxyJournalOption
 #else
   (void)proxy;
   (void)team;
-  return nullptr;
+  return {};
 #endif
 }
 

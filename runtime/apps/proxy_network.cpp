@@ -58,6 +58,9 @@ net::ReliableParams reliable_params(const NetworkOptions& o) {
       static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
                                      std::chrono::system_clock::now().time_since_epoch())
                                      .count());
+  if (o.incarnation != 0) {
+    p.incarnation = o.incarnation;  // a proxy started again on its journal (docs/journal.md)
+  }
   p.failure_time = seconds(o.failure_time);
   p.heartbeat_interval = std::min<Duration>(p.heartbeat_interval, p.failure_time / 3);
   if (o.transport == "mqtt") {

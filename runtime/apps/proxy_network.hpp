@@ -37,6 +37,8 @@ struct NetworkOptions {
   /// a net::MemoryLink under the reliable transport, which has something to repair, instead of
   /// the in-process transport.
   net::Faults faults;
+  /// The reliable transport's incarnation; 0: the system clock's microseconds (a new run).
+  std::uint64_t incarnation = 0;
 
   bool injects_faults() const { return faults.drop > 0.0 || faults.duplicate > 0.0; }
 };

@@ -1,6 +1,8 @@
 // `rapteam journal inspect` and `check`: reading a journal without writing it.
 #include <limits>
 #include <map>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -33,6 +35,51 @@ std::int64_t sent_seq(const sqlite::Database& db, int version) {
   }
   s.reset();
   return out;
+}
+
+// The transport's delivery state: per peer, the unacknowledged messages numbered acked + 1 ..
+// next_seq - 1 at most, without a gap and ending at next_seq - 1; each decodes to one message.
+void check_delivery(const sqlite::Database& db, std::vector<std::string>& problems) {
+  try {
+    std::map<std::string, std::pair<std::int64_t, std::int64_t>> links;  // next_seq, acked
+    sqlite::Statement l(db, "SELECT peer, next_seq, acked FROM links");
+    while (l.step()) {
+      links[l.column_text(0)] = {l.column_int(1), l.column_int(2)};
+    }
+    l.reset();
+    std::map<std::string, std::vector<std::int64_t>> seqs;
+    sqlite::Statement o(db, "SELECT peer, seq, message FROM outgoing ORDER BY peer, seq");
+    while (o.step()) {
+      const std::string peer = o.column_text(0);
+      seqs[peer].push_back(o.column_int(1));
+      try {
+        if (decode_messages(o.column_text(2)).size() != 1) {
+          problems.push_back(
+              fmt::format("outgoing {} to {}: not one message", o.column_int(1), peer));
+        }
+      } catch (const std::exception& e) {
+        problems.push_back(fmt::format("outgoing {} to {}: {}", o.column_int(1), peer, e.what()));
+      }
+    }
+    o.reset();
+    for (const auto& [peer, s] : seqs) {
+      auto it = links.find(peer);
+      if (it == links.end()) {
+        problems.push_back(fmt::format("outgoing messages to {}, which has no link", peer));
+        continue;
+      }
+      const auto [next, acked] = it->second;
+      const bool contiguous = s.back() - s.front() + 1 == static_cast<std::int64_t>(s.size());
+      if (!contiguous || s.back() != next - 1 || s.front() <= acked) {
+        problems.push_back(fmt::format(
+            "the unacknowledged messages to {} ({} .. {}, {} of them) are not the numbers "
+            "after {} (acknowledged) up to {} without a gap",
+            peer, s.front(), s.back(), s.size(), acked, next - 1));
+      }
+    }
+  } catch (const StoreError& e) {
+    problems.push_back(fmt::format("reading the delivery state: {}", e.what()));
+  }
 }
 
 }  // namespace
@@ -70,6 +117,24 @@ Summary inspect(const std::string& file) {
         out.last_unsent = last.column_int(1) != 0 && last.column_int(0) > sent;
       }
       last.reset();
+    }
+    if (out.schema_version >= 3) {
+      if (const std::string inc = meta(*db, "incarnation"); !inc.empty()) {
+        out.incarnation = std::stoull(inc);
+      }
+      sqlite::Statement links(*db,
+                              "SELECT peer, next_seq, acked, incarnation, expected, "
+                              "(SELECT COUNT(*) FROM outgoing o WHERE o.peer = l.peer) "
+                              "FROM links l ORDER BY peer");
+      while (links.step()) {
+        out.links.push_back(Summary::Link{links.column_text(0),
+                                          static_cast<std::uint64_t>(links.column_int(1)),
+                                          static_cast<std::uint64_t>(links.column_int(2)),
+                                          static_cast<std::uint64_t>(links.column_int(5)),
+                                          static_cast<std::uint64_t>(links.column_int(3)),
+                                          static_cast<std::uint64_t>(links.column_int(4))});
+      }
+      links.reset();
     }
   } catch (const JournalError&) {
     throw;
@@ -146,6 +211,9 @@ std::vector<std::string> check(const std::string& file) {
     }
   } catch (const StoreError& e) {
     problems.push_back(fmt::format("reading the inputs: {}", e.what()));
+  }
+  if (version >= 3) {
+    check_delivery(*db, problems);
   }
   return problems;
 }

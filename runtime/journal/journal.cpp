@@ -5,6 +5,7 @@
 #include <rapteam/core/sqlite.hpp>
 #include <rapteam/journal/journal.hpp>
 
+#include "delivery_tables.hpp"
 #include "event_codec.hpp"
 #include "schema.hpp"
 
@@ -90,6 +91,7 @@ struct SqliteJournal::Impl {
     last.step();
     seq = static_cast<std::uint64_t>(last.column_int(0));
     last.reset();
+    delivery = std::make_unique<DeliveryTables>(db);
   }
 
   // SQLite opens a directory or an unreadable path lazily; say so now, with the file's name.
@@ -104,7 +106,9 @@ struct SqliteJournal::Impl {
   sqlite::Database db;
   std::unique_ptr<sqlite::Statement> insert;
   std::unique_ptr<sqlite::Statement> mark;
+  std::unique_ptr<DeliveryTables> delivery;
   std::uint64_t seq = 0;
+  bool acting = false;  // between the commit of an input that sends and its sent mark
 };
 
 SqliteJournal::SqliteJournal(std::string file, Identity identity, Options options) {
@@ -147,6 +151,7 @@ proxy::JournalContents SqliteJournal::load() {
   }
   if (last_outbox && last > sent_seq) {
     out.unsent = decode_messages(*last_outbox);
+    impl_->acting = true;  // the proxy sends them again on start, then marks them sent
   }
   return out;
 }
@@ -163,12 +168,70 @@ void SqliteJournal::commit(const proxy::Event& event, const std::vector<Message>
   if (!outbox.empty()) {
     impl.insert->bind(5, encode_messages(outbox));
   }
-  impl.insert->run();
+  if (impl.delivery->has_incoming()) {
+    // The message this input is, taken as delivered in the same transaction: after a crash it is
+    // either both applied and a duplicate when it comes again, or neither.
+    sqlite::Transaction t(impl.db);
+    impl.insert->run();
+    impl.delivery->write_incoming();
+    t.commit();
+  } else {
+    impl.insert->run();
+  }
   impl.seq = seq;
+  impl.acting = !outbox.empty();
 }
 
 void SqliteJournal::sent() {
-  impl_->mark->bind(1, impl_->seq).run();
+  Impl& impl = *impl_;
+  if (impl.delivery->has_outgoing()) {
+    // The messages numbered by the transport and the mark in one transaction: after a crash
+    // either the transport sends them again, or the proxy does (JournalContents::unsent).
+    sqlite::Transaction t(impl.db);
+    impl.delivery->write_outgoing();
+    impl.mark->bind(1, impl.seq).run();
+    t.commit();
+  } else {
+    impl.mark->bind(1, impl.seq).run();
+  }
+  impl.acting = false;
+}
+
+net::DeliveryState SqliteJournal::open(std::uint64_t incarnation) {
+  return impl_->delivery->open(incarnation);
+}
+
+void SqliteJournal::sending(const RapId& peer, std::uint64_t seq, const Message& message) {
+  impl_->delivery->sending(peer, seq, message);
+}
+
+void SqliteJournal::delivering(const RapId& peer, std::uint64_t incarnation, std::uint64_t seq) {
+  impl_->delivery->delivering(peer, incarnation, seq);
+}
+
+void SqliteJournal::acknowledged(const RapId& peer, std::uint64_t seq) {
+  impl_->delivery->acknowledged(peer, seq);
+}
+
+void SqliteJournal::flush() {
+  Impl& impl = *impl_;
+  DeliveryTables& d = *impl.delivery;
+  // While an input acts, the messages it sends wait for its sent mark (above); only a delivery
+  // the proxy did not commit as an input (it was stopped) is written here.
+  const bool outgoing = d.has_outgoing() && !impl.acting;
+  if (!d.has_incoming() && !outgoing) {
+    return;
+  }
+  sqlite::Transaction t(impl.db);
+  d.write_incoming();
+  if (outgoing) {
+    d.write_outgoing();
+  }
+  t.commit();
+}
+
+std::optional<std::uint64_t> SqliteJournal::incarnation() const {
+  return impl_->delivery->incarnation();
 }
 
 std::uint64_t SqliteJournal::events() const {

@@ -8,8 +8,11 @@ namespace rapteam::journal {
 
 namespace {
 
-// Version 2. `events` holds every input in the order handled; `outbox` the messages it sent (null
-// when none); `delivery` how far the messages are known to have reached the transport.
+// Version 3. `events` holds every input in the order handled; `outbox` the messages it sent (null
+// when none); `delivery` how far the messages are known to have reached the transport; `links`
+// and `outgoing` the reliable transport's delivery state per peer (net::DeliveryStore): the next
+// number out, the last acknowledged, the messages not acknowledged, the peer's run delivered from
+// and the next number expected of it.
 constexpr const char* kSql = R"(
 CREATE TABLE journal (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE events (
@@ -21,6 +24,19 @@ CREATE TABLE events (
 );
 CREATE TABLE delivery (id INTEGER PRIMARY KEY CHECK (id = 1), sent_seq INTEGER NOT NULL);
 INSERT INTO delivery (id, sent_seq) VALUES (1, 0);
+CREATE TABLE links (
+  peer TEXT PRIMARY KEY,
+  next_seq INTEGER NOT NULL DEFAULT 1,
+  acked INTEGER NOT NULL DEFAULT 0,
+  incarnation INTEGER NOT NULL DEFAULT 0,
+  expected INTEGER NOT NULL DEFAULT 1
+);
+CREATE TABLE outgoing (
+  peer TEXT NOT NULL,
+  seq INTEGER NOT NULL,
+  message TEXT NOT NULL,
+  PRIMARY KEY (peer, seq)
+) WITHOUT ROWID;
 )";
 
 // Each step takes a journal from version i + 1 to i + 2. Version 1 journaled the inputs alone: a
@@ -30,6 +46,23 @@ constexpr const char* kMigrations[] = {
 ALTER TABLE events ADD COLUMN outbox TEXT;
 CREATE TABLE delivery (id INTEGER PRIMARY KEY CHECK (id = 1), sent_seq INTEGER NOT NULL);
 INSERT INTO delivery (id, sent_seq) SELECT 1, COALESCE(MAX(seq), 0) FROM events;
+)",
+    // Version 2 kept no transport state: a journal of it starts with none (its process ran as
+    // another incarnation, which its peers take for a restart).
+    R"(
+CREATE TABLE links (
+  peer TEXT PRIMARY KEY,
+  next_seq INTEGER NOT NULL DEFAULT 1,
+  acked INTEGER NOT NULL DEFAULT 0,
+  incarnation INTEGER NOT NULL DEFAULT 0,
+  expected INTEGER NOT NULL DEFAULT 1
+);
+CREATE TABLE outgoing (
+  peer TEXT NOT NULL,
+  seq INTEGER NOT NULL,
+  message TEXT NOT NULL,
+  PRIMARY KEY (peer, seq)
+) WITHOUT ROWID;
 )",
 };
 static_assert(std::size(kMigrations) == kSchemaVersion - 1, "one migration per version step");

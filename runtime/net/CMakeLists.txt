@@ -6,6 +6,7 @@ rapteam_add_library(rapteam_net ALIAS rapteam::net INSTALL SOURCES
   clock/asio_executor.cpp
   link/fault_injecting_link.cpp
   link/memory_link.cpp
+  reliable/delivery_state.cpp
   reliable/liveness.cpp
   reliable/receive.cpp
   reliable/reliable_transport.cpp

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <utility>
+#include <vector>
 
 #include <rapteam/net/reliable_transport.hpp>
 
@@ -50,6 +52,8 @@ struct ReliableTransport::Peer {
   bool departed = false;  // said Bye: not watched until heard again
   Executor::TimerId silence_timer = 0;
 
+  DeliveryStore* store = nullptr;  // the local proxy's, if it keeps its delivery state
+
   std::uint64_t base() const { return next_seq - unacked.size(); }
   std::uint64_t ack() const { return established ? expected - 1 : 0; }
 };
@@ -58,6 +62,9 @@ struct ReliableTransport::Local {
   Handler handler;
   std::map<RapId, Peer> peers;
   Executor::TimerId heartbeat_timer = 0;
+  // With a DeliveryStore: new Data frames (peer, seq) held until the store flushed them.
+  DeliveryStore* store = nullptr;
+  std::vector<std::pair<RapId, std::uint64_t>> held_out;
 };
 
 }  // namespace rapteam::net

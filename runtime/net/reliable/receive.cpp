@@ -29,6 +29,9 @@ void ReliableTransport::on_frame(const RapId& local_id, Frame frame) {
     return;
   }
   apply_ack(peer, frame.ack);
+  if (local.store != nullptr && peer.base() > 1) {
+    local.store->acknowledged(peer_id, peer.base() - 1);
+  }
   switch (frame.kind) {
     case FrameKind::Hello:
     case FrameKind::Heartbeat:
@@ -157,6 +160,9 @@ void ReliableTransport::deliver_ready(Local& local, const RapId& local_id, const
 
 void ReliableTransport::deliver(Local& local, Message message) {
   ++counters_.messages.delivered[static_cast<std::size_t>(message.type())];
+  if (local.store != nullptr) {
+    note_delivery(local, message);
+  }
   if (local.handler) {
     local.handler(std::move(message));
   }

@@ -42,9 +42,15 @@ void ReliableTransport::attach(const RapId& proxy, Handler handler) {
   }
   local = std::make_unique<Local>();
   local->handler = std::move(handler);
+  if (auto store = stores_.find(proxy); store != stores_.end()) {
+    local->store = store->second;
+  }
   link_.open(
       proxy, [this, proxy](Frame frame) { on_frame(proxy, std::move(frame)); },
       [this, proxy](const RapId& peer, PeerStatus status) { on_link_peer(proxy, peer, status); });
+  if (local->store != nullptr) {
+    restore(*local, proxy);
+  }
   if (params_.detect_failures) {
     local->heartbeat_timer =
         executor_.schedule_after(params_.heartbeat_interval, [this, proxy] { heartbeat(proxy); });
@@ -66,6 +72,7 @@ void ReliableTransport::detach(const RapId& proxy) {
   }
   link_.close(proxy);
   locals_.erase(it);
+  stores_.erase(proxy);
 }
 
 void ReliableTransport::on_peer_status(const RapId& proxy, PeerHandler handler) {
@@ -77,6 +84,7 @@ ReliableTransport::Peer& ReliableTransport::peer_of(Local& local, const RapId& l
   auto [it, inserted] = local.peers.try_emplace(peer_id);
   Peer& peer = it->second;
   if (inserted) {
+    peer.store = local.store;
     peer.last_heard = executor_.now();  // silence is counted from first contact
     if (params_.detect_failures) {
       peer.silence_timer = executor_.schedule_after(
@@ -141,10 +149,17 @@ void ReliableTransport::send(Message message) {
     arm_retry(local_id, peer_id, peer, peer.due(pending));
   }
   ++counters_.data_frames;
+  if (it->second->store != nullptr) {
+    hold(*it->second, local_id, peer_id, peer);  // transmitted once the store has it
+    return;
+  }
   transmit(peer, pending.frame);
 }
 
 void ReliableTransport::transmit(Peer& peer, Frame& frame) {
+  if (peer.store != nullptr) {
+    peer.store->flush();  // write-ahead: no frame acknowledges or carries what is not durable
+  }
   frame.ack = peer.ack();  // piggybacked: the peer needs no separate Ack
   peer.ack_due = false;
   link_.send(frame);

@@ -35,7 +35,7 @@ TEST(JournalCommand, InspectPrintsWhoseJournalItIsAndWhatItHolds) {
   const std::string file = make_journal("inspect.journal");
   const Result r = run_cli("journal inspect '" + file + "'");
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("the journal of proxy 'picker-1' (schema version 2)"));
+  EXPECT_THAT(r.out, HasSubstr("the journal of proxy 'picker-1' (schema version 3)"));
   EXPECT_THAT(r.out, HasSubstr("inputs: 2, from 1.000000 s to 2.000000 s"));
   EXPECT_THAT(r.out, HasSubstr("injected"));
   const Result json = run_cli("journal inspect --json '" + file + "'");

@@ -168,7 +168,7 @@ TEST(Journal, ANewerSchemaIsRefusedAndLeftAsItWas) {
   const std::string before = bytes_of(dir.file("j"));
   EXPECT_THAT([&] { SqliteJournal j(dir.file("j"), kMe); },
               ::testing::ThrowsMessage<JournalError>(
-                  HasSubstr("journal schema version 99 is newer than this rapteam's 2")));
+                  HasSubstr("journal schema version 99 is newer than this rapteam's 3")));
   EXPECT_EQ(bytes_of(dir.file("j")), before);
 }
 

@@ -14,13 +14,14 @@
 #include <vector>
 
 #include <rapteam/core/store_error.hpp>
+#include <rapteam/net/delivery_store.hpp>
 #include <rapteam/proxy/event_journal.hpp>
 #include <rapteam/state/team_context.hpp>
 
 namespace rapteam::journal {
 
 /// The schema this build writes (PRAGMA user_version); older journals are migrated on open.
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 
 /// A journal that cannot be used: "FILE: why". A StoreError, so stores' callers catch both alike.
 class JournalError : public StoreError {
@@ -52,7 +53,11 @@ struct Options {
 };
 
 /// One proxy's journal, open for writing. Not copyable; one per proxy, used on its executor.
-class SqliteJournal final : public proxy::EventJournal {
+/// It is also where the proxy's ReliableTransport keeps its delivery state
+/// (ReliableTransport::keep_delivery_state): a message delivered is recorded in the transaction of
+/// the input it makes, and the messages an input sends, numbered, in the transaction of its sent
+/// mark, before any of them is transmitted.
+class SqliteJournal final : public proxy::EventJournal, public net::DeliveryStore {
  public:
   /// Opens `file` (created when missing) for `identity`. Throws JournalError, before writing
   /// anything, for a file that is not a usable journal of `identity`.
@@ -64,6 +69,16 @@ class SqliteJournal final : public proxy::EventJournal {
   proxy::JournalContents load() override;
   void commit(const proxy::Event& event, const std::vector<Message>& outbox) override;
   void sent() override;
+
+  net::DeliveryState open(std::uint64_t incarnation) override;
+  void sending(const RapId& peer, std::uint64_t seq, const Message& message) override;
+  void delivering(const RapId& peer, std::uint64_t incarnation, std::uint64_t seq) override;
+  void acknowledged(const RapId& peer, std::uint64_t seq) override;
+  void flush() override;
+
+  /// The incarnation its transport last ran as (none before the first open()): a process started
+  /// again on the journal runs as it, so that its peers' numbering goes on (docs/journal.md).
+  std::optional<std::uint64_t> incarnation() const;
 
   /// Inputs committed so far.
   std::uint64_t events() const;
@@ -84,6 +99,14 @@ struct Summary {
   std::optional<std::int64_t> first_at_us, last_at_us;
   std::uint64_t sent_through = 0;  ///< inputs whose messages were handed to the transport
   bool last_unsent = false;        ///< the last input's messages may not have been sent
+  /// The transport's delivery state per peer (schema 3).
+  struct Link {
+    RapId peer;
+    std::uint64_t next_seq = 1, acked = 0, unacked = 0;  ///< out
+    std::uint64_t incarnation = 0, expected = 1;         ///< in
+  };
+  std::optional<std::uint64_t> incarnation;
+  std::vector<Link> links;
 };
 
 /// Reads a journal without writing it (read-only). Throws JournalError for an unusable file.

@@ -18,6 +18,7 @@
 #include <rapteam/interfaces/executor.hpp>
 #include <rapteam/interfaces/log_sink.hpp>
 #include <rapteam/interfaces/transport.hpp>
+#include <rapteam/net/delivery_store.hpp>
 #include <rapteam/net/link.hpp>
 
 namespace rapteam::net {
@@ -80,6 +81,13 @@ class ReliableTransport final : public Transport {
   void send(Message message) override;
   void on_peer_status(const RapId& proxy, PeerHandler handler) override;
 
+  /// Keeps `proxy`'s delivery state in `store` (delivery_store.hpp; docs/journal.md): called
+  /// before attach(proxy), which restores what the store kept (the unacknowledged messages sent
+  /// again at once, what was delivered taken for duplicates when it comes again). The proxy's
+  /// messages are then transmitted from a task posted after send() and once the store flushed
+  /// them. `store` must outlive the proxy's attachment.
+  void keep_delivery_state(const RapId& proxy, DeliveryStore& store);
+
   /// Makes `peer` known to `proxy` before any message: Hello now, heartbeats and failure
   /// detection from now on (rapteam proxy watches every teammate of its roster).
   void watch(const RapId& proxy, const RapId& peer);
@@ -113,6 +121,11 @@ class ReliableTransport final : public Transport {
   void check_silence(const RapId& local_id, const RapId& peer_id);
   void report(const RapId& local_id, const RapId& peer_id, Peer& peer, PeerStatus status);
   void log(LogLevel level, const RapId& proxy, const std::string& text);
+  // With a DeliveryStore (delivery_state.cpp).
+  void restore(Local& local, const RapId& local_id);
+  void hold(Local& local, const RapId& local_id, const RapId& peer_id, Peer& peer);
+  void release(const RapId& local_id);
+  void note_delivery(Local& local, const Message& message);
 
   Executor& executor_;
   Link& link_;
@@ -120,6 +133,7 @@ class ReliableTransport final : public Transport {
   ReliableParams params_;
   std::map<RapId, std::unique_ptr<Local>> locals_;
   std::map<RapId, PeerHandler> peer_handlers_;  // may be set before attach
+  std::map<RapId, DeliveryStore*> stores_;      // set before attach
   ReliableCounters counters_;
 };
 
