@@ -78,6 +78,27 @@ net::DeliveryState DeliveryTables::open(std::uint64_t incarnation) {
     }
   }
   rows.reset();
+  // What the proxy last heard of each peer's liveness, from its inputs: a peer it believes failed
+  // is reported Back by the transport when heard again (without this the new transport, which
+  // believes everyone alive, would never say so).
+  std::map<RapId, bool> failed;
+  sqlite::Statement liveness(db_,
+                             "SELECT kind, payload FROM events "
+                             "WHERE kind IN ('peer-failed', 'peer-back') ORDER BY seq");
+  while (liveness.step()) {
+    const proxy::Event e = decode_event(liveness.column_text(0), 0, liveness.column_text(1));
+    failed[e.peer] = e.kind == proxy::Event::Kind::PeerFailed;
+  }
+  liveness.reset();
+  for (const auto& [peer, is_failed] : failed) {
+    auto it = index.find(peer);
+    if (it == index.end()) {
+      index[peer] = out.links.size();
+      out.links.push_back(net::DeliveryState::Link{peer, 1, {}, 0, 1, is_failed});
+    } else {
+      out.links[it->second].failed = is_failed;
+    }
+  }
   return out;
 }
 

@@ -26,6 +26,7 @@ void ReliableTransport::restore(Local& local, const RapId& local_id) {
       peer.established = true;
       peer.expected = std::max<std::uint64_t>(link.expected, 1);
     }
+    peer.failed = link.failed;
     peer.next_seq = std::max<std::uint64_t>(link.next_seq, 1);
     const std::uint64_t base =
         peer.next_seq - std::min<std::uint64_t>(link.unacked.size(), peer.next_seq - 1);

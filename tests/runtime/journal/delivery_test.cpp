@@ -188,6 +188,25 @@ TEST_F(Delivery, AMessageAppliedAndJournaledButNotAcknowledgedIsNotAppliedTwiceW
   EXPECT_TRUE(check((dir / "b.journal").string()).empty());
 }
 
+TEST_F(Delivery, APeerTheProxyBelievedFailedIsReportedBackWhenHeardAfterTheRestart) {
+  a = start("a", 10);
+  b = start("b", 20);
+  proxy::Event failed;
+  failed.kind = proxy::Event::Kind::PeerFailed;
+  failed.peer = "a";
+  b->journal->commit(failed, {});  // b's proxy took a for failed, then b died
+  b.reset();
+  b = start("b", 21);
+  std::vector<std::pair<RapId, PeerStatus>> seen;
+  b->transport->on_peer_status(
+      "b", [&](const RapId& peer, PeerStatus status) { seen.emplace_back(peer, status); });
+  a->transport->send(progress("a", "b", 1));
+  executor.run_for(milliseconds(500));
+  EXPECT_EQ(seen, (std::vector<std::pair<RapId, PeerStatus>>{{"a", PeerStatus::Back}}))
+      << "the new transport knew that its proxy believed a failed";
+  EXPECT_EQ(b->applied, std::vector<int>{1});
+}
+
 TEST_F(Delivery, AJournalOfAnotherIncarnationKeepsWhatWasDeliveredAndDropsItsNumbering) {
   a = start("a", 10);
   b = start("b", 20);

@@ -27,6 +27,9 @@ struct DeliveryState {
     // expected from it (everything below was delivered).
     std::uint64_t incarnation = 0;
     std::uint64_t expected = 1;
+    /// The proxy believed the peer failed when it stopped (its last word on it was Failed): the
+    /// transport reports Back when the peer is heard again, as it would have.
+    bool failed = false;
   };
   std::vector<Link> links;
 };
