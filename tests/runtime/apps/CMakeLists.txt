@@ -45,6 +45,15 @@ if(TARGET rapteam::journal)
     LIBS rapteam::journal rapteam::core_sqlite)
   target_compile_definitions(journal_cli_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>")
   add_dependencies(journal_cli_tests rapteam)
+  # 20 proxies in processes of their own, each on its journal, allocate 20 roles while one is
+  # killed with SIGKILL 10 times and started again on its journal (proxy_kill_test.py).
+  foreach(transport IN ITEMS tcp mqtt)
+    add_test(NAME proxy.sigkill_x10.${transport}
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/proxy_kill_test.py
+                     $<TARGET_FILE:rapteam> ${transport})
+    set_tests_properties(proxy.sigkill_x10.${transport} PROPERTIES
+      TIMEOUT 120 SKIP_RETURN_CODE 77 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
 endif()
 
 # The default rescue run's message budget (issue 11): messages per allocated role.
