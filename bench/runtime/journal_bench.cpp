@@ -8,7 +8,10 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <rapteam/comm/simulated_executor.hpp>
 #include <rapteam/journal/journal.hpp>
+#include <rapteam/net/memory_link.hpp>
+#include <rapteam/net/reliable_transport.hpp>
 #include <rapteam/testing/team_harness.hpp>
 
 namespace {
@@ -108,5 +111,63 @@ void BM_RecoverAProxyHolding1000Roles(benchmark::State& state) {
   std::filesystem::remove_all(dir);
 }
 BENCHMARK(BM_RecoverAProxyHolding1000Roles)->Unit(benchmark::kMillisecond);
+
+class NullLog final : public LogSink {
+ public:
+  void write(LogLevel, std::string_view, std::string_view) override {}
+};
+
+// A message from "a" to "b" over ReliableTransport (a MemoryLink on the simulated clock), applied
+// by b as an input, and acknowledged. Arg 0: no journal; 1: both ends journaled (NORMAL), with
+// their transports' delivery state (the sender's numbered message before it leaves, the
+// receiver's delivery in its input's transaction), as `rapteam proxy --journal` runs.
+void BM_MessageOverTheReliableTransport(benchmark::State& state) {
+  const bool journaled = state.range(0) == 1;
+  const auto dir = scratch(fmt::format("delivery-{}", state.range(0)));
+  {
+    comm::SimulatedExecutor executor;
+    NullLog log;
+    net::MemoryLink link(executor, log);
+    net::ReliableParams params;
+    params.detect_failures = false;
+    std::unique_ptr<journal::SqliteJournal> ja, jb;
+    if (journaled) {
+      ja = std::make_unique<journal::SqliteJournal>((dir / "a.journal").string(),
+                                                    journal::Identity{"a", "bench", "bench"});
+      jb = std::make_unique<journal::SqliteJournal>((dir / "b.journal").string(),
+                                                    journal::Identity{"b", "bench", "bench"});
+    }
+    net::ReliableTransport a(executor, link, log, params);
+    net::ReliableTransport b(executor, link, log, params);
+    if (journaled) {
+      a.keep_delivery_state("a", *ja);
+      b.keep_delivery_state("b", *jb);
+    }
+    std::uint64_t applied = 0;
+    a.attach("a", [](Message) {});
+    b.attach("b", [&](Message m) {
+      if (jb) {
+        proxy::Event e;
+        e.kind = proxy::Event::Kind::Message;
+        e.message = std::move(m);
+        jb->commit(e, {});
+      }
+      ++applied;
+    });
+    std::uint64_t i = 0;
+    for (auto _ : state) {
+      a.send(Message{"a", "b", msg::RoleProgress{"P", "r", "a", static_cast<double>(i), false}});
+      executor.run_until_idle();
+      ++i;
+    }
+    if (applied != i) {
+      state.SkipWithError("a message was not applied once");
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(i));
+  }
+  state.SetLabel(journaled ? "journal, NORMAL, delivery state" : "journal off");
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_MessageOverTheReliableTransport)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
