@@ -16,6 +16,8 @@ again at once: its RAP, a sensor, was not acknowledged either). Checked:
   - (over tcp a restart is quicker than the failure time, so nobody is believed failed; over mqtt
     the broker's last will tells the team at once that the killed proxy failed, so its roles may
     be reallocated meanwhile, and the conflict rule leaves one holder when it is back);
+  - no teammate's transport took a restarted proxy for one that lost its state (it runs as the
+    incarnation in its journal, and its numbering goes on);
   - every journal passes `PRAGMA integrity_check` and `rapteam journal check`.
 Every wait is bounded; every process this script started is stopped at the end (by its PID) and
 dies with this script (PR_SET_PDEATHSIG). mqtt runs its own Mosquitto on a free loopback port
@@ -320,6 +322,23 @@ def main():
             doubled = [r for r, h in by_role.items() if len(h) > 1]
             check(not lost, f"0 lost (lost: {lost})")
             check(not doubled, f"0 doubled (doubled: {doubled})")
+            # Each restart ran as the incarnation in its journal: no teammate took it for a
+            # proxy that lost its state (the transport logs "X restarted (run A after B)").
+            restarts = [l for p in proxies.values() for l in p.log if " restarted (run " in l]
+            check(not restarts, f"no teammate saw a restart that lost its state: "
+                                f"{restarts[:3]}")
+            # For the record: how long each process took from its clock's start to its proxy
+            # started (the journal opened and replayed, the network up), first runs and restarts.
+            starts = []
+            for p in proxies.values():
+                for l in p.log:
+                    if '"started (transport' in l:
+                        starts.append(json.loads(l)["time"])
+            if starts:
+                starts.sort()
+                print(f"{TRANSPORT}: {len(starts)} starts, to 'started' in "
+                      f"{starts[len(starts) // 2] * 1000:.0f} ms (median), "
+                      f"{starts[-1] * 1000:.0f} ms (most)", flush=True)
             # For the record, not checked: a role may move between brigades on the way even
             # without a kill (two offers accepted at once across processes, settled by the
             # conflict rule); what matters is the end.
