@@ -33,7 +33,7 @@ foreach(component IN ITEMS sdv camera rescue)
     # The component's adapters, registered by main.cpp (rescue_team for rescue).
     if(component STREQUAL "rescue")
       # and the team as many processes: `rapteam sim`, `rapteam run --processes`.
-      target_sources(rapteam PRIVATE sim_command.cpp run_processes.cpp)
+      target_sources(rapteam PRIVATE sim_command.cpp run_processes.cpp loopback_ports.cpp)
       target_link_libraries(rapteam PRIVATE rapteam_rescue_team rapteam_rescue_remote)
     else()
       target_link_libraries(rapteam PRIVATE rapteam_${component}_adapter)

@@ -39,6 +39,7 @@
 #include <rapteam/rescue_team/team_setup.hpp>
 
 #include "commands_processes.hpp"
+#include "loopback_ports.hpp"
 
 namespace rapteam::cli {
 
@@ -137,21 +138,6 @@ void write_private(const fs::path& file, const std::string& text) {
 
 std::string secret(std::mt19937_64& rng) {
   return fmt::format("{:016x}{:016x}", rng(), rng());
-}
-
-/// `n` distinct free loopback ports: all bound at once (port 0: the system's choice), read back,
-/// then released for the processes to bind.
-std::vector<std::uint16_t> free_ports(std::size_t n) {
-  boost::asio::io_context io;
-  std::vector<std::unique_ptr<boost::asio::ip::tcp::acceptor>> held;
-  std::vector<std::uint16_t> ports;
-  for (std::size_t i = 0; i < n; ++i) {
-    auto a = std::make_unique<boost::asio::ip::tcp::acceptor>(
-        io, boost::asio::ip::tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), 0));
-    ports.push_back(a->local_endpoint().port());
-    held.push_back(std::move(a));
-  }
-  return ports;
 }
 
 std::string self_program() {

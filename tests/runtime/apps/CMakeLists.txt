@@ -1,8 +1,9 @@
 # The `rapteam` program as a user runs it: exit statuses, option ranges, and `rapteam run` with a
 # team of one's own (examples/team-run).
 rapteam_add_test(cli_tests
-  SOURCES exit_status_test.cpp team_run_test.cpp scaled_executor_test.cpp
+  SOURCES exit_status_test.cpp team_run_test.cpp scaled_executor_test.cpp loopback_ports_test.cpp
           ${PROJECT_SOURCE_DIR}/runtime/apps/scaled_executor.cpp
+          ${PROJECT_SOURCE_DIR}/runtime/apps/loopback_ports.cpp
   LIBS rapteam::runtime nlohmann_json::nlohmann_json)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/apps)
 target_compile_definitions(cli_tests PRIVATE RAPTEAM_CLI="$<TARGET_FILE:rapteam>"
