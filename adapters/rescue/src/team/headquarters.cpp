@@ -26,9 +26,7 @@ Belief chief_priority_belief(rescue::BuildingId building, double priority) {
   return b;
 }
 
-namespace {
-
-std::optional<double> number(const Belief& b, std::string_view field) {
+std::optional<double> belief_number(const Belief& b, std::string_view field) {
   const Value* v = b.get(field);
   if (v == nullptr) {
     return std::nullopt;
@@ -42,18 +40,16 @@ std::optional<double> number(const Belief& b, std::string_view field) {
   return std::nullopt;
 }
 
-}  // namespace
-
 BuildingIntel chief_intel(const proxy::Proxy& chief, rescue::BuildingId building) {
   BuildingIntel intel;
   const std::string key = building_key(building);
   if (const auto* r = chief.belief(kIntelClass, key)) {
     intel.known = true;
-    intel.trapped = static_cast<int>(number(r->belief, "trapped").value_or(0.0));
-    intel.value = number(r->belief, "value").value_or(0.0);
+    intel.trapped = static_cast<int>(belief_number(r->belief, "trapped").value_or(0.0));
+    intel.value = belief_number(r->belief, "value").value_or(0.0);
   }
   if (const auto* r = chief.belief(kFireSeverityClass, key)) {
-    if (const auto f = number(r->belief, "fieryness")) {
+    if (const auto f = belief_number(r->belief, "fieryness")) {
       intel.fieryness = static_cast<int>(*f);
     }
   }
@@ -61,7 +57,7 @@ BuildingIntel chief_intel(const proxy::Proxy& chief, rescue::BuildingId building
   // own do not count as the crowd's.
   if (const auto* r = chief.belief(proxy::kPriorityClass, key);
       r != nullptr && r->belief.get("in_consensus") != nullptr) {
-    intel.crowd_priority = number(r->belief, proxy::kPriorityField);
+    intel.crowd_priority = belief_number(r->belief, proxy::kPriorityField);
   }
   return intel;
 }
@@ -134,6 +130,34 @@ std::vector<Belief> Headquarters::due(int step) {
     out.push_back(std::move(reports_[next_++].belief));
   }
   return out;
+}
+
+void AlarmLine::hear(const rescue::Simulation& sim) {
+  if (delay_steps_ < 0) {
+    return;
+  }
+  const int due = sim.steps_done() + delay_steps_;
+  for (const auto& e : sim.events()) {
+    if (e.kind == rescue::EventKind::Ignited ||
+        (e.kind == rescue::EventKind::FireStateChanged && rescue::is_on_fire(e.to) &&
+         !rescue::is_on_fire(e.from))) {
+      pending_.push_back(Pending{due, Call{e.building, false}});
+    } else if (e.kind == rescue::EventKind::FireStateChanged && rescue::is_on_fire(e.from) &&
+               !rescue::is_on_fire(e.to)) {
+      pending_.push_back(Pending{due, Call{e.building, true}});
+    }
+  }
+}
+
+std::vector<AlarmLine::Call> AlarmLine::due(const rescue::Simulation& sim) {
+  std::vector<Call> calls;
+  while (next_ < pending_.size() && pending_[next_].due_step <= sim.steps_done()) {
+    const Call& c = pending_[next_++].call;
+    if (rescue::is_on_fire(sim.fire_state(c.building)) != c.out) {
+      calls.push_back(c);
+    }
+  }
+  return calls;
 }
 
 }  // namespace rapteam::rescue_team

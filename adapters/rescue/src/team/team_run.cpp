@@ -70,6 +70,9 @@ TeamRun::TeamRun(ScenarioFile file, TeamRunOptions options)
                   CityExtent{sim_->city().width_m(), sim_->city().height_m()}));
   roster_xml_ = roster_to_xml(*roster);
   has_chief_ = roster->find_rap(kChiefId) != nullptr;
+  if (has_chief_) {
+    alarms_ = std::make_unique<AlarmLine>(file_.team.alarm_delay_steps);
+  }
   if (file_.team.camera.enabled) {
     camera_ = std::make_unique<CityCamera>(*sim_, file_.team.camera, has_chief_);
   }
@@ -266,40 +269,22 @@ void TeamRun::step() {
   record();
 }
 
-namespace {
-bool burning(rescue::FireState s) {
-  return s == rescue::FireState::Heating || s == rescue::FireState::Burning ||
-         s == rescue::FireState::Inferno;
-}
-}  // namespace
-
 // Headquarters hears of a building that catches fire, or stops burning, alarm_delay_steps later:
 // the public's calls, not a brigade's sighting. Only a team with a fire chief has headquarters.
 void TeamRun::queue_alarms() {
-  if (!has_chief_ || file_.team.alarm_delay_steps < 0) {
-    return;
-  }
-  const int due = sim_->steps_done() + file_.team.alarm_delay_steps;
-  for (const auto& e : sim_->events()) {
-    if (e.kind == rescue::EventKind::Ignited ||
-        (e.kind == rescue::EventKind::FireStateChanged && burning(e.to) && !burning(e.from))) {
-      alarms_.push_back(Alarm{due, e.building, false});
-    } else if (e.kind == rescue::EventKind::FireStateChanged && burning(e.from) && !burning(e.to)) {
-      alarms_.push_back(Alarm{due, e.building, true});
-    }
+  if (alarms_) {
+    alarms_->hear(*sim_);
   }
 }
 
 void TeamRun::sound_alarms() {
-  while (next_alarm_ < alarms_.size() && alarms_[next_alarm_].due_step <= sim_->steps_done()) {
-    const Alarm& a = alarms_[next_alarm_++];
-    const bool still = burning(sim_->fire_state(a.building));
-    if (still == a.out) {
-      continue;  // it changed again meanwhile: the newer call says so
-    }
-    team_->sense(kChiefId, fire_belief(sim_->city(), a.building, a.out, camera_ != nullptr));
+  if (!alarms_) {
+    return;
+  }
+  for (const AlarmLine::Call& call : alarms_->due(*sim_)) {
+    team_->sense(kChiefId, fire_belief(sim_->city(), call.building, call.out, camera_ != nullptr));
     if (camera_) {
-      camera_->alarm(a.building, sim_->steps_done());
+      camera_->alarm(call.building, sim_->steps_done());
     }
   }
 }

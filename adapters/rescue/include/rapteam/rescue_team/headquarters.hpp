@@ -36,6 +36,10 @@ struct BuildingIntel {
 
 [[nodiscard]] Belief intel_belief(rescue::BuildingId building, int trapped, double value);
 
+/// A belief's numeric field (a double, or an integer as a double); nullopt if absent or not a
+/// number.
+std::optional<double> belief_number(const Belief& belief, std::string_view field);
+
 /// The chief's knowledge of `building` at his proxy: Intel, FireSeverity and the crowd's Priority
 /// beliefs.
 BuildingIntel chief_intel(const proxy::Proxy& chief, rescue::BuildingId building);
@@ -69,6 +73,32 @@ class Headquarters {
   std::map<rescue::BuildingId, int> trapped_;  // as last reported
   std::vector<char> burning_reported_;         // by building
   std::vector<Report> reports_;                // in due order
+  std::size_t next_ = 0;
+};
+
+/// The public's calls to headquarters: a building that catches fire, or stops burning, is heard
+/// of `delay_steps` later, not from a brigade's sighting (the in-process run and the simulator
+/// of `rapteam sim` both use it; only a team with a fire chief has headquarters).
+class AlarmLine {
+ public:
+  explicit AlarmLine(int delay_steps) : delay_steps_(delay_steps) {}
+  /// After a step: the calls its events cause.
+  void hear(const rescue::Simulation& sim);
+  struct Call {
+    rescue::BuildingId building = rescue::kNone;
+    bool out = false;  ///< it stopped burning (else it caught fire)
+  };
+  /// The calls due now (each once) that are still true: one about a building that changed back
+  /// meanwhile is dropped, as the newer call says so.
+  std::vector<Call> due(const rescue::Simulation& sim);
+
+ private:
+  struct Pending {
+    int due_step = 0;
+    Call call;
+  };
+  int delay_steps_;
+  std::vector<Pending> pending_;  // in due order
   std::size_t next_ = 0;
 };
 

@@ -33,6 +33,7 @@ class CrowdPriority;
 class CityCamera;
 class InteractiveRap;
 class Headquarters;
+class AlarmLine;
 class WebChief;
 struct WebChiefOptions;
 
@@ -168,12 +169,6 @@ class TeamRun {
   void sound_alarms();
   void report_intel();
 
-  struct Alarm {
-    int due_step = 0;
-    rescue::BuildingId building = rescue::kNone;
-    bool out = false;
-  };
-
   ScenarioFile file_;
   TeamRunOptions options_;
   std::unique_ptr<rescue::Simulation> sim_;
@@ -194,8 +189,7 @@ class TeamRun {
   std::vector<UnitSample> unit_samples_;
   std::vector<FireChange> fire_changes_;
   bool has_chief_ = false;
-  std::vector<Alarm> alarms_;  // in due order
-  std::size_t next_alarm_ = 0;
+  std::unique_ptr<AlarmLine> alarms_;  // with a chief
 };
 
 }  // namespace rapteam::rescue_team

@@ -29,25 +29,6 @@ std::uint64_t team_seed(const ScenarioFile& f) {
   return f.team.team_seed.value_or(f.scenario.seed * 0x9E3779B97F4A7C15ull + 17);
 }
 
-bool burning(rescue::FireState s) {
-  return s == rescue::FireState::Heating || s == rescue::FireState::Burning ||
-         s == rescue::FireState::Inferno;
-}
-
-std::optional<double> number(const Belief& b, std::string_view field) {
-  const Value* v = b.get(field);
-  if (v == nullptr) {
-    return std::nullopt;
-  }
-  if (const double* d = std::get_if<double>(v)) {
-    return *d;
-  }
-  if (const std::int64_t* i = std::get_if<std::int64_t>(v)) {
-    return static_cast<double>(*i);
-  }
-  return std::nullopt;
-}
-
 }  // namespace
 
 SimDriver::SimDriver(ScenarioFile file, Executor& clock, SimDriverOptions options)
@@ -97,8 +78,8 @@ SimDriver::SimDriver(ScenarioFile file, Executor& clock, SimDriverOptions option
       BuildingIntel intel;
       if (auto it = chief_intel_.find(building_key(b)); it != chief_intel_.end()) {
         intel.known = true;
-        intel.trapped = static_cast<int>(number(it->second, "trapped").value_or(0.0));
-        intel.value = number(it->second, "value").value_or(0.0);
+        intel.trapped = static_cast<int>(belief_number(it->second, "trapped").value_or(0.0));
+        intel.value = belief_number(it->second, "value").value_or(0.0);
       }
       return intel;
     });
@@ -224,27 +205,14 @@ void SimDriver::step() {
 }
 
 void SimDriver::queue_alarms() {
-  if (!chief_ || file_.team.alarm_delay_steps < 0) {
-    return;
-  }
-  const int due = sim_->steps_done() + file_.team.alarm_delay_steps;
-  for (const auto& e : sim_->events()) {
-    if (e.kind == rescue::EventKind::Ignited ||
-        (e.kind == rescue::EventKind::FireStateChanged && burning(e.to) && !burning(e.from))) {
-      alarms_.push_back(Alarm{due, e.building, false});
-    } else if (e.kind == rescue::EventKind::FireStateChanged && burning(e.from) && !burning(e.to)) {
-      alarms_.push_back(Alarm{due, e.building, true});
-    }
+  if (chief_) {
+    alarms_.hear(*sim_);
   }
 }
 
 void SimDriver::sound_alarms() {
-  while (next_alarm_ < alarms_.size() && alarms_[next_alarm_].due_step <= sim_->steps_done()) {
-    const Alarm& a = alarms_[next_alarm_++];
-    if (burning(sim_->fire_state(a.building)) == a.out) {
-      continue;
-    }
-    observe_as_chief(fire_belief(sim_->city(), a.building, a.out, false));
+  for (const AlarmLine::Call& call : alarms_.due(*sim_)) {
+    observe_as_chief(fire_belief(sim_->city(), call.building, call.out, false));
   }
 }
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <rapteam/rescue/simulation.hpp>
+#include <rapteam/rescue_team/headquarters.hpp>
 #include <rapteam/rescue_team/parameters.hpp>
 #include <rapteam/rescue_team/role_journal.hpp>
 #include <rapteam/rescue_team/run_record.hpp>
@@ -97,12 +98,6 @@ class SimDriver {
   void wait_until(std::chrono::steady_clock::time_point deadline);
   double team_seconds() const;
 
-  struct Alarm {
-    int due_step = 0;
-    rescue::BuildingId building = rescue::kNone;
-    bool out = false;
-  };
-
   ScenarioFile file_;
   Executor& clock_;
   SimDriverOptions options_;
@@ -119,8 +114,7 @@ class SimDriver {
   std::vector<StepSample> samples_;
   std::vector<UnitSample> unit_samples_;
   std::vector<FireChange> fire_changes_;
-  std::vector<Alarm> alarms_;
-  std::size_t next_alarm_ = 0;
+  AlarmLine alarms_{file_.team.alarm_delay_steps};  // the public's calls, with a chief
   std::chrono::steady_clock::time_point started_;
   int late_ = 0;
 };
