@@ -45,14 +45,10 @@ void ReliableTransport::restore(Local& local, const RapId& local_id) {
       continue;
     }
     for (auto& [seq, message] : link.unacked) {
-      // Sent again below, so no round-trip sample (Karn's rule), and counted in the window
-      // awaiting acknowledgement like any message sent.
+      // Sent again below, so no round-trip sample (Karn's rule).
       peer.unacked.push_back(Peer::Pending{Frame{FrameKind::Data, local_id, link.peer,
                                                  params_.incarnation, seq, 0, std::move(message)},
                                            peer.rto, executor_.now(), true});
-      if (!peer.failed) {
-        ++awaiting_;
-      }
     }
     // Sent again at once: the crash may have come before they ever left.
     send_control(local_id, link.peer, peer, FrameKind::Hello);

@@ -60,16 +60,7 @@ void ReliableTransport::on_link_peer(const RapId& local_id, const RapId& peer_id
 
 void ReliableTransport::report(const RapId& local_id, const RapId& peer_id, Peer& peer,
                                PeerStatus status) {
-  const bool failed = status == PeerStatus::Failed;
-  if (failed != peer.failed) {
-    // A failed peer's window no longer counts as awaited; a peer back counts again.
-    if (failed) {
-      awaiting_ -= peer.unacked.size();
-    } else {
-      awaiting_ += peer.unacked.size();
-    }
-  }
-  peer.failed = failed;
+  peer.failed = status == PeerStatus::Failed;
   if (status == PeerStatus::Back) {
     log(LogLevel::Info, local_id, fmt::format("{} is back", peer_id));
   }

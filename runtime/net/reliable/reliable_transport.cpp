@@ -65,9 +65,6 @@ void ReliableTransport::detach(const RapId& proxy) {
   Local& local = *it->second;
   executor_.cancel(local.heartbeat_timer);
   for (auto& [peer_id, peer] : local.peers) {
-    if (!peer.failed) {
-      awaiting_ -= peer.unacked.size();  // given up
-    }
     send_control(proxy, peer_id, peer, FrameKind::Bye);
     executor_.cancel(peer.ack_timer);
     executor_.cancel(peer.silence_timer);
@@ -109,6 +106,18 @@ void ReliableTransport::watch(const RapId& proxy, const RapId& peer_id) {
   }
 }
 
+std::size_t ReliableTransport::awaiting_acknowledgement() const {
+  std::size_t n = 0;
+  for (const auto& [local_id, local] : locals_) {
+    for (const auto& [peer_id, peer] : local->peers) {
+      if (!peer.failed) {
+        n += peer.unacked.size();
+      }
+    }
+  }
+  return n;
+}
+
 void ReliableTransport::send(Message message) {
   auto type = static_cast<std::size_t>(message.type());
   auto it = locals_.find(message.from);
@@ -137,9 +146,6 @@ void ReliableTransport::send(Message message) {
   Peer::Pending& pending = peer.unacked.emplace_back(Peer::Pending{
       Frame{FrameKind::Data, local_id, peer_id, params_.incarnation, seq, 0, std::move(message)},
       peer.rto, executor_.now()});
-  if (!peer.failed) {
-    ++awaiting_;
-  }
   if (peer.retry_timer == 0) {
     arm_retry(local_id, peer_id, peer, peer.due(pending));
   }
@@ -285,9 +291,6 @@ void ReliableTransport::apply_ack(Peer& peer, std::uint64_t ack) {
     sample_round_trip(peer, executor_.now() - newest.sent);
   }
   peer.unacked.erase(peer.unacked.begin(), end);
-  if (!peer.failed) {
-    awaiting_ -= acknowledged;
-  }
   peer.progress_at = executor_.now();
   if (peer.unacked.empty() && peer.retry_timer != 0) {
     executor_.cancel(peer.retry_timer);

@@ -95,9 +95,10 @@ class ReliableTransport final : public Transport {
   void watch(const RapId& proxy, const RapId& peer);
 
   /// Messages sent and not yet acknowledged, to peers not believed failed (rapteam proxy
-  /// --until-idle is not idle while one is in flight): the send windows' size, kept as they
-  /// change, so that asking costs nothing however many peers there are.
-  std::size_t awaiting_acknowledgement() const { return awaiting_; }
+  /// --until-idle is not idle while one is in flight): the send windows' sizes, summed when asked
+  /// (a pass over the peers, ten times a second in rapteam proxy), so that no count can drift
+  /// from the windows.
+  std::size_t awaiting_acknowledgement() const;
 
   const ReliableCounters& counters() const { return counters_; }
   const ReliableParams& params() const { return params_; }
@@ -140,7 +141,6 @@ class ReliableTransport final : public Transport {
   std::map<RapId, PeerHandler> peer_handlers_;  // may be set before attach
   std::map<RapId, DeliveryStore*> stores_;      // set before attach
   ReliableCounters counters_;
-  std::size_t awaiting_ = 0;  // the unacked of every peer not failed, summed
 };
 
 }  // namespace rapteam::net
