@@ -12,6 +12,22 @@ namespace rapteam::net::remote {
 
 namespace asio = boost::asio;
 
+bool Connection::deliver(std::string_view message) {
+  if (handler_ != nullptr) {
+    handler_->on_line(*this, message);
+  }
+  return !ending();
+}
+
+void Connection::report_closed(const asio::any_io_executor& executor, std::string why) {
+  finished_ = true;
+  asio::post(executor, [self = shared_from_this(), why = std::move(why)] {
+    if (self->handler_ != nullptr) {
+      self->handler_->on_closed(*self, why);
+    }
+  });
+}
+
 std::string peer_of(const asio::ip::tcp::socket& socket) {
   boost::system::error_code ec;
   const auto remote = socket.remote_endpoint(ec);
@@ -50,15 +66,13 @@ class TcpConnection final : public Connection {
   asio::streambuf in_;
   std::deque<std::string> out_;
   bool writing_ = false;
-  bool closing_ = false;
-  bool finished_ = false;
   std::string close_why_;
 };
 
 void TcpConnection::read() {
   asio::async_read_until(
       socket_, in_, '\n', [self = self()](const boost::system::error_code& ec, std::size_t n) {
-        if (self->finished_ || self->closing_) {
+        if (self->ending()) {
           return;
         }
         if (ec == asio::error::not_found) {
@@ -76,17 +90,14 @@ void TcpConnection::read() {
         if (!line.empty() && line.back() == '\r') {
           line.pop_back();
         }
-        if (self->handler() != nullptr) {
-          self->handler()->on_line(*self, line);
-        }
-        if (!self->finished_ && !self->closing_) {
+        if (self->deliver(line)) {
           self->read();
         }
       });
 }
 
 void TcpConnection::send(std::string line) {
-  if (finished_ || closing_) {
+  if (ending()) {
     return;
   }
   line.push_back('\n');
@@ -99,7 +110,7 @@ void TcpConnection::send(std::string line) {
 void TcpConnection::write() {
   if (out_.empty()) {
     writing_ = false;
-    if (closing_) {
+    if (closing()) {
       boost::system::error_code ignored;
       socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
       finish(close_why_);
@@ -109,7 +120,7 @@ void TcpConnection::write() {
   writing_ = true;
   asio::async_write(socket_, asio::buffer(out_.front()),
                     [self = self()](const boost::system::error_code& ec, std::size_t) {
-                      if (self->finished_) {
+                      if (self->finished()) {
                         return;
                       }
                       if (ec) {
@@ -122,10 +133,10 @@ void TcpConnection::write() {
 }
 
 void TcpConnection::close_after_sending(std::string why) {
-  if (finished_ || closing_) {
+  if (ending()) {
     return;
   }
-  closing_ = true;
+  begin_closing();
   close_why_ = std::move(why);
   if (!writing_) {
     write();
@@ -138,18 +149,12 @@ void TcpConnection::close_now(std::string why) {
 }
 
 void TcpConnection::finish(std::string why) {
-  if (finished_) {
+  if (finished()) {
     return;
   }
-  finished_ = true;
   boost::system::error_code ignored;
   socket_.close(ignored);
-  // Reported from a handler of its own, so that the handler never sees it inside on_line.
-  asio::post(socket_.get_executor(), [self = self(), why = std::move(why)] {
-    if (self->handler() != nullptr) {
-      self->handler()->on_closed(*self, why);
-    }
-  });
+  report_closed(socket_.get_executor(), std::move(why));
 }
 
 }  // namespace

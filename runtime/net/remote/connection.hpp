@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include <boost/asio/any_io_executor.hpp>
 #include <boost/asio/ip/tcp.hpp>
 
 #include <rapteam/interfaces/executor.hpp>
@@ -54,12 +55,31 @@ class Connection : public std::enable_shared_from_this<Connection> {
 
  protected:
   Connection(std::string peer, Handler& handler) : peer_(std::move(peer)), handler_(&handler) {}
-  Handler* handler() const { return handler_; }
+
+  // What every carrier does alike once it has framed a message or is ending; the framing, the
+  // queue and the writes are the carrier's own.
+
+  /// Finished: the handler heard (or is about to hear) of the end; nothing more happens.
+  bool finished() const { return finished_; }
+  /// Writing what is queued, then closing (close_after_sending).
+  bool closing() const { return closing_; }
+  void begin_closing() { closing_ = true; }
+  /// Finished or closing: nothing more is read, and send() queues nothing.
+  bool ending() const { return finished_ || closing_; }
+  /// A message the carrier framed: to the handler, unless detached. True when the next one is to
+  /// be read (the handler did not close the connection meanwhile).
+  bool deliver(std::string_view message);
+  /// Marks the connection finished and reports `why` to the handler from a handler of its own on
+  /// `executor`, so that the handler never sees the end inside on_line. The caller has checked
+  /// finished() and closed what it closes.
+  void report_closed(const boost::asio::any_io_executor& executor, std::string why);
 
  private:
   std::string peer_;
   Handler* handler_;
   std::uint64_t next_id_ = 1;
+  bool closing_ = false;
+  bool finished_ = false;
 };
 
 /// "ADDRESS:PORT" of the socket's peer, or "?".

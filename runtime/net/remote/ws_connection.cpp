@@ -3,7 +3,6 @@
 #include <deque>
 #include <utility>
 
-#include <boost/asio/post.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
 
@@ -52,15 +51,13 @@ class WsConnection final : public Connection {
   std::deque<std::string> out_;
   bool open_ = false;  // the opening handshake is done
   bool writing_ = false;
-  bool closing_ = false;
   bool close_started_ = false;  // an async_close is under way (one at a time)
-  bool finished_ = false;
   std::string close_why_;
 };
 
 void WsConnection::start() {
   ws_.async_accept([self = self()](beast::error_code ec) {
-    if (self->finished_) {
+    if (self->finished()) {
       return;
     }
     if (ec) {
@@ -69,7 +66,7 @@ void WsConnection::start() {
     }
     self->open_ = true;
     self->read();
-    if (!self->out_.empty() || self->closing_) {
+    if (!self->out_.empty() || self->closing()) {
       self->write();
     }
   });
@@ -77,7 +74,7 @@ void WsConnection::start() {
 
 void WsConnection::read() {
   ws_.async_read(in_, [self = self()](beast::error_code ec, std::size_t) {
-    if (self->finished_ || self->closing_) {
+    if (self->ending()) {
       return;
     }
     if (ec == websocket::error::message_too_big) {
@@ -96,17 +93,14 @@ void WsConnection::read() {
     }
     const std::string message = beast::buffers_to_string(self->in_.data());
     self->in_.consume(self->in_.size());
-    if (self->handler() != nullptr) {
-      self->handler()->on_line(*self, message);
-    }
-    if (!self->finished_ && !self->closing_) {
+    if (self->deliver(message)) {
       self->read();
     }
   });
 }
 
 void WsConnection::send(std::string message) {
-  if (finished_ || closing_) {
+  if (ending()) {
     return;
   }
   out_.push_back(std::move(message));
@@ -118,7 +112,7 @@ void WsConnection::send(std::string message) {
 void WsConnection::write() {
   if (out_.empty()) {
     writing_ = false;
-    if (closing_) {
+    if (closing()) {
       close_started_ = true;
       ws_.async_close(websocket::close_code::normal,
                       [self = self()](beast::error_code) { self->finish(self->close_why_, true); });
@@ -128,7 +122,7 @@ void WsConnection::write() {
   writing_ = true;
   ws_.text(true);
   ws_.async_write(asio::buffer(out_.front()), [self = self()](beast::error_code ec, std::size_t) {
-    if (self->finished_) {
+    if (self->finished()) {
       return;
     }
     if (ec) {
@@ -141,14 +135,14 @@ void WsConnection::write() {
 }
 
 void WsConnection::close_after_sending(std::string why) {
-  if (finished_ || closing_) {
+  if (ending()) {
     return;
   }
   if (!open_) {
     close_now(std::move(why));
     return;
   }
-  closing_ = true;
+  begin_closing();
   close_why_ = std::move(why);
   if (!writing_) {
     write();
@@ -156,7 +150,7 @@ void WsConnection::close_after_sending(std::string why) {
 }
 
 void WsConnection::close_now(std::string why) {
-  if (finished_) {
+  if (finished()) {
     return;
   }
   out_.clear();
@@ -174,20 +168,14 @@ void WsConnection::close_now(std::string why) {
 }
 
 void WsConnection::finish(std::string why, bool tear_down) {
-  if (finished_) {
+  if (finished()) {
     return;
   }
-  finished_ = true;
   if (tear_down) {
     boost::system::error_code ignored;
     beast::get_lowest_layer(ws_).socket().close(ignored);
   }
-  // Reported from a handler of its own, so that the handler never sees it inside on_line.
-  asio::post(ws_.get_executor(), [self = self(), why = std::move(why)] {
-    if (self->handler() != nullptr) {
-      self->handler()->on_closed(*self, why);
-    }
-  });
+  report_closed(ws_.get_executor(), std::move(why));
 }
 
 }  // namespace
