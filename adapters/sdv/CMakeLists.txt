@@ -28,7 +28,7 @@ target_link_libraries(rapteam_sdv PUBLIC rapteam::core
 set_source_files_properties(src/convolution.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 add_library(rapteam_sdv_cli STATIC cli/sdv_command.cpp cli/vote_command.cpp cli/vote_server.cpp
-  cli/vote_json.cpp)
+  cli/vote_json.cpp cli/vote_page.cpp)
 target_include_directories(rapteam_sdv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
 target_link_libraries(rapteam_sdv_cli PUBLIC rapteam::command rapteam::sdv rapteam::web
   nlohmann_json::nlohmann_json)

@@ -6,13 +6,7 @@
 
 #include <fmt/format.h>
 
-#include <rapteam/sdv_cli/vote_json.hpp>
-#include <rapteam/web/assets.hpp>
 #include <rapteam/web/roster_token.hpp>
-
-namespace rapteam::web::assets {
-std::vector<Asset> vote_pages();  // adapters/sdv/web (cmake/EmbedWebAssets.cmake)
-}  // namespace rapteam::web::assets
 
 namespace rapteam::cli {
 
@@ -23,7 +17,6 @@ using nlohmann::json;
 // As `rapteam vote`: votels go out in batches, the live consensus at most this often.
 constexpr auto kFlush = std::chrono::milliseconds(50);
 constexpr auto kConsensus = std::chrono::milliseconds(250);
-constexpr std::size_t kPlotted = 200;  // voters whose scores the history keeps per period
 
 // The crowd RAP votes on the image its proxy's role is about, which only the program that gave
 // the role has: the page shows a plain board of the grid's size, with the grid's quarters.
@@ -51,21 +44,11 @@ ProxyCrowdPage::ProxyCrowdPage(const CrowdPageOptions& options, const top::RapSp
   server.address = options.address;
   server.port = options.port;
   server.token = web::read_token_file(rap);
-  server.index = "vote.html";
+  server.index = sdv_cli::VotePage::kIndex;
   const bool show_token = server.token.empty();
-  auto assets = web::assets::common();
-  for (const auto& a : web::assets::vote_pages()) {
-    assets.push_back(a);
-  }
-  assets.push_back(web::Asset{"image", "image/svg+xml", image_});
-  web::Handlers handlers;
-  handlers.opened = [this](web::ClientId client) {
-    voters_[client] = "voter-" + std::to_string(client);
-    server_->send(client, welcome(client));
-  };
-  handlers.message = [this](web::ClientId client, std::string_view text) { handle(client, text); };
-  handlers.closed = [this](web::ClientId client) { voters_.erase(client); };
-  server_ = std::make_unique<web::Server>(server, std::move(assets), std::move(handlers), io);
+  server_ = std::make_unique<web::Server>(
+      server, sdv_cli::VotePage::assets("image/svg+xml", image_), page_.handlers(), io);
+  page_.attach(*server_);
   server_->start();
   if (const auto* open = crowd.open_period()) {
     open_ = *open;
@@ -101,90 +84,42 @@ json ProxyCrowdPage::period_json() const {
   return j;
 }
 
-std::string ProxyCrowdPage::welcome(web::ClientId client) const {
-  json j = period_json();
-  j["type"] = "welcome";
-  j["voter"] = voters_.at(client);
-  if (!open_) {
-    j["question"] = "No question yet: the crowd's proxy has given it no role to decide";
-  }
-  const auto& grid = open_ ? open_->grid : grid_;
-  j["width"] = grid.width;
-  j["height"] = grid.height;
-  j["cols"] = grid.cols;
-  j["rows"] = grid.rows;
-  auto votels = json::array();
-  if (const auto* live = crowd_ != nullptr ? crowd_->live() : nullptr; live && open_) {
-    for (const auto& v : live->votels()) {
-      votels.push_back({{"voter", v.voter}, {"x", v.at.x}, {"y", v.at.y}, {"t", v.t}});
-    }
-  }
-  j["votels"] = std::move(votels);
-  j["history"] = history_;
-  j["ranking"] = crowd_ != nullptr ? sdv_cli::ranking_json(crowd_->leadership()) : json::array();
-  return j.dump();
+std::string ProxyCrowdPage::question() const {
+  return open_ ? question_of(open_->role)
+               : "No question yet: the crowd's proxy has given it no role to decide";
 }
 
-void ProxyCrowdPage::refuse(web::ClientId client, const std::string& why) {
-  server_->send(client, json{{"type", "refused"}, {"message", why}}.dump());
+const sdv::ImageGrid& ProxyCrowdPage::image_grid() const {
+  return open_ ? open_->grid : grid_;
 }
 
-// A page's message (interfaces/web-api.md, "The voting page"): join or vote, checked as
-// `rapteam vote` checks them; a vote goes to the crowd RAP, whose receipt says what became of it.
-void ProxyCrowdPage::handle(web::ClientId client, std::string_view text) {
-  const auto j = json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains("type") || !j["type"].is_string()) {
-    refuse(client, "a message must be a JSON object with a \"type\"");
-    return;
-  }
-  const std::string type = j["type"];
-  if (type == "join") {
-    if (!j.contains("voter") || !j["voter"].is_string() || !sdv_cli::valid_voter_name(j["voter"])) {
-      refuse(client, "a voter's name is 1 to 40 letters, digits, '-', '_' or '.'");
-      return;
-    }
-    voters_[client] = j["voter"];
-    server_->send(client, json{{"type", "joined"}, {"voter", voters_[client]}}.dump());
-    return;
-  }
-  if (type != "vote") {
-    refuse(client, "unknown message type '" + type + "' (join, vote)");
-    return;
-  }
-  if (!j.contains("x") || !j.contains("y") || !j["x"].is_number() || !j["y"].is_number()) {
-    refuse(client, "a vote needs numbers \"x\" and \"y\"");
-    return;
-  }
-  if (crowd_ == nullptr || !open_) {
-    refuse(client, "voting is closed");
-    return;
-  }
-  const double x = j["x"];
-  const double y = j["y"];
-  const auto& grid = open_->grid;
-  if (!std::isfinite(x) || !std::isfinite(y) || x < 0 || y < 0 || x > grid.width ||
-      y > grid.height) {
-    refuse(client, "a vote must lie on the image: x from 0 to " + json(grid.width).dump() +
-                       ", y from 0 to " + json(grid.height).dump());
-    return;
-  }
-  const std::string& voter = voters_.at(client);
-  const auto receipt = crowd_->vote(open_->id, voter, sdv::Point{x, y});
+const sdv::VotingSession* ProxyCrowdPage::live() const {
+  return crowd_ != nullptr && open_ ? crowd_->live() : nullptr;
+}
+
+const sdv::LeadershipBoard* ProxyCrowdPage::leadership() const {
+  return crowd_ != nullptr ? &crowd_->leadership() : nullptr;
+}
+
+const sdv::ImageGrid* ProxyCrowdPage::voting_grid() const {
+  return crowd_ != nullptr && open_ ? &open_->grid : nullptr;
+}
+
+// A vote the page checked (interfaces/web-api.md, "The voting page") goes to the crowd RAP, whose
+// receipt says what became of it; the votels go out in batches, the live consensus at most every
+// kConsensus.
+std::variant<sdv_cli::VotePage::Counted, std::string> ProxyCrowdPage::cast(const std::string& voter,
+                                                                           sdv::Point at) {
+  const auto receipt = crowd_->vote(open_->id, voter, at);
   if (!receipt.counted()) {
-    refuse(client, receipt.message.empty() ? "voting is closed" : receipt.message);
-    return;
+    return receipt.message.empty() ? std::string("voting is closed") : receipt.message;
   }
-  json votel{{"voter", voter}, {"x", x}, {"y", y}, {"t", receipt.t}, {"seq", ++seq_}};
-  if (j.contains("id") && j["id"].is_number_unsigned()) {
-    votel["id"] = j["id"];
-  }
-  batch_.push_back(std::move(votel));
   if (!flush_due_) {
     flush_due_ = true;
     executor_.schedule_after(kFlush, [this, alive = std::weak_ptr<bool>(alive_)] {
       if (!alive.expired()) {
         flush_due_ = false;
-        flush();
+        page_.flush();
       }
     });
   }
@@ -197,14 +132,7 @@ void ProxyCrowdPage::handle(web::ClientId client, std::string_view text) {
       }
     });
   }
-}
-
-void ProxyCrowdPage::flush() {
-  if (batch_.empty()) {
-    return;
-  }
-  server_->broadcast(json{{"type", "votels"}, {"votels", std::move(batch_)}}.dump());
-  batch_ = json::array();
+  return sdv_cli::VotePage::Counted{at, receipt.t};
 }
 
 void ProxyCrowdPage::live_consensus() {
@@ -212,52 +140,29 @@ void ProxyCrowdPage::live_consensus() {
   if (live == nullptr || !open_ || live->voters() == 0) {
     return;
   }
-  server_->broadcast(
-      sdv_cli::consensus_json(live->consensus(), static_cast<int>(open_->id)).dump());
+  page_.consensus(live->consensus(), static_cast<int>(open_->id));
 }
 
 void ProxyCrowdPage::period_opened(sdv_adapter::CrowdRap& /*rap*/,
                                    const sdv_adapter::OpenPeriod& period) {
   open_ = period;
-  batch_ = json::array();
-  json j = period_json();
-  j["type"] = "period";
-  server_->broadcast(j.dump());
+  page_.drop_unsent();
+  page_.announce("period");
 }
 
 void ProxyCrowdPage::period_closed(sdv_adapter::CrowdRap& rap,
                                    const sdv_adapter::Decision& decision) {
-  flush();
+  page_.flush();
   open_.reset();
-  json scores = json::object();
-  std::size_t n = 0;
-  for (const auto& [voter, score] : rap.leadership().ranking()) {
-    if (n++ >= kPlotted) {
-      break;
-    }
-    scores[voter] = score.low_pass;
-  }
-  history_.push_back({{"period", decision.period}, {"scores", std::move(scores)}});
-  json closed =
-      sdv_cli::consensus_json(decision.outcome.consensus, static_cast<int>(decision.period));
-  closed["type"] = "closed";
-  closed["voters"] = decision.outcome.voters.size();
-  closed["votels"] = decision.outcome.votels.size();
-  closed["ranking"] = sdv_cli::ranking_json(rap.leadership());
-  closed["history"] = history_;
-  server_->broadcast(closed.dump());
-  json tick = period_json();
-  tick["type"] = "tick";
-  server_->broadcast(tick.dump());
+  page_.closed(static_cast<int>(decision.period), decision.outcome, rap.leadership());
+  page_.announce("tick");
 }
 
 void ProxyCrowdPage::period_abandoned(sdv_adapter::CrowdRap& /*rap*/,
                                       const sdv_adapter::OpenPeriod& /*period*/) {
   open_.reset();
-  batch_ = json::array();
-  json tick = period_json();
-  tick["type"] = "tick";
-  server_->broadcast(tick.dump());
+  page_.drop_unsent();
+  page_.announce("tick");
 }
 
 void ProxyCrowdPage::detached(sdv_adapter::CrowdRap& /*rap*/) {

@@ -9,16 +9,17 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
 #include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
+#include <variant>
 
 #include <nlohmann/json.hpp>
 
 #include <rapteam/interfaces/executor.hpp>
 #include <rapteam/sdv_adapter/crowd_rap.hpp>
+#include <rapteam/sdv_cli/vote_page.hpp>
 #include <rapteam/top/roster_model.hpp>
 #include <rapteam/web/server.hpp>
 
@@ -36,7 +37,7 @@ struct CrowdPageOptions {
 /// Construct after the proxy started (its RAP is attached); destroy on the io_context's thread or
 /// while it does not run. Throws LoadError for an unreadable token file, std::runtime_error when
 /// it cannot listen.
-class ProxyCrowdPage final : public sdv_adapter::CrowdListener {
+class ProxyCrowdPage final : public sdv_adapter::CrowdListener, private sdv_cli::VotePage::Owner {
  public:
   ProxyCrowdPage(const CrowdPageOptions& options, const top::RapSpec& rap,
                  sdv_adapter::CrowdRap& crowd, Executor& executor, boost::asio::io_context& io,
@@ -53,22 +54,23 @@ class ProxyCrowdPage final : public sdv_adapter::CrowdListener {
   [[nodiscard]] const web::Server& server() const { return *server_; }
 
  private:
-  void handle(web::ClientId client, std::string_view text);
-  void refuse(web::ClientId client, const std::string& why);
-  nlohmann::json period_json() const;
-  std::string welcome(web::ClientId client) const;
-  void flush();
+  // VotePage::Owner: the period is the crowd RAP's open one; a vote goes to the crowd RAP.
+  nlohmann::json period_json() const override;
+  std::string question() const override;
+  const sdv::ImageGrid& image_grid() const override;
+  const sdv::VotingSession* live() const override;
+  const sdv::LeadershipBoard* leadership() const override;
+  const sdv::ImageGrid* voting_grid() const override;
+  std::variant<sdv_cli::VotePage::Counted, std::string> cast(const std::string& voter,
+                                                             sdv::Point at) override;
   void live_consensus();
 
   sdv_adapter::CrowdRap* crowd_;  // null once it is gone
   Executor& executor_;
   sdv::ImageGrid grid_;  // the crowd's voting image, while no period is open
   std::string image_;    // the voting image: an SVG of the grid's size
-  std::map<web::ClientId, std::string> voters_;
   std::optional<sdv_adapter::OpenPeriod> open_;
-  nlohmann::json batch_ = nlohmann::json::array();
-  nlohmann::json history_ = nlohmann::json::array();
-  std::uint64_t seq_ = 0;
+  sdv_cli::VotePage page_{*this};
   bool flush_due_ = false;
   bool consensus_due_ = false;
   std::unique_ptr<web::Server> server_;

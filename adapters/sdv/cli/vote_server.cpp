@@ -1,22 +1,16 @@
-// The voting page's server. Everything but the counters and the end-of-voting signal lives on
-// the web server's thread: the crowd, its store, the voters, the batches.
+// The voting page's server over a crowd of its own (the page's sessions: VotePage). Everything
+// but the counters and the end-of-voting signal lives on the web server's thread: the crowd, its
+// store, the page.
 #include <algorithm>
-#include <atomic>
-#include <cmath>
 #include <condition_variable>
 #include <mutex>
-#include <unordered_map>
+#include <variant>
 
 #include <nlohmann/json.hpp>
 
 #include <rapteam/sdv/store.hpp>
-#include <rapteam/sdv_cli/vote_json.hpp>
+#include <rapteam/sdv_cli/vote_page.hpp>
 #include <rapteam/sdv_cli/vote_server.hpp>
-#include <rapteam/web/assets.hpp>
-
-namespace rapteam::web::assets {
-std::vector<Asset> vote_pages();  // adapters/sdv/web (cmake/EmbedWebAssets.cmake)
-}  // namespace rapteam::web::assets
 
 namespace rapteam::sdv_cli {
 
@@ -24,28 +18,19 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::size_t kRanked = 50;
-constexpr std::size_t kPlotted = 200;  // voters whose scores the history keeps per period
-
 }  // namespace
 
-struct VoteServer::State {
+struct VoteServer::State final : VotePage::Owner {
   VoteOptions options;
   std::unique_ptr<sdv::SdvStore> store;
   std::unique_ptr<sdv::Crowd> crowd;
-  web::Server* server = nullptr;
+  VotePage page{*this};
   std::chrono::steady_clock::time_point epoch = std::chrono::steady_clock::now();
   int period = 0;
   bool voting_over = false;
-  std::unordered_map<web::ClientId, std::string> voters;
-  json batch = json::array();
   bool changed = false;
-  std::uint64_t seq = 0;
   std::vector<PeriodResult> results;
-  json history = json::array();
   sdv::Consensus consensus;
-  std::atomic<std::uint64_t> accepted{0};
-  std::atomic<std::uint64_t> refused{0};
   mutable std::mutex mutex;
   std::condition_variable finished_cv;
   bool finished = false;
@@ -55,7 +40,7 @@ struct VoteServer::State {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch).count();
   }
 
-  json period_json() const {
+  json period_json() const override {
     const auto* s = crowd->session();
     return {{"period", period},
             {"periods", options.periods},
@@ -63,100 +48,29 @@ struct VoteServer::State {
             {"remaining", s != nullptr ? std::max(0.0, s->closes_at() - now()) : 0.0},
             {"duration", options.period_s}};
   }
+  std::string question() const override { return options.question; }
+  const sdv::ImageGrid& image_grid() const override { return options.crowd.session.grid; }
+  const sdv::VotingSession* live() const override { return crowd->session(); }
+  const sdv::LeadershipBoard* leadership() const override { return &crowd->leadership(); }
+  // The image is the same in every period; whether one is open is cast's to say.
+  const sdv::ImageGrid* voting_grid() const override { return &options.crowd.session.grid; }
 
-  std::string welcome(web::ClientId client) const {
-    json j = period_json();
-    j["type"] = "welcome";
-    j["voter"] = voters.at(client);
-    j["question"] = options.question;
-    j["width"] = options.crowd.session.grid.width;
-    j["height"] = options.crowd.session.grid.height;
-    j["cols"] = options.crowd.session.grid.cols;
-    j["rows"] = options.crowd.session.grid.rows;
-    auto votels = json::array();
-    if (const auto* s = crowd->session()) {
-      for (const auto& v : s->votels()) {
-        votels.push_back({{"voter", v.voter}, {"x", v.at.x}, {"y", v.at.y}, {"t", v.t}});
-      }
-    }
-    j["votels"] = std::move(votels);
-    j["history"] = history;
-    j["ranking"] = ranking();
-    return j.dump();
-  }
-
-  json ranking() const { return ranking_json(crowd->leadership(), kRanked); }
-
-  void refuse(web::ClientId client, const std::string& why) {
-    refused.fetch_add(1);
-    server->send(client, json{{"type", "refused"}, {"message", why}}.dump());
-  }
-
-  void handle(web::ClientId client, std::string_view text) {
-    const auto j = json::parse(text, nullptr, false);
-    if (j.is_discarded() || !j.is_object() || !j.contains("type") || !j["type"].is_string()) {
-      refuse(client, "a message must be a JSON object with a \"type\"");
-      return;
-    }
-    const std::string type = j["type"];
-    if (type == "join") {
-      if (!j.contains("voter") || !j["voter"].is_string() || !valid_voter_name(j["voter"])) {
-        refuse(client, "a voter's name is 1 to 40 letters, digits, '-', '_' or '.'");
-        return;
-      }
-      voters[client] = j["voter"];
-      // Not a whole welcome again: with many voters it carries every votel so far.
-      server->send(client, json{{"type", "joined"}, {"voter", voters[client]}}.dump());
-      return;
-    }
-    if (type != "vote") {
-      refuse(client, "unknown message type '" + type + "' (join, vote)");
-      return;
-    }
-    const auto& grid = options.crowd.session.grid;
-    if (!j.contains("x") || !j.contains("y") || !j["x"].is_number() || !j["y"].is_number()) {
-      refuse(client, "a vote needs numbers \"x\" and \"y\"");
-      return;
-    }
-    const double x = j["x"];
-    const double y = j["y"];
-    if (!std::isfinite(x) || !std::isfinite(y) || x < 0 || y < 0 || x > grid.width ||
-        y > grid.height) {
-      refuse(client, "a vote must lie on the image: x from 0 to " + json(grid.width).dump() +
-                         ", y from 0 to " + json(grid.height).dump());
-      return;
-    }
+  std::variant<VotePage::Counted, std::string> cast(const std::string& voter,
+                                                    sdv::Point at) override {
     const double t = now();
     if (crowd->session() == nullptr || !crowd->session()->accepting(t)) {
-      refuse(client, "voting is closed");
-      return;
+      return std::string("voting is closed");
     }
-    const std::string& voter = voters.at(client);
     try {
-      const auto& v = crowd->cast(voter, sdv::Point{x, y}, t);
-      accepted.fetch_add(1);
-      json votel{{"voter", voter}, {"x", v.at.x}, {"y", v.at.y}, {"t", v.t}, {"seq", ++seq}};
-      if (j.contains("id") && j["id"].is_number_unsigned()) {
-        votel["id"] = j["id"];  // the page's own number for it: lets a voter time the round trip
-      }
-      batch.push_back(std::move(votel));
+      const auto& v = crowd->cast(voter, at, t);
       changed = true;
+      return VotePage::Counted{v.at, v.t};
     } catch (const sdv::VotingClosed&) {
-      refuse(client, "voting is closed");
+      return std::string("voting is closed");
     } catch (const std::invalid_argument& e) {
-      refuse(client, e.what());
+      return std::string(e.what());
     }
   }
-
-  void flush() {
-    if (batch.empty()) {
-      return;
-    }
-    server->broadcast(json{{"type", "votels"}, {"votels", std::move(batch)}}.dump());
-    batch = json::array();
-  }
-
-  json regions_json(const sdv::Consensus& c) const { return consensus_json(c, period); }
 
   void live_consensus() {
     if (!changed || crowd->session() == nullptr || crowd->session()->voters() == 0) {
@@ -164,37 +78,20 @@ struct VoteServer::State {
     }
     changed = false;
     consensus = crowd->session()->consensus();
-    server->broadcast(regions_json(consensus).dump());
+    page.consensus(consensus, period);
   }
 
   void open_period() {
     ++period;
     crowd->open(now(), options.period_s);
-    json j = period_json();
-    j["type"] = "period";
-    server->broadcast(j.dump());
+    page.announce("period");
   }
 
   void close_period() {
-    flush();
+    page.flush();
     sdv::ImageOutcome outcome = crowd->close(now());
-    json scores = json::object();
-    std::size_t n = 0;
-    for (const auto& [voter, score] : crowd->leadership().ranking()) {
-      if (n++ >= kPlotted) {
-        break;
-      }
-      scores[voter] = score.low_pass;
-    }
-    history.push_back({{"period", period}, {"scores", std::move(scores)}});
-    json closed = regions_json(outcome.consensus);
-    closed["type"] = "closed";
-    closed["voters"] = outcome.voters.size();
-    closed["votels"] = outcome.votels.size();
-    closed["ranking"] = ranking();
-    closed["history"] = history;
+    page.closed(period, outcome, crowd->leadership());
     results.push_back(PeriodResult{period, std::move(outcome)});
-    server->broadcast(closed.dump());
     if (period < options.periods) {
       open_period();
     } else {
@@ -214,9 +111,7 @@ struct VoteServer::State {
       close_period();
       return;
     }
-    json j = period_json();
-    j["type"] = "tick";
-    server->broadcast(j.dump());
+    page.announce("tick");
   }
 };
 
@@ -230,28 +125,15 @@ VoteServer::VoteServer(VoteOptions options) : state_(std::make_shared<State>()) 
     s.store = std::make_unique<sdv::SdvStore>(*s.options.db);
   }
   s.crowd = std::make_unique<sdv::Crowd>(s.options.crowd_name, s.options.crowd, s.store.get());
-  auto assets = web::assets::common();
-  for (const auto& a : web::assets::vote_pages()) {
-    assets.push_back(a);
-  }
-  assets.push_back(web::Asset{"image", s.options.image_type, s.options.image});
-  s.options.server.index = "vote.html";
-  web::Handlers handlers;
+  s.options.server.index = VotePage::kIndex;
   State* raw = state_.get();
-  handlers.opened = [raw](web::ClientId client) {
-    raw->voters[client] = "voter-" + std::to_string(client);
-    raw->server->send(client, raw->welcome(client));
-  };
-  handlers.message = [raw](web::ClientId client, std::string_view text) {
-    raw->handle(client, text);
-  };
-  handlers.closed = [raw](web::ClientId client) { raw->voters.erase(client); };
-  server_ = std::make_unique<web::Server>(s.options.server, std::move(assets), std::move(handlers));
-  s.server = server_.get();
+  server_ = std::make_unique<web::Server>(
+      s.options.server, VotePage::assets(s.options.image_type, s.options.image), s.page.handlers());
+  s.page.attach(*server_);
   s.epoch = std::chrono::steady_clock::now();
   server_->post([raw] { raw->open_period(); });
   server_->start();
-  server_->every(s.options.flush, [raw] { raw->flush(); });
+  server_->every(s.options.flush, [raw] { raw->page.flush(); });
   server_->every(s.options.consensus_every, [raw] { raw->live_consensus(); });
   server_->every(s.options.tick, [raw] { raw->tick(); });
 }
@@ -282,10 +164,10 @@ std::vector<PeriodResult> VoteServer::results() const {
 }
 
 std::uint64_t VoteServer::accepted() const {
-  return state_->accepted.load();
+  return state_->page.accepted();
 }
 std::uint64_t VoteServer::refused() const {
-  return state_->refused.load();
+  return state_->page.refused();
 }
 
 }  // namespace rapteam::sdv_cli
