@@ -12,19 +12,22 @@ add_dependencies(cli_tests rapteam)
 
 # `rapteam proxy` as child processes on loopback, every wait bounded, one test per transport
 # (proxy_processes_test.py says which checks run for which; mqtt starts its own Mosquitto and is
-# skipped, exit 77, where it is not installed).
+# skipped, exit 77, where it is not installed). The scripts import child_processes.py from their
+# folder; PYTHONDONTWRITEBYTECODE keeps its __pycache__ out of the source tree.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 foreach(transport IN ITEMS memory tcp mqtt)
   add_test(NAME proxy.processes.${transport}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/proxy_processes_test.py
                    $<TARGET_FILE:rapteam> ${transport})
-  set_tests_properties(proxy.processes.${transport} PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
+  set_tests_properties(proxy.processes.${transport} PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
   # The plan test's final state against the simulated run's, without and with 20 % of the frames
   # dropped and 10 % duplicated (--fault-*); across processes over tcp and mqtt.
   add_test(NAME proxy.final_state.${transport}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/proxy_processes_test.py
                    $<TARGET_FILE:rapteam> ${transport} final-state)
-  set_tests_properties(proxy.final_state.${transport} PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+  set_tests_properties(proxy.final_state.${transport} PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endforeach()
 # A malformed frame closes only its sender's connection (tcp) or is dropped (mqtt), across
 # processes.
@@ -32,7 +35,8 @@ foreach(transport IN ITEMS tcp mqtt)
   add_test(NAME proxy.malformed.${transport}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/proxy_processes_test.py
                    $<TARGET_FILE:rapteam> ${transport} malformed)
-  set_tests_properties(proxy.malformed.${transport} PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+  set_tests_properties(proxy.malformed.${transport} PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endforeach()
 
 # `rapteam run --processes` of the default scenario, 20 steps, the simulator and every proxy in a

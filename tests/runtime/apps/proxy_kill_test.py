@@ -21,12 +21,11 @@ again at once: its RAP, a sensor, was not acknowledged either). Checked:
   - every journal passes `PRAGMA integrity_check` and `rapteam journal check`.
 Every wait is bounded; every process this script started is stopped at the end (by its PID) and
 dies with this script (PR_SET_PDEATHSIG). mqtt runs its own Mosquitto on a free loopback port
-(proxy_processes_test.Broker) and exits 77 (skipped) where it is not installed.
+(child_processes.Broker) and exits 77 (skipped) where it is not installed.
 """
 import json
 import os
 import random
-import shutil
 import signal
 import socket
 import sqlite3
@@ -36,11 +35,13 @@ import tempfile
 import threading
 import time
 
+# The script's folder, also where PYTHONSAFEPATH leaves it off sys.path.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from child_processes import SKIP, Broker, Child  # noqa: E402
+
 RAPTEAM = sys.argv[1]
 TRANSPORT = sys.argv[2]
 SEED = int(sys.argv[3]) if len(sys.argv) > 3 else 14
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import proxy_processes_test as pp  # noqa: E402  (Broker, free_port, die_with_parent)
 
 BRIGADES = [f"brigade-{i:02d}" for i in range(20)]
 FIRES = [f"f{k:02d}" for k in range(20)]
@@ -82,19 +83,19 @@ def sense_at(k):
 
 
 class Proxy:
-    """One brigade's process, started again on the same journal after each kill; a reader thread
-    keeps its latest status line and every role it was ever seen holding."""
+    """One brigade's process (a Child), started again on the same journal after each kill; its
+    reader thread keeps the latest status line and every role it was ever seen holding."""
 
     def __init__(self, team, rap):
         self.team, self.rap = team, rap
         self.journal = os.path.join(team.dir, f"{rap}.journal")
-        self.p = None
+        self.child = None
+        self.runs = []  # every Child started, the current one last
         self.started_at = 0.0
         self.lock = threading.Lock()
         self.latest = None
         self.lines = 0
         self.held_ever = set()
-        self.log = []
 
     def senses(self, elapsed):
         out = []
@@ -106,32 +107,27 @@ class Proxy:
         return out
 
     def start(self, elapsed):
-        argv = [pp.RAPTEAM, "proxy"] + self.team.args(self.rap) + [
+        argv = [RAPTEAM, "proxy"] + self.team.args(self.rap) + [
             "--json", "--journal", self.journal] + self.senses(elapsed)
-        self.p = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                  text=True, preexec_fn=pp.die_with_parent)
-        self.started_at = time.monotonic()
         with self.lock:
             self.latest = None
-        p = self.p
-        threading.Thread(target=self._read, args=(p,), daemon=True).start()
-        threading.Thread(target=self._read_log, args=(p,), daemon=True).start()
+            # Under the lock, so that the new run's first status line finds itself current.
+            self.child = Child(argv, self.rap, on_status=self._status)
+            self.runs.append(self.child)
+        self.started_at = time.monotonic()
 
-    def _read(self, p):
-        for line in p.stdout:
-            if not line.startswith("{"):
-                continue
-            status = json.loads(line)
-            mine = next(s for s in status["proxies"] if s["id"] == self.rap)
-            with self.lock:
-                if p is self.p:
-                    self.latest = mine
-                    self.lines += 1
-                    self.held_ever.update(mine["roles_held"])
+    def _status(self, child, status):
+        mine = next(s for s in status["proxies"] if s["id"] == self.rap)
+        with self.lock:
+            if child is self.child:  # not a line a killed run printed before it died
+                self.latest = mine
+                self.lines += 1
+                self.held_ever.update(mine["roles_held"])
 
-    def _read_log(self, p):
-        for line in p.stderr:
-            self.log.append(line)
+    @property
+    def log(self):
+        """The log lines of every run, in order."""
+        return [line for child in self.runs for line in child.log]
 
     def status(self):
         with self.lock:
@@ -139,22 +135,16 @@ class Proxy:
 
     def kill(self):
         """SIGKILL to the PID this script started, and its end waited for."""
-        if self.p and self.p.poll() is None:
-            os.kill(self.p.pid, signal.SIGKILL)
-        if self.p:
-            self.p.wait(timeout=10)
+        if self.child and self.child.kill(timeout=10) is None:
+            raise RuntimeError(f"{self.rap} (PID {self.child.p.pid}) outlived SIGKILL by 10 s")
 
     def signal_kill(self):
-        if self.p and self.p.poll() is None:
-            os.kill(self.p.pid, signal.SIGKILL)
+        if self.child:
+            self.child.signal(signal.SIGKILL)
 
     def stop(self):
-        if self.p and self.p.poll() is None:
-            os.kill(self.p.pid, signal.SIGKILL)
-            try:
-                self.p.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                pass
+        if self.child:
+            self.child.kill(timeout=10)
 
 
 def free_ports(n):
@@ -190,7 +180,7 @@ class Team:
         with open(self.plans, "w") as f:
             f.write(PLANS)
         self.passwords = {rap: f"{rap}-pw-{SEED}" for rap in BRIGADES}
-        self.broker = pp.Broker(self.dir, self.passwords) if TRANSPORT == "mqtt" else None
+        self.broker = Broker(self.dir, self.passwords) if TRANSPORT == "mqtt" else None
         self.ports = dict(zip(BRIGADES, free_ports(len(BRIGADES))))
         for rap in BRIGADES:
             path = os.path.join(self.dir, f"{rap}.mqtt")
@@ -275,10 +265,9 @@ def wait_settled(proxies, until):
 
 
 def main():
-    if TRANSPORT == "mqtt" and not (shutil.which("mosquitto") or os.path.exists(
-            "/usr/sbin/mosquitto")) or TRANSPORT == "mqtt" and not shutil.which("mosquitto_passwd"):
-        print("skipped: mqtt: mosquitto and mosquitto_passwd are not installed")
-        return pp.SKIP
+    if TRANSPORT == "mqtt" and Broker.missing():
+        print(f"skipped: mqtt: {Broker.missing()}")
+        return SKIP
     rng = random.Random(SEED)
     last_sense = sense_at(len(FIRES) - 1)
     # The kills while the roles are sensed and allocated, at least 0.3 s apart.
@@ -313,7 +302,7 @@ def main():
                   f"start", flush=True)
             ok = wait_settled(proxies, until)
             for rap, p in proxies.items():
-                check(p.p.poll() is None, f"{rap} still runs (exit {p.p.poll()}): "
+                check(p.child.running(), f"{rap} still runs (exit {p.child.p.poll()}): "
                                           f"{''.join(p.log[-5:])}")
             by_role, _ = holders(proxies)
             check(ok, f"every role is held by exactly one brigade within {DEADLINE:.0f} s "

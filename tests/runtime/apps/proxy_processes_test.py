@@ -36,28 +36,23 @@ one per case, so that no case sees another's persistent sessions), with a passwo
 mosquitto_passwd, and exits 77 (skipped) when mosquitto is not installed. Every child process is
 stopped at the end, failed or not, and dies with this script if it is killed (PR_SET_PDEATHSIG).
 """
-import ctypes
 import json
 import os
-import queue
-import shutil
 import signal
 import socket
 import subprocess
 import sys
 import tempfile
-import threading
 import time
+
+# The script's folder, also where PYTHONSAFEPATH leaves it off sys.path.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from child_processes import DEADLINE, SKIP, Broker, Child, die_with_parent, free_port  # noqa: E402
 
 RAPTEAM = sys.argv[1]
 TRANSPORT = sys.argv[2] if len(sys.argv) > 2 else "memory"
 GROUP = sys.argv[3] if len(sys.argv) > 3 else "basic"  # basic, final-state or malformed
-SOURCE = os.path.dirname(os.path.abspath(__file__))
-MOSQUITTO_CONFIG = os.path.normpath(
-    os.path.join(SOURCE, "..", "..", "..", "examples", "deployment", "mosquitto"))
-DEADLINE = 15.0  # seconds any one wait may take
 FAILURE_TIME = 2.0  # --failure-time of the kill and restart case
-SKIP = 77
 
 PLANS = """<TeamPlanTemplate Name="Fight Fire">
   <Team><Id Name="Response Team"></Id></Team>
@@ -79,7 +74,7 @@ OUT = "Fire:b3:location=b3,extinguished=true"
 
 failures = []
 skipped = []
-children = []  # every Child started, stopped at the end whatever happened
+children = []  # every Child started (start_child), stopped at the end whatever happened
 
 
 def check(condition, what):
@@ -89,95 +84,10 @@ def check(condition, what):
     return condition
 
 
-def die_with_parent():
-    """In the child, before exec: SIGKILL when this script ends, however it ends."""
-    try:
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
-    except OSError:
-        pass
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-class Child:
-    """A process whose stdout (JSON status lines) and stderr (JSON log lines) are read by threads
-    of their own, so that every wait on it is bounded."""
-
-    def __init__(self, argv, name):
-        self.name = name
-        self.p = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                                  preexec_fn=die_with_parent)
-        children.append(self)
-        self.lines = queue.Queue()
-        self.seen = []  # status lines taken from the queue
-        self.log = []
-        self.readers = [threading.Thread(target=self._read_stdout, daemon=True),
-                        threading.Thread(target=self._read_stderr, daemon=True)]
-        for t in self.readers:
-            t.start()
-
-    def _read_stdout(self):
-        for line in self.p.stdout:
-            if line.startswith("{"):
-                self.lines.put(json.loads(line))
-        self.lines.put(None)
-
-    def _read_stderr(self):
-        for line in self.p.stderr:
-            self.log.append(line)
-
-    def wait_for(self, predicate, timeout=DEADLINE):
-        """The first status line (from now on) for which predicate holds, or None when none came
-        within timeout or the output ended."""
-        end = time.monotonic() + timeout
-        while True:
-            left = end - time.monotonic()
-            if left <= 0:
-                return None
-            try:
-                line = self.lines.get(timeout=left)
-            except queue.Empty:
-                return None
-            if line is None:
-                self.lines.put(None)  # stays ended
-                return None
-            self.seen.append(line)
-            if predicate(line):
-                return line
-
-    def signal(self, sig):
-        if self.p.poll() is None:
-            self.p.send_signal(sig)
-
-    def wait(self, timeout=DEADLINE):
-        """Its exit status once it ended (and its output was read to the end), or None."""
-        try:
-            status = self.p.wait(timeout=timeout)
-        except subprocess.TimeoutExpired:
-            return None
-        for t in self.readers:
-            t.join(timeout=2)
-        return status
-
-    def stop(self):
-        if self.p.poll() is None:
-            self.p.send_signal(signal.SIGTERM)
-            if self.wait(DEADLINE) is None:
-                self.p.kill()
-                self.wait()
-
-    def log_lines(self):
-        out = []
-        for line in list(self.log):
-            try:
-                out.append(json.loads(line))
-            except ValueError:
-                out.append({"level": "?", "message": line})
-        return out
+def start_child(argv, name):
+    child = Child(argv, name)
+    children.append(child)
+    return child
 
 
 def proxy_status(line, rap):
@@ -190,78 +100,6 @@ def plan_state(status, plan=PLAN):
 
 def statuses(stdout):
     return [json.loads(line) for line in stdout.splitlines() if line.startswith("{")]
-
-
-class Broker:
-    """Mosquitto with the shipped mosquitto.conf and acl; only the port, the password file, the
-    persistence folder, the log and the user it runs as are replaced (as the C++ test broker,
-    rapteam::net::testing::MosquittoBroker, does)."""
-
-    def __init__(self, folder, users, port=None):
-        self.dir = tempfile.mkdtemp(prefix="broker-", dir=folder)
-        self.passwd = os.path.join(self.dir, "passwd")
-        with open(self.passwd, "w"):
-            pass
-        os.chmod(self.passwd, 0o600)
-        for user, password in users.items():
-            subprocess.run(["mosquitto_passwd", "-b", self.passwd, user, password], check=True,
-                           timeout=DEADLINE, capture_output=True)
-        self.port = port or free_port()
-        replace = {
-            "listener": f"listener {self.port} 127.0.0.1",
-            "password_file": f"password_file {self.passwd}",
-            "acl_file": f"acl_file {os.path.join(MOSQUITTO_CONFIG, 'acl')}",
-            "persistence_location": f"persistence_location {self.dir}/",
-            "log_dest": f"log_dest file {os.path.join(self.dir, 'mosquitto.log')}",
-        }
-        if os.geteuid() == 0:  # it drops to user mosquitto otherwise, who cannot read our files
-            import pwd
-            replace["user"] = f"user {pwd.getpwuid(os.geteuid()).pw_name}"
-        out, done = [], set()
-        with open(os.path.join(MOSQUITTO_CONFIG, "mosquitto.conf")) as f:
-            for line in f:
-                words = line.split()
-                key = words[0] if words and not words[0].startswith("#") else None
-                if key in replace:
-                    if key not in done:
-                        out.append(replace[key] + "\n")
-                    done.add(key)
-                else:
-                    out.append(line)
-        out += [replace[k] + "\n" for k in replace if k not in done]
-        conf = os.path.join(self.dir, "mosquitto.conf")
-        with open(conf, "w") as f:
-            f.writelines(out)
-        program = shutil.which("mosquitto") or "/usr/sbin/mosquitto"
-        self.p = subprocess.Popen([program, "-c", conf], stdout=subprocess.DEVNULL,
-                                  stderr=subprocess.DEVNULL, preexec_fn=die_with_parent)
-        end = time.monotonic() + DEADLINE
-        while True:
-            try:
-                socket.create_connection(("127.0.0.1", self.port), timeout=1).close()
-                return
-            except OSError:
-                if self.p.poll() is not None or time.monotonic() > end:
-                    self.stop()
-                    raise RuntimeError(f"mosquitto did not start on port {self.port}:\n"
-                                       f"{self.log()[-2000:]}")
-                time.sleep(0.02)
-
-    def log(self):
-        try:
-            with open(os.path.join(self.dir, "mosquitto.log")) as f:
-                return f.read()
-        except OSError:
-            return ""
-
-    def stop(self):
-        if self.p.poll() is None:
-            self.p.terminate()
-            try:
-                self.p.wait(timeout=DEADLINE)
-            except subprocess.TimeoutExpired:
-                self.p.kill()
-                self.p.wait()
 
 
 PASSWORDS = {"brigade-1": "b1-secret-pw", "brigade-2": "b2-secret-pw"}
@@ -327,7 +165,7 @@ class Team:
                               timeout=timeout, preexec_fn=die_with_parent)
 
     def start(self, rap, *extra, keys=None):
-        return Child([RAPTEAM, "proxy"] + self.args(rap, keys=keys) + ["--json", *extra], rap)
+        return start_child([RAPTEAM, "proxy"] + self.args(rap, keys=keys) + ["--json", *extra], rap)
 
     def close(self):
         if self.own_broker:
@@ -365,7 +203,7 @@ def one_process_commits_allocates_and_ends(team):
 
 
 def sigterm_is_a_clean_shutdown(team):
-    p = Child([RAPTEAM, "proxy"] + team.args(*RAPS) + ["--json", "--sense",
+    p = start_child([RAPTEAM, "proxy"] + team.args(*RAPS) + ["--json", "--sense",
                                                         f"0.1:brigade-1:{FIRE}"], "both")
     held = p.wait_for(lambda s: proxy_status(s, "brigade-1")["roles_held"])
     check(held, "brigade-1 took the role before the signal")
@@ -435,7 +273,7 @@ def until_idle_waits_for_a_broker_not_reached_yet(team):
     go on their retry and the run ends with both proxies knowing the plan achieved."""
     port = team.broker.port
     team.broker.stop()
-    p = Child([RAPTEAM, "proxy"] + team.args(*RAPS) + [
+    p = start_child([RAPTEAM, "proxy"] + team.args(*RAPS) + [
         "--json", "--until-idle", "1", "--sense", f"0.2:brigade-1:{FIRE}",
         "--sense", f"1.5:brigade-1:{OUT}"], "both")
     try:
@@ -603,7 +441,7 @@ def same_final_state_as_the_simulated_run(team, faults=False):
 
     spawned = time.time()
     if TRANSPORT == "memory":
-        children_here = {"both": Child([RAPTEAM, "proxy"] + team.args(*RAPS) + [
+        children_here = {"both": start_child([RAPTEAM, "proxy"] + team.args(*RAPS) + [
             "--json", *extra, *fault_args(7), *senses], "both")}
         watch = {"brigade-1": "both", "brigade-2": "both"}
     else:
@@ -777,10 +615,8 @@ def outsider_is_refused(team, base):
 
 
 def main():
-    if TRANSPORT == "mqtt" and not (shutil.which("mosquitto") or os.path.exists(
-            "/usr/sbin/mosquitto")) or TRANSPORT == "mqtt" and not shutil.which("mosquitto_passwd"):
-        print("skipped: mqtt: mosquitto and mosquitto_passwd are not installed "
-              "(scripts/install-deps.sh)")
+    if TRANSPORT == "mqtt" and Broker.missing():
+        print(f"skipped: mqtt: {Broker.missing()} (scripts/install-deps.sh)")
         return SKIP
     started = time.monotonic()
     with tempfile.TemporaryDirectory() as base:
