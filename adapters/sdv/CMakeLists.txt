@@ -16,6 +16,7 @@ rapteam_add_library(rapteam_sdv ALIAS rapteam::sdv INSTALL SOURCES
   src/consensus.cpp
   src/leadership.cpp
   src/json_format.cpp
+  src/request_analyzer.cpp
   src/voter_replacement.cpp
   src/svg.cpp
   src/voting_session.cpp

@@ -9,6 +9,10 @@
 //                       times.
 //   BM_AnalyzeRequestCold: the same with every cache emptied before each iteration (untimed),
 //                       as the command, which runs it once after a parse, finds them.
+//   BM_AnalyzeRequestReserved, BM_AnalyzeRequestReservedCold: the same through one
+//                       RequestAnalyzer whose working memory was reserved before the loop: what
+//                       the command's elapsed_us times since the sixth round (BM_AnalyzeRequest,
+//                       a new analysis's memory each time, is kept beside it as the baseline).
 //   BM_ReplaceVoters:   voter replacement alone, by the parser's voter numbers (fourth round).
 //   BM_ReplaceVotersHashed, BM_AnalyzeRequestHashed: replacement by name (hash-tag buckets),
 //                       alone and with the analysis: what the command timed before the fourth
@@ -33,6 +37,7 @@
 #include <rapteam/sdv/consensus.hpp>
 #include <rapteam/sdv/ensemble.hpp>
 #include <rapteam/sdv/json_format.hpp>
+#include <rapteam/sdv/request_analyzer.hpp>
 #include <rapteam/sdv/voting_session.hpp>
 
 #include "crowd_workload.hpp"
@@ -190,6 +195,49 @@ void BM_AnalyzeRequestCold(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_AnalyzeRequestCold)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond);
+
+// What the command's elapsed_us times since issue 16's sixth round: replacement, then the
+// analysis in a RequestAnalyzer whose working memory was reserved (untimed) before the loop.
+void BM_AnalyzeRequestReserved(benchmark::State& state) {
+  AnalysisRequest& request = parsed_crowd(static_cast<std::size_t>(state.range(0)));
+  RequestAnalyzer analyzer;
+  analyzer.reserve(request);
+  for (auto _ : state) {
+    replace_voters(request);
+    const ImageAnalysis& analysis = analyzer.analyze(request);
+    benchmark::DoNotOptimize(analysis.in_majority.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_AnalyzeRequestReserved)
+    ->RangeMultiplier(10)
+    ->Range(100, 1'000'000)
+    ->Unit(benchmark::kMicrosecond);
+
+// BM_AnalyzeRequestReserved with every cache emptied before each iteration, as in
+// BM_AnalyzeRequestCold.
+void BM_AnalyzeRequestReservedCold(benchmark::State& state) {
+  AnalysisRequest& request = parsed_crowd(static_cast<std::size_t>(state.range(0)));
+  RequestAnalyzer analyzer;
+  analyzer.reserve(request);
+  std::vector<std::uint64_t> evict(std::size_t{8} << 20);
+  std::uint64_t round = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::fill(evict.begin(), evict.end(), ++round);
+    benchmark::ClobberMemory();
+    state.ResumeTiming();
+    replace_voters(request);
+    const ImageAnalysis& analysis = analyzer.analyze(request);
+    benchmark::DoNotOptimize(analysis.in_majority.data());
+  }
+  benchmark::DoNotOptimize(evict.data());
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_AnalyzeRequestReservedCold)
+    ->Arg(100'000)
+    ->Arg(1'000'000)
+    ->Unit(benchmark::kMicrosecond);
 
 // Voter replacement alone (the part of BM_AnalyzeRequest that the parser did, untimed, before).
 void BM_ReplaceVoters(benchmark::State& state) {

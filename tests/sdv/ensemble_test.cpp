@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -235,6 +236,42 @@ TEST(SdvEnsemble, RemovingEveryVotelLeavesExactZeros) {
   for (const double m : e.mass()) {
     ASSERT_EQ(m, 0.0);
   }
+}
+
+// reset() is a new Ensemble in old memory: after a reset to another grid and shape (with a
+// reserve() between), a recomputation equals that of a freshly constructed ensemble bit for bit;
+// a reset the constructor would refuse throws and leaves the ensemble as it was.
+TEST(SdvEnsemble, AResetEnsembleEqualsANewOneAndARefusedResetChangesNothing) {
+  const ImageGrid small{.width = 10, .height = 10, .cols = 10, .rows = 10};
+  const ImageGrid large{.width = 640, .height = 480, .cols = 97, .rows = 61};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(0.0, 640.0), y(0.0, 480.0);
+  std::vector<Point> points(3000);
+  for (Point& p : points) {
+    p = {x(rng), y(rng)};
+  }
+  Ensemble reused(small, Covariance::isotropic(1));
+  reused.add({{3, 3}});
+  reused.reserve(100);  // fewer than assigned below: assign() grows what it needs
+  reused.reset(large, Covariance::isotropic(12));
+  reused.assign(std::span<const Point>(points));
+  Ensemble fresh(large, Covariance::isotropic(12));
+  fresh.assign(std::span<const Point>(points));
+  ASSERT_EQ(reused.votes(), points.size());
+  EXPECT_TRUE(std::equal(reused.mass().begin(), reused.mass().end(), fresh.mass().begin(),
+                         fresh.mass().end()));
+  EXPECT_TRUE(std::equal(reused.counts().begin(), reused.counts().end(), fresh.counts().begin(),
+                         fresh.counts().end()));
+
+  EXPECT_THROW(reused.reset(small, Covariance{-1, 0, 1}), std::invalid_argument);
+  EXPECT_THROW(reused.reset(ImageGrid{.width = 0, .height = 10}, Covariance::isotropic(1)),
+               std::invalid_argument);
+  EXPECT_THROW(reused.reset(small, Covariance::isotropic(1), KernelOptions{.support_sigmas = 0}),
+               std::invalid_argument);
+  EXPECT_EQ(reused.grid().cols, large.cols);
+  EXPECT_EQ(reused.votes(), points.size());
+  EXPECT_TRUE(std::equal(reused.mass().begin(), reused.mass().end(), fresh.mass().begin(),
+                         fresh.mass().end()));
 }
 
 TEST(SdvEnsemble, RejectsVotelsOffTheImageAndBadShapes) {

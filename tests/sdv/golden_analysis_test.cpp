@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <rapteam/sdv/json_format.hpp>
+#include <rapteam/sdv/request_analyzer.hpp>
 
 namespace {
 
@@ -117,6 +118,28 @@ TEST(SdvGoldenAnalysis, OutputsEqualThoseOfTheCodeBeforeIssue16) {
     EXPECT_EQ(regions, g.regions) << g.workload.name;
     EXPECT_EQ(majority, g.majority) << g.workload.name;
     EXPECT_EQ(fnv1a(text), g.hash) << g.workload.name << ": " << text.substr(0, 400);
+  }
+}
+
+// What `rapteam sdv` runs since issue 16's sixth round: working memory reserved for a request,
+// then kept from one analysis to the next. One analyzer goes through every workload twice, the
+// grid, shapes, options and vote counts changing from one to the next (larger and smaller than
+// what it reserved), and each analysis is the pinned one.
+TEST(SdvGoldenAnalysis, AReusedAnalyzerWithReservedMemoryGivesThePinnedOutputs) {
+  RequestAnalyzer analyzer;
+  const ParsedRequest first = parse_analysis_request(request_json(kGolden[2].workload));
+  ASSERT_TRUE(first);
+  analyzer.reserve(first.value());
+  for (int round = 0; round < 2; ++round) {
+    for (const Golden& g : kGolden) {
+      const ParsedRequest parsed = parse_analysis_request(request_json(g.workload));
+      ASSERT_TRUE(parsed) << g.workload.name << ": " << parsed.error();
+      const ImageAnalysis& analysis = analyzer.analyze(parsed.value());
+      const std::string text = format_analysis(parsed.value(), analysis, 0.0, -1);
+      EXPECT_EQ(fnv1a(text), g.hash) << g.workload.name << " (round " << round << ")";
+      EXPECT_EQ(text, format_analysis(parsed.value(), analyze_request(parsed.value()), 0.0, -1))
+          << g.workload.name;
+    }
   }
 }
 

@@ -118,6 +118,17 @@ void ConsensusFinder::find(const Ensemble& ensemble, const ConsensusOptions& opt
   out.collaboration = collaboration(votes_in_regions, n, regions_area, image_area);
 }
 
+void ConsensusFinder::reserve(std::size_t cells) {
+  // The cut's ping-pong buffer holds at most every cell twice (detail::volume_cut).
+  if (cut_scratch_.capacity < 2 * cells) {
+    cut_scratch_.values.reset(new double[2 * cells]);
+    cut_scratch_.capacity = 2 * cells;
+  }
+  std::fill_n(cut_scratch_.values.get(), cut_scratch_.capacity, 0.0);
+  inside_.assign(cells, 0);
+  // The labels are written into the caller's Consensus::labels (swapped in), not kept here.
+}
+
 Consensus find_consensus(const Ensemble& ensemble, const ConsensusOptions& options) {
   ConsensusFinder finder;
   Consensus out;

@@ -21,21 +21,90 @@ std::string off_image(Point p, const ImageGrid& grid) {
 
 }  // namespace
 
+namespace {
+
+void check_options(const KernelOptions& options) {
+  if (!(options.support_sigmas > 0.0) || !(options.support_sigmas <= 64.0)) {
+    throw std::invalid_argument("support_sigmas must be in (0, 64]");
+  }
+  if (options.quadrature_points < 1 || options.quadrature_points > 64) {
+    throw std::invalid_argument("quadrature_points must be 1 to 64");
+  }
+}
+
+}  // namespace
+
 Ensemble::Ensemble(const ImageGrid& grid, const Covariance& default_covariance,
                    KernelOptions options)
     : grid_(grid), options_(options) {
   validate(grid_);
-  if (!(options_.support_sigmas > 0.0) || !(options_.support_sigmas <= 64.0)) {
-    throw std::invalid_argument("support_sigmas must be in (0, 64]");
-  }
-  if (options_.quadrature_points < 1 || options_.quadrature_points > 64) {
-    throw std::invalid_argument("quadrature_points must be 1 to 64");
-  }
+  check_options(options_);
   mass_.assign(static_cast<std::size_t>(grid_.cells()), 0.0);
   counts_.assign(static_cast<std::size_t>(grid_.cells()), 0);
   if (kernel(default_covariance) != default_kernel) {
     throw std::logic_error("the default kernel must be kernel 0");
   }
+}
+
+void Ensemble::reset(const ImageGrid& grid, const Covariance& default_covariance,
+                     KernelOptions options) {
+  // Everything kernel() would refuse is checked, and the kernel built, before anything changes.
+  validate(grid);
+  check_options(options);
+  if (const std::string problem =
+          covariance_problem(default_covariance, std::max(grid.width, grid.height));
+      !problem.empty()) {
+    throw std::invalid_argument(problem);
+  }
+  if (detail::kernel_table_bytes(grid, default_covariance, options) > kMaxShapeBytes) {
+    throw std::invalid_argument(
+        "the default interest-function shape's tables would take more than " +
+        std::to_string(kMaxShapeBytes >> 20) + " MiB");
+  }
+  auto k = std::make_unique<detail::Kernel>(grid, default_covariance, options);
+  grid_ = grid;
+  options_ = options;
+  kernels_.clear();
+  by_covariance_.clear();
+  shape_bytes_ = k->table_bytes();
+  kernels_.push_back(std::move(k));
+  by_covariance_.emplace(
+      std::make_tuple(default_covariance.xx, default_covariance.xy, default_covariance.yy),
+      default_kernel);
+  votes_ = 0;
+  assigned_ = 0;
+  mass_.assign(static_cast<std::size_t>(grid_.cells()), 0.0);
+  counts_.assign(static_cast<std::size_t>(grid_.cells()), 0);
+}
+
+void Ensemble::reserve(std::size_t votels) {
+  const int s = grid_.subcell;
+  const std::size_t fine = static_cast<std::size_t>(grid_.cells()) * s * s;
+  fine_counts_.assign(fine, 0);
+  // Written here so that the pages are faulted in; assign() overwrites every entry it reads.
+  if (fine <= (std::size_t{1} << 16)) {
+    if (narrow_capacity_ < votels) {
+      narrow_fine_of_.reset(new std::uint16_t[votels]);
+      narrow_capacity_ = votels;
+    }
+    std::fill_n(narrow_fine_of_.get(), narrow_capacity_, std::uint16_t{0});
+  } else {
+    if (fine_of_capacity_ < votels) {
+      fine_of_.reset(new std::uint32_t[votels]);
+      fine_of_capacity_ = votels;
+    }
+    std::fill_n(fine_of_.get(), fine_of_capacity_, std::uint32_t{0});
+  }
+  // The convolution's rows for the default kernel (convolve_separable's sizes).
+  const detail::Kernel& k = *kernels_[default_kernel];
+  constexpr int kBlock = detail::kConvolutionBlock;
+  const int fine_rows = grid_.rows * s;
+  const int padded_cols = (grid_.cols + kBlock - 1) / kBlock * kBlock;
+  row_used_.assign(static_cast<std::size_t>(fine_rows), 0);
+  inv_norm_x_.assign(static_cast<std::size_t>(grid_.cols) * s, 0.0);
+  fine_weights_.assign(static_cast<std::size_t>(padded_cols + 2 * k.radius_x()), 0.0);
+  pass_x_.assign(static_cast<std::size_t>(fine_rows) * padded_cols, 0.0);
+  coefficients_.reserve(static_cast<std::size_t>(k.height()) * s);
 }
 
 Ensemble::~Ensemble() = default;

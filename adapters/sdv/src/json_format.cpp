@@ -13,6 +13,7 @@
 #include <rapteam/core/did_you_mean.hpp>
 #include <rapteam/core/json.hpp>
 #include <rapteam/sdv/json_format.hpp>
+#include <rapteam/sdv/request_analyzer.hpp>
 
 #include "kernel.hpp"
 #include "voter_numbering.hpp"
@@ -455,35 +456,9 @@ ParsedRequest parse_analysis_request_as_read(std::string_view json) {
 }
 
 ImageAnalysis analyze_request(const AnalysisRequest& request) {
-  ImageAnalysis out{Ensemble(request.grid, request.covariance, request.kernel), {}, {}};
-  const std::size_t n = request.votes.size();
-  if (request.points.size() == n && !request.shaped) {
-    // Every voter has the default shape: the ensemble needs the positions only.
-    out.ensemble.assign(std::span<const Point>(request.points));
-  } else {
-    std::vector<Placement> placements;
-    placements.reserve(n);
-    for (const Votel& v : request.votes) {
-      placements.push_back(
-          {v.at, v.covariance ? out.ensemble.kernel(*v.covariance) : Ensemble::default_kernel});
-    }
-    out.ensemble.assign(placements);
-  }
-  ConsensusFinder finder;
-  finder.find(out.ensemble, request.consensus, out.consensus);
-
-  // Membership: whether each cell lies in the majority region, then one look-up per vote through
-  // the bin the ensemble already found for it (no second pass over the positions).
-  const Consensus& c = out.consensus;
-  std::vector<std::uint8_t> majority_cell(c.labels.size(), 0);
-  if (c.majority) {
-    for (std::size_t cell = 0; cell < c.labels.size(); ++cell) {
-      majority_cell[cell] = c.labels[cell] == *c.majority ? 1 : 0;
-    }
-  }
-  out.in_majority.resize(n);
-  out.ensemble.lookup_assigned(majority_cell, out.in_majority);
-  return out;
+  RequestAnalyzer analyzer;
+  analyzer.analyze(request);
+  return std::move(analyzer).take();
 }
 
 namespace {

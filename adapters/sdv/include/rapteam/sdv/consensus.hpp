@@ -87,6 +87,11 @@ class ConsensusFinder {
  public:
   /// The analysis of `ensemble` into `out`, reusing out's memory. Same result as find_consensus.
   void find(const Ensemble& ensemble, const ConsensusOptions& options, Consensus& out);
+  /// Allocates and writes once the working memory that find() needs on a grid of `cells` cells
+  /// (the volume cut's buffer, the cells above the plane), so that find() on such a grid finds
+  /// them allocated and faulted in; the labels go into the caller's Consensus::labels, whose
+  /// memory is the caller's to keep. Changes no result.
+  void reserve(std::size_t cells);
 
  private:
   detail::CutBuffer cut_scratch_;

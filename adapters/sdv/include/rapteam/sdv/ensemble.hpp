@@ -61,6 +61,17 @@ class Ensemble {
 
   static constexpr KernelId default_kernel = 0;
 
+  /// Empties the ensemble and makes it what Ensemble(grid, default_covariance, options) would
+  /// be, keeping the memory of its buffers (the grid, the counts, assign()'s working memory), so
+  /// that an analysis after another on the same grid allocates nothing. Throws
+  /// std::invalid_argument, leaving the ensemble unchanged, for what the constructor refuses.
+  void reset(const ImageGrid& grid, const Covariance& default_covariance,
+             KernelOptions options = {});
+  /// Allocates and writes once all the working memory that assign() of up to `votels` votels
+  /// with the default kernel needs (bins, histogram, convolution rows), so that such an assign()
+  /// allocates nothing and finds its buffers faulted in. Changes no result.
+  void reserve(std::size_t votels);
+
   /// The kernel for a covariance, building it on first use; the same covariance always gives the
   /// same id while any votel uses it. Throws std::invalid_argument for an unusable covariance,
   /// and for a new one beyond kMaxShapes shapes or kMaxShapeBytes of tables.
