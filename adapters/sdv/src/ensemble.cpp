@@ -95,8 +95,15 @@ void Ensemble::reserve(std::size_t votels) {
     }
     std::fill_n(fine_of_.get(), fine_of_capacity_, std::uint32_t{0});
   }
-  // The convolution's rows for the default kernel (convolve_separable's sizes).
+  // The convolution's rows for the default kernel (convolve_separable's sizes), when assign()
+  // would bin and convolve that many votels rather than add one patch each (its rule below):
+  // otherwise it never allocates them, and on a fine grid they are tens of megabytes.
   const detail::Kernel& k = *kernels_[default_kernel];
+  const double rows = static_cast<double>(grid_.rows) * s;
+  if (!k.separable() || static_cast<double>(votels) * k.width() * k.height() <=
+                            rows * s * grid_.cols * k.width() + rows * grid_.cols * k.height()) {
+    return;
+  }
   constexpr int kBlock = detail::kConvolutionBlock;
   const int fine_rows = grid_.rows * s;
   const int padded_cols = (grid_.cols + kBlock - 1) / kBlock * kBlock;
