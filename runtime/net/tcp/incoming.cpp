@@ -1,7 +1,9 @@
 // An incoming connection: TLS as a server (the chain is verified by OpenSSL against the team CA
 // during the handshake), then a Hello that must name the proxy the certificate names and the
 // proxy this listener belongs to, then frames, each from that peer to this proxy. Anything else
-// closes this connection alone, logged with the reason.
+// closes this connection alone, logged with the reason. Once the Hello is checked the connection
+// also carries this proxy's frames to that peer (TcpLink::send uses it when this proxy has not
+// dialled the peer itself): one connection per pair that talks, whichever side spoke first.
 #include <boost/asio/ssl/stream_base.hpp>
 
 #include "link_impl.hpp"
@@ -106,6 +108,7 @@ void Incoming::on_bytes(std::size_t count) {
                       frame.from + "'");
       claimed_ = frame.from;
       deadline_.cancel();
+      local->accepted[frame.from] = self;
       // The connection's own Hello: the layer above has its own, with its numbering.
       continue;
     } else if (frame.from != *claimed_ || frame.to != local->id) {
@@ -118,6 +121,63 @@ void Incoming::on_bytes(std::size_t count) {
   }
   if (link_ != nullptr && local->open)
     read_more();
+}
+
+bool Incoming::send(std::string_view bytes) {
+  if (link_ == nullptr || finishing_ || !claimed_ || !queue_.admit(bytes, link_->config))
+    return false;
+  write_more();
+  return true;
+}
+
+void Incoming::write_more() {
+  if (queue_.in_flight || link_ == nullptr)
+    return;
+  if (queue_.bytes.empty()) {
+    if (finishing_)
+      detach();
+    return;
+  }
+  // The batch is the write's own, as an Outgoing's is.
+  auto batch = std::make_shared<std::string>();
+  batch->swap(queue_.bytes);
+  queue_.bytes.reserve(batch->capacity());
+  const std::size_t frames = std::exchange(queue_.frames, 0);
+  queue_.in_flight = true;
+  stream_->async_write(
+      asio::buffer(*batch), [self = shared_from_this(), batch, frames, stream = stream_](
+                                const error_code& error, std::size_t) {
+        if (self->link_ == nullptr)
+          return;
+        self->queue_.in_flight = false;
+        if (error) {
+          // The peer went (its reads see it too): what was written may be lost, as on any
+          // best-effort link.
+          self->link_->log(LogLevel::Debug, self->local_->id,
+                           "cannot write to '" + self->claimed_.value_or("?") +
+                               "' on the connection " + "it opened: " + error.message());
+          return self->drop();
+        }
+        self->link_->counters.frames_sent += frames;
+        self->write_more();
+      });
+}
+
+void Incoming::finish() {
+  finishing_ = true;
+  if (link_ == nullptr)
+    return;
+  if (!queue_.busy()) {
+    detach();
+    return;
+  }
+  link_->finishing_incoming.insert(shared_from_this());
+  // Bounded: a peer that does not read within the handshake timeout loses the rest.
+  deadline_.expires_after(link_->config.handshake_timeout);
+  deadline_.async_wait([self = shared_from_this()](const error_code& error) {
+    if (!error)
+      self->detach();
+  });
 }
 
 void Incoming::refuse(const std::string& why) {
@@ -143,8 +203,17 @@ void Incoming::drop() {
 }
 
 void Incoming::detach() {
+  if (link_ != nullptr) {
+    link_->finishing_incoming.erase(shared_from_this());
+    if (claimed_) {
+      const auto it = local_->accepted.find(*claimed_);
+      if (it != local_->accepted.end() && it->second.lock().get() == this)
+        local_->accepted.erase(it);
+    }
+  }
   link_ = nullptr;
   deadline_.cancel();
+  queue_.clear();
   stream_->close();
 }
 

@@ -1,6 +1,8 @@
 // The inside of a TcpLink (internal): a Stream (TLS or plain), a Local per proxy opened (its
-// listener and the connections it accepted), an Outgoing per (from, to) pair, and the Impl that
-// owns them. Every object here lives on the link's io_context thread. Connections outlive the
+// listener and the connections it accepted), an Outgoing per (from, to) pair that dialled, and
+// the Impl that owns them. A connection carries both directions: the dialler's frames, and the
+// accepting proxy's answers (sent on the accepted connection when it has no Outgoing of its own
+// to the dialler). Every object here lives on the link's io_context thread. Connections outlive the
 // link while their handlers are pending (they hold themselves by shared_ptr); the link detaches
 // them (link_ = nullptr) before it goes, and a detached connection's handlers do nothing.
 #pragma once
@@ -84,10 +86,34 @@ struct Local {
   tcp::acceptor acceptor;
   Endpoint bound;
   std::set<std::shared_ptr<Incoming>> incoming;
+  /// The latest connection accepted from each peer whose Hello it checked: frames to that peer
+  /// go on it when this proxy has no Outgoing to the peer.
+  std::map<RapId, std::weak_ptr<Incoming>> accepted;
   bool open = true;
 };
 
-/// A connection `from` (opened here) made to `to`'s endpoint, carrying frames one way.
+/// Encoded frames waiting for a connection's socket, bounded by the link's configuration.
+struct WriteQueue {
+  std::string bytes;  // encoded frames (with their stream prefixes) not yet handed to the socket
+  std::size_t frames = 0;
+  bool in_flight = false;  // a write is under way
+  /// Appends the frame; false (and nothing appended) past max_queued_frames/bytes.
+  bool admit(std::string_view frame, const TcpLinkConfig& config) {
+    if (frames >= config.max_queued_frames || bytes.size() + frame.size() > config.max_queued_bytes)
+      return false;
+    bytes.append(frame);
+    ++frames;
+    return true;
+  }
+  bool busy() const { return frames > 0 || in_flight; }
+  void clear() {
+    bytes.clear();
+    frames = 0;
+  }
+};
+
+/// A connection `from` (opened here) made to `to`'s endpoint: carries from's frames to `to`, and
+/// the frames `to` sends back on it (each checked to be from `to` for `from`).
 class Outgoing : public std::enable_shared_from_this<Outgoing> {
  public:
   Outgoing(Impl& link, RapId from, RapId to, Endpoint where, asio::ssl::context* tls);
@@ -99,7 +125,7 @@ class Outgoing : public std::enable_shared_from_this<Outgoing> {
   /// Closes now and forgets the link.
   void detach();
   /// Frames are queued or being written.
-  bool busy() const { return pending_frames_ > 0 || write_in_flight_; }
+  bool busy() const { return queue_.busy(); }
 
  private:
   enum class State { Idle, Connecting, Ready, Waiting };
@@ -108,6 +134,7 @@ class Outgoing : public std::enable_shared_from_this<Outgoing> {
   void on_handshaken(std::uint64_t generation);
   void write_more();
   void read_more(std::uint64_t generation);
+  void on_bytes(std::uint64_t generation, std::size_t count);
   void fail(std::uint64_t generation, const std::string& why);
   void close_stream();
 
@@ -125,22 +152,30 @@ class Outgoing : public std::enable_shared_from_this<Outgoing> {
   std::chrono::steady_clock::time_point connected_at_{};
   std::size_t failures_ = 0;  // in a row
   std::uint64_t incarnation_ = 0;
-  std::string pending_;  // encoded frames not yet handed to the socket
-  std::size_t pending_frames_ = 0;
-  bool write_in_flight_ = false;
+  WriteQueue queue_;
   bool finishing_ = false;
-  std::array<char, 4096> discard_{};  // the peer never writes; TLS records still come
+  wire::StreamDecoder decoder_;  // of the current connection
+  // Not zeroed (as Incoming's): a team of a hundred proxies in one process has thousands.
+  std::array<char, 65536> buffer_;
 };
 
-/// A connection a peer made to a Local: checked (TLS, Hello), then read frame by frame.
+/// A connection a peer made to a Local: checked (TLS, Hello), then read frame by frame; once its
+/// Hello is checked, it also carries the Local's frames to that peer.
 class Incoming : public std::enable_shared_from_this<Incoming> {
  public:
   Incoming(Impl& link, std::shared_ptr<Local> local, tcp::socket socket);
   void start();
+  /// Queues an encoded frame from the Local to the peer its Hello named. False when the queue is
+  /// full or the connection is closing (the frame is dropped).
+  bool send(std::string_view bytes);
+  bool busy() const { return queue_.busy(); }
+  /// Writes what is queued (within the handshake timeout), then closes: the Local closed.
+  void finish();
   /// Closes now and forgets the link.
   void detach();
 
  private:
+  void write_more();
   void read_more();
   void on_bytes(std::size_t count);
   /// Closes the connection for `why`, logged and counted as a refusal.
@@ -154,7 +189,9 @@ class Incoming : public std::enable_shared_from_this<Incoming> {
   std::optional<std::string> certified_;  // the proxy the peer's certificate names (TLS)
   std::optional<RapId> claimed_;          // the proxy its Hello names
   wire::StreamDecoder decoder_;
-  asio::steady_timer deadline_;  // TLS + Hello
+  asio::steady_timer deadline_;  // TLS + Hello; then, when finishing, the last writes
+  WriteQueue queue_;
+  bool finishing_ = false;
   // Not zeroed: reads fill what they return, and zeroing 64 KiB per connection cost a team of a
   // hundred proxies in one process (thousands of connections) more than its frames did.
   std::array<char, 65536> buffer_;
@@ -179,8 +216,9 @@ class Impl {
   TcpLink::Counters counters;
   std::map<RapId, std::shared_ptr<Local>> locals;
   std::map<std::pair<RapId, RapId>, std::shared_ptr<Outgoing>> outgoing;
-  std::set<std::shared_ptr<Outgoing>> finishing;  // closed proxies' connections, draining
-  std::set<std::string> warned;                   // what was logged once
+  std::set<std::shared_ptr<Outgoing>> finishing;           // closed proxies' connections, draining
+  std::set<std::shared_ptr<Incoming>> finishing_incoming;  // the same, accepted ones
+  std::set<std::string> warned;                            // what was logged once
 };
 
 }  // namespace rapteam::net::tcp_detail

@@ -1,6 +1,8 @@
 // An outgoing connection: connect on demand, TLS as a client (the peer must be the proxy we
 // meant), a Hello first, then the queued frames in order, batched into as few writes as the
-// socket allows. On failure it waits (exponential back-off) and connects again while frames wait.
+// socket allows; the frames the peer sends back on it are read and delivered (each must be from
+// the peer to this proxy). On failure it waits (exponential back-off) and connects again while
+// frames wait.
 #include <algorithm>
 
 #include <boost/asio/ssl/stream_base.hpp>
@@ -26,18 +28,15 @@ Outgoing::Outgoing(Impl& link, RapId from, RapId to, Endpoint where, asio::ssl::
       resolver_(link.io),
       deadline_(link.io),
       backoff_(link.io),
-      delay_(link.config.reconnect_initial) {}
+      delay_(link.config.reconnect_initial),
+      decoder_(link.config.limits) {}
 
 bool Outgoing::send(std::string_view bytes, std::uint64_t incarnation) {
   if (link_ == nullptr || finishing_)
     return false;
-  const TcpLinkConfig& config = link_->config;
-  if (pending_frames_ >= config.max_queued_frames ||
-      pending_.size() + bytes.size() > config.max_queued_bytes)
+  if (!queue_.admit(bytes, link_->config))
     return false;
   incarnation_ = incarnation;
-  pending_.append(bytes);
-  ++pending_frames_;
   if (state_ == State::Idle)
     connect();
   else if (state_ == State::Ready)
@@ -120,6 +119,8 @@ void Outgoing::connected(std::uint64_t generation, const error_code& connect_err
 void Outgoing::on_handshaken(std::uint64_t generation) {
   deadline_.cancel();
   state_ = State::Ready;
+  ++link_->counters.connections_opened;
+  decoder_ = wire::StreamDecoder(link_->config.limits);
   connected_at_ = std::chrono::steady_clock::now();
   if (failures_ > 0) {
     link_->log(LogLevel::Info, from_,
@@ -140,16 +141,16 @@ void Outgoing::on_handshaken(std::uint64_t generation) {
   } catch (const wire::DecodeError& error) {
     return fail(generation, std::string("cannot encode the Hello: ") + error.what());
   }
-  pending_.insert(0, first);
-  ++pending_frames_;
+  queue_.bytes.insert(0, first);
+  ++queue_.frames;
   read_more(generation);
   write_more();
 }
 
 void Outgoing::write_more() {
-  if (write_in_flight_ || state_ != State::Ready)
+  if (queue_.in_flight || state_ != State::Ready)
     return;
-  if (pending_.empty()) {
+  if (queue_.bytes.empty()) {
     if (finishing_)
       detach();
     return;
@@ -157,17 +158,17 @@ void Outgoing::write_more() {
   // The batch is the write's own: a connection that fails and is replaced while the write is
   // pending cannot have its buffer reused under it.
   auto batch = std::make_shared<std::string>();
-  batch->swap(pending_);
-  pending_.reserve(batch->capacity());
-  const std::size_t frames = std::exchange(pending_frames_, 0);
-  write_in_flight_ = true;
+  batch->swap(queue_.bytes);
+  queue_.bytes.reserve(batch->capacity());
+  const std::size_t frames = std::exchange(queue_.frames, 0);
+  queue_.in_flight = true;
   const std::uint64_t generation = generation_;
   auto self = shared_from_this();
   stream_->async_write(asio::buffer(*batch), [self, generation, batch, frames, stream = stream_](
                                                  const error_code& error, std::size_t) {
     if (self->link_ == nullptr || self->generation_ != generation)
       return;
-    self->write_in_flight_ = false;
+    self->queue_.in_flight = false;
     if (error)
       return self->fail(generation, "cannot write: " + error.message());
     self->link_->counters.frames_sent += frames;
@@ -177,15 +178,46 @@ void Outgoing::write_more() {
 
 void Outgoing::read_more(std::uint64_t generation) {
   auto self = shared_from_this();
-  stream_->async_read_some(asio::buffer(discard_), [self, generation, stream = stream_](
-                                                       const error_code& error, std::size_t) {
+  stream_->async_read_some(asio::buffer(buffer_), [self, generation, stream = stream_](
+                                                      const error_code& error, std::size_t count) {
     if (self->link_ == nullptr || self->generation_ != generation)
       return;
     if (error)
       return self->fail(generation, error == asio::error::eof ? std::string("closed by the peer")
                                                               : "closed: " + error.message());
-    self->read_more(generation);
+    self->on_bytes(generation, count);
   });
+}
+
+void Outgoing::on_bytes(std::uint64_t generation, std::size_t count) {
+  std::vector<wire::Frame> frames;
+  try {
+    frames = decoder_.feed(std::string_view(buffer_.data(), count));
+  } catch (const wire::DecodeError& error) {
+    ++link_->counters.connections_refused;
+    return fail(generation, std::string("malformed frame from the peer: ") + error.what());
+  }
+  // The handler may close this proxy (or the link) while we deliver: stop as soon as this
+  // connection is no longer the current one.
+  const auto self = shared_from_this();
+  for (wire::Frame& frame : frames) {
+    if (link_ == nullptr || generation_ != generation || finishing_)
+      return;
+    if (frame.from != to_ || frame.to != from_) {
+      ++link_->counters.connections_refused;
+      return fail(generation, "refused a " + std::string(wire::to_string(frame.kind)) +
+                                  " frame from '" + frame.from + "' to '" + frame.to +
+                                  "' on the connection of '" + from_ + "' to '" + to_ + "'");
+    }
+    const auto local = link_->locals.find(from_);
+    if (local == link_->locals.end())
+      return;
+    const std::shared_ptr<Local> keep = local->second;
+    ++link_->counters.frames_received;
+    keep->on_frame(std::move(frame));
+  }
+  if (link_ != nullptr && generation_ == generation)
+    read_more(generation);
 }
 
 void Outgoing::fail(std::uint64_t generation, const std::string& why) {
@@ -196,7 +228,7 @@ void Outgoing::fail(std::uint64_t generation, const std::string& why) {
   close_stream();
   ++link_->counters.connects_failed;
   // What was being written may or may not have arrived: lost, as on any best-effort link.
-  write_in_flight_ = false;
+  queue_.in_flight = false;
   if (finishing_) {
     detach();
     return;
@@ -216,14 +248,14 @@ void Outgoing::fail(std::uint64_t generation, const std::string& why) {
     if (error || self->link_ == nullptr || self->state_ != State::Waiting)
       return;
     self->state_ = State::Idle;
-    if (!self->pending_.empty())
+    if (!self->queue_.bytes.empty())
       self->connect();
   });
 }
 
 void Outgoing::finish() {
   finishing_ = true;
-  if (state_ != State::Ready || (pending_.empty() && !write_in_flight_)) {
+  if (state_ != State::Ready || !queue_.busy()) {
     detach();
     return;
   }
@@ -250,8 +282,7 @@ void Outgoing::detach() {
   ++generation_;
   close_stream();
   backoff_.cancel();
-  pending_.clear();
-  pending_frames_ = 0;
+  queue_.clear();
   Impl* link = link_;
   link_ = nullptr;
   link->finishing.erase(shared_from_this());

@@ -1,5 +1,6 @@
-// TcpLink: the proxies opened here, their listeners, and the outgoing connection of each
-// (from, to) pair. Connection details are in outgoing.cpp and incoming.cpp.
+// TcpLink: the proxies opened here, their listeners, and the connection each pair that talks
+// uses: the one `from` dialled to `to`, else the one `to` dialled and `from` accepted. Connection
+// details are in outgoing.cpp and incoming.cpp.
 #include <stdexcept>
 
 #include <rapteam/net/tcp_link.hpp>
@@ -68,7 +69,12 @@ TcpLink::~TcpLink() {
       connection->detach();
     // An Incoming holds its Local: the set must go, or the two keep each other alive.
     local->incoming.clear();
+    local->accepted.clear();
   }
+  // detach() erases from `finishing_incoming`: iterate a copy.
+  const auto finishing_incoming = impl_->finishing_incoming;
+  for (const auto& connection : finishing_incoming)
+    connection->detach();
   for (auto& [pair, connection] : impl_->outgoing)
     connection->detach();
   // detach() erases from `finishing`: iterate a copy.
@@ -125,9 +131,11 @@ void TcpLink::close(const RapId& local) {
   entry->open = false;
   error_code ignored;
   entry->acceptor.close(ignored);
+  // What the proxy sent last (a Bye) on the connections peers opened to it still goes out too.
   for (const auto& connection : entry->incoming)
-    connection->detach();
+    connection->finish();
   entry->incoming.clear();
+  entry->accepted.clear();
   for (auto out = impl.outgoing.begin(); out != impl.outgoing.end();) {
     if (out->first.first == local) {
       // What the proxy sent last (a Bye) still goes out, within the handshake timeout.
@@ -153,7 +161,15 @@ void TcpLink::send(const wire::Frame& frame) {
   }
   const std::pair<RapId, RapId> key{frame.from, frame.to};
   auto it = impl.outgoing.find(key);
+  std::shared_ptr<Incoming> accepted;
   if (it == impl.outgoing.end()) {
+    // The peer dialled this proxy: its connection carries the answer (FIFO: the proxy keeps
+    // using it until it breaks, as it would its own).
+    auto& by_peer = local->second->accepted;
+    if (const auto in = by_peer.find(frame.to); in != by_peer.end())
+      accepted = in->second.lock();
+  }
+  if (it == impl.outgoing.end() && !accepted) {
     const auto where = impl.endpoint_of(frame.to);
     if (!where) {
       ++impl.counters.frames_dropped;
@@ -175,7 +191,7 @@ void TcpLink::send(const wire::Frame& frame) {
              "dropped a frame for '" + frame.to + "': " + error.what());
     return;
   }
-  if (!it->second->send(bytes, frame.incarnation)) {
+  if (accepted ? !accepted->send(bytes) : !it->second->send(bytes, frame.incarnation)) {
     ++impl.counters.frames_dropped;
     if (impl.warned.insert("full " + frame.from + " " + frame.to).second)
       impl.log(LogLevel::Warning, frame.from,
@@ -198,7 +214,16 @@ std::optional<Endpoint> TcpLink::local_endpoint(const RapId& local) const {
 
 bool TcpLink::busy(const RapId& from, const RapId& to) const {
   auto it = impl_->outgoing.find(std::pair<RapId, RapId>{from, to});
-  return it != impl_->outgoing.end() && it->second->busy();
+  if (it != impl_->outgoing.end())
+    return it->second->busy();
+  const auto local = impl_->locals.find(from);
+  if (local == impl_->locals.end())
+    return false;
+  const auto in = local->second->accepted.find(to);
+  if (in == local->second->accepted.end())
+    return false;
+  const auto connection = in->second.lock();
+  return connection && connection->busy();
 }
 
 const TcpLink::Counters& TcpLink::counters() const {

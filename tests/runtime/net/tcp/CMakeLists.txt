@@ -2,6 +2,7 @@
 # test time by make_team_keys, in the test's own temporary folder; none is committed.
 rapteam_add_test(net_tcp_test SOURCES
   tcp_link_test.cpp
+  shared_connection_test.cpp
   tls_link_test.cpp
   team_keys_test.cpp
   reliable_over_tcp_test.cpp

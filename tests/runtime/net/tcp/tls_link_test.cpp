@@ -85,6 +85,26 @@ TEST_F(TcpLinkTls, PeersWithTheTeamsCertificatesExchangeFramesBothWays) {
   EXPECT_EQ(log_.warnings_with("refused"), 0u) << log_.all();
 }
 
+TEST_F(TcpLinkTls, AnAnswerTravelsOverTheTlsConnectionItsQuestionCameOn) {
+  TcpLink left(io_, config(team_tls()));
+  TcpLink right(io_, config(team_tls()));
+  std::vector<wire::Frame> at_a, at_b;
+  left.open("a", keep(at_a), nullptr);
+  right.open("b", keep(at_b), nullptr);
+  left.set_peer("b", *right.local_endpoint("b"));
+  right.set_peer("a", *left.local_endpoint("a"));
+  left.send(data_frame("a", "b", 1));
+  ASSERT_TRUE(run_until(io_, [&] { return data_at(at_b) == 1; })) << log_.all();
+  for (std::uint64_t seq = 1; seq <= 50; ++seq)
+    right.send(data_frame("b", "a", seq));
+  ASSERT_TRUE(run_until(io_, [&] { return data_at(at_a) == 50; })) << log_.all();
+  EXPECT_TRUE(is_data_frame(at_a.back(), "b", "a", 50));
+  // b answered on the connection a dialled (b's certificate checked by a, a's by b).
+  EXPECT_EQ(left.counters().connections_opened, 1u);
+  EXPECT_EQ(right.counters().connections_opened, 0u);
+  EXPECT_EQ(log_.warnings_with("refused"), 0u) << log_.all();
+}
+
 TEST_F(TcpLinkTls, APeerWithACertificateFromAnotherCaIsRefusedAndLogged) {
   TcpLink link_a(io_, config(team_tls()));
   std::vector<wire::Frame> at_a, at_b;

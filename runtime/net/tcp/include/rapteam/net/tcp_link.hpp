@@ -2,17 +2,21 @@
 // infrastructure, as Machinetta did), with mutual TLS against a team certificate authority by
 // default.
 //
-// Each proxy opened on the link listens on its own endpoint. A frame from `a` to `b` travels on
-// the connection a opens to b's endpoint when it first sends to b: one connection per ordered
-// pair, so frames from a to b arrive in the order sent for as long as that connection lives.
-// Every connection starts with a Hello frame naming the proxy that opened it (and the proxy it is
-// for); the receiver checks, over TLS, that the peer's certificate was issued by the team CA and
-// names (subject CN) the proxy its Hello claims, and refuses the connection otherwise. That Hello
+// Each proxy opened on the link listens on its own endpoint. A connection carries both
+// directions of a pair: a frame from `a` to `b` travels on the connection a opened to b's
+// endpoint, or, if a has none, on the connection b opened to a (accepted and checked by a);
+// failing both, a opens one to b. So the pair that talks has one connection (two only when both
+// dialled before either was accepted, each side then writing on its own), and the frames from a
+// to b go on one connection, in the order sent, for as long as it lives. Every connection starts
+// with a Hello frame naming the proxy that opened it (and the proxy it is for); the accepting
+// side checks, over TLS, that the peer's certificate was issued by the team CA and names
+// (subject CN) the proxy its Hello claims, and refuses the connection otherwise; the dialling
+// side checks that the certificate of the proxy it reached names the proxy it dialled. That Hello
 // belongs to the connection and is not delivered (Hellos the layer above sends are). The byte
-// stream is framed by wire::encode_for_stream / wire::StreamDecoder; a frame that does not decode,
-// is over the limits, or names a sender or receiver other than the Hello's closes that connection
-// alone, with the reason logged. Every refusal is logged as a Warning on the LogSink; nothing in
-// it is secret (no key, no password, no frame content).
+// stream is framed by wire::encode_for_stream / wire::StreamDecoder, both ways; a frame that does
+// not decode, is over the limits, or names another sender or receiver than the connection's
+// pair closes that connection alone, with the reason logged. Every refusal is logged as a Warning
+// on the LogSink; nothing in it is secret (no key, no password, no frame content).
 //
 // Best effort, as a Link is: frames queued while connecting are bounded (the newest are dropped
 // past the bound), frames in flight on a connection that breaks are lost, and a failed
@@ -96,7 +100,8 @@ class TcpLink final : public Link {
   /// or `local` is open already. `on_peer` is never called: a lost TCP connection is not a
   /// failure by itself (heartbeats over the link decide).
   void open(const RapId& local, FrameHandler on_frame, PeerHandler on_peer) override;
-  /// Stops listening for `local`, closes its connections both ways and drops its queued frames.
+  /// Stops listening for `local` and closes its connections, the ones it dialled and the ones it
+  /// accepted, once what it queued last is written (within handshake_timeout).
   void close(const RapId& local) override;
   void send(const wire::Frame& frame) override;
   /// True while the connection from `from` to `to` has frames queued or a write under way
@@ -117,6 +122,7 @@ class TcpLink final : public Link {
     std::size_t frames_dropped = 0;       ///< refused by send (queue full, unknown peer, too large)
     std::size_t connections_refused = 0;  ///< incoming connections closed for a reason logged
     std::size_t connects_failed = 0;      ///< outgoing connections that failed or broke
+    std::size_t connections_opened = 0;   ///< outgoing connections made (connected, TLS done)
   };
   const Counters& counters() const;
 
