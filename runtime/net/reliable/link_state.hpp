@@ -64,6 +64,9 @@ struct ReliableTransport::Peer {
   bool failed = false;
   bool departed = false;  // said Bye: not watched until heard again
   Executor::TimerId silence_timer = 0;
+  // The last frame of any kind sent to it: a heartbeat is due only after a heartbeat_interval
+  // without one (every frame is a sign of life), so a busy link carries no heartbeats.
+  TimePoint last_sent = TimePoint::min();
 
   DeliveryStore* store = nullptr;  // the local proxy's, if it keeps its delivery state
 

@@ -13,8 +13,10 @@ void ReliableTransport::heartbeat(const RapId& local_id) {
     return;
   }
   Local& local = *lit->second;
+  const TimePoint now = executor_.now();
   for (auto& [peer_id, peer] : local.peers) {
-    if (!peer.departed) {
+    // A peer sent anything within the interval has had its sign of life.
+    if (!peer.departed && peer.last_sent <= now - params_.heartbeat_interval) {
       send_control(local_id, peer_id, peer, FrameKind::Heartbeat);
     }
   }

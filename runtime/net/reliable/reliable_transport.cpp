@@ -163,6 +163,7 @@ void ReliableTransport::transmit(Peer& peer, Frame& frame) {
   }
   frame.ack = peer.ack();  // piggybacked: the peer needs no separate Ack
   peer.ack_due = false;
+  peer.last_sent = executor_.now();
   link_.send(frame);
 }
 

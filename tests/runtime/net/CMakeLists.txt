@@ -3,6 +3,7 @@ rapteam_add_test(net_test SOURCES
   asio_executor_test.cpp
   codec_rejection_test.cpp
   codec_roundtrip_test.cpp
+  heartbeat_test.cpp
   reliable_transport_test.cpp
   reliable_window_test.cpp
   two_proxies_test.cpp
