@@ -48,6 +48,10 @@ nlohmann::json run_one(const testing::AllocationWorkload& workload, const std::s
         workload.roles > 0 ? static_cast<double>(r.frames) / static_cast<double>(workload.roles)
                            : 0.0;
     out["retransmissions"] = r.retransmissions;
+    if (transport_named(name) == BenchTransport::Tcp) {
+      out["connections_open"] = r.connections_open;
+      out["connections_opened"] = r.connections_opened;
+    }
     out["cold_seconds"] = r.cold_seconds;
     out["cold_messages"] = r.cold_messages;
     out["setup_seconds"] = r.setup_seconds;

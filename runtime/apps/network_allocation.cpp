@@ -49,6 +49,21 @@ std::size_t peak_rss_bytes() {
   return 0;
 }
 
+void ensure_descriptors(std::size_t needed) {
+  rlimit limit{};
+  if (getrlimit(RLIMIT_NOFILE, &limit) != 0 || limit.rlim_cur >= needed) {
+    return;
+  }
+  if (limit.rlim_max < needed) {
+    throw std::runtime_error(
+        fmt::format("this team needs {} file descriptors open at once, and this process may have "
+                    "{} (ulimit -Hn); raise the limit or run fewer proxies",
+                    needed, limit.rlim_max));
+  }
+  limit.rlim_cur = needed;
+  setrlimit(RLIMIT_NOFILE, &limit);
+}
+
 double process_cpu_seconds() {
   rusage usage{};
   if (getrusage(RUSAGE_SELF, &usage) != 0) {
@@ -116,6 +131,27 @@ NetworkAllocationResult run_allocation_over_network(const testing::AllocationWor
     p->start();
   }
   const auto deadline = Clock::now() + limit;
+  if (tcp) {
+    // As rapteam proxy does, each proxy watches its teammates: every pair's connection is open
+    // and heartbeats flow before the first fire, as on a running team. Each pair is watched from
+    // one side; the other hears its Hello and answers on the connection it came over (watched
+    // from both at once, both would dial). One connection per pair: two descriptors in here.
+    const std::size_t n = proxies.size();
+    ensure_descriptors(n * (n - 1) + 256);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t k = i + 1; k < n; ++k) {
+        reliable.watch(proxies[i]->id(), proxies[k]->id());
+      }
+    }
+    while (reliable.counters().hellos < n * (n - 1)) {  // every side's, the answers included
+      if (Clock::now() >= deadline) {
+        throw std::runtime_error(
+            fmt::format("the proxies' connections did not all open: {} of {} Hellos sent",
+                        reliable.counters().hellos, n * (n - 1)));
+      }
+      io.run_one_for(std::chrono::milliseconds(10));
+    }
+  }
   if (mqtt) {
     // Connecting a hundred clients is set-up, as binding the TCP ports is.
     const auto connected = [&] {
@@ -147,10 +183,16 @@ NetworkAllocationResult run_allocation_over_network(const testing::AllocationWor
   // Runs until settled: every message sent was delivered (all proxies are here), `done()`, and
   // nothing moved for `quiet`. Returns the time of the last movement after `from`, or nothing
   // if the time limit came first.
+  // The process's CPU time at the last movement settle saw (read at most once a millisecond: the
+  // CPU clock is a system call, and the harness must not pay one per handler), so that the CPU
+  // figure ends where the wall-clock one does, within a millisecond, and leaves out the quiet
+  // wait after it.
+  double cpu_when_moved = 0;
   const auto settle = [&](Clock::time_point from,
                           const std::function<bool()>& done) -> std::optional<Clock::time_point> {
     std::uint64_t moved = sum(counters.sent) + sum(counters.delivered);
     auto last_moved = from;
+    auto cpu_read_at = Clock::time_point{};
     while (Clock::now() < deadline) {
       io.run_one_for(std::chrono::milliseconds(1));
       const std::uint64_t now_moved = sum(counters.sent) + sum(counters.delivered);
@@ -158,6 +200,10 @@ NetworkAllocationResult run_allocation_over_network(const testing::AllocationWor
       if (now_moved != moved) {
         moved = now_moved;
         last_moved = now;
+        if (now - cpu_read_at >= std::chrono::milliseconds(1)) {
+          cpu_when_moved = process_cpu_seconds();
+          cpu_read_at = now;
+        }
         continue;
       }
       if (now - last_moved >= quiet && sum(counters.sent) == sum(counters.delivered) && done()) {
@@ -176,9 +222,9 @@ NetworkAllocationResult run_allocation_over_network(const testing::AllocationWor
     }
   };
 
-  // The cold round: a team just started, whose connections open as its first messages need them
-  // (over TCP one per ordered pair of proxies). Its fires are then put out, which ends their
-  // plans and hands the roles back.
+  // The cold round: a team just started (over MQTT, its first messages find the broker's routes
+  // cold; over TCP its connections are open, but nothing else has run yet). Its fires are then
+  // put out, which ends their plans and hands the roles back.
   const auto cold_started = Clock::now();
   const std::uint64_t sent_before_cold = counters.total_sent();
   sense_all("cold-", false);
@@ -196,13 +242,18 @@ NetworkAllocationResult run_allocation_over_network(const testing::AllocationWor
   const auto frames_before = reliable.counters();
   const auto started = Clock::now();
   const double cpu_started = process_cpu_seconds();
+  const std::size_t connections_before = tcp ? tcp->counters().connections_opened : 0;
   for (std::size_t j = 0; j < w.roles; ++j) {
     auto [sensor, fire] = testing::allocation_fire(w, j);
     by_id.at(sensor)->inject(std::move(fire), state::Origin::Rap);
   }
   const auto end = settle(started, [&] { return held() >= w.roles; });
-  out.cpu_seconds = process_cpu_seconds() - cpu_started;
+  out.cpu_seconds = (end ? cpu_when_moved : process_cpu_seconds()) - cpu_started;
   out.settled = end.has_value();
+  if (tcp) {
+    out.connections_open = connections_before;
+    out.connections_opened = tcp->counters().connections_opened - connections_before;
+  }
   const auto last_moved = end.value_or(Clock::now());
 
   testing::AllocationResult& r = out.allocation;

@@ -24,11 +24,16 @@ struct NetworkAllocationResult {
   testing::AllocationResult allocation;
   std::uint64_t frames = 0;  ///< every frame the timed round sent (data, acks, hellos, ...)
   std::uint64_t retransmissions = 0;  ///< of those
+  /// Over TCP: connections open when the timed round began (one per pair of proxies), and
+  /// those it opened itself (none, unless one broke).
+  std::size_t connections_open = 0;
+  std::size_t connections_opened = 0;
   /// The cold round before it: the same workload on the team just started, its connections
   /// opened on demand by its first messages (its fires then put out, ending their plans).
   double cold_seconds = 0;
   std::uint64_t cold_messages = 0;
-  /// CPU time (user and system, every thread of this process) the timed round took; the
+  /// CPU time (user and system, every thread of this process) the timed round took, from its
+  /// first fire to its last message (to within a millisecond; not the quiet wait after it); the
   /// broker's, over MQTT, is its own process's and not counted.
   double cpu_seconds = 0;
   double setup_seconds = 0;  ///< building the team (and, over MQTT, connecting it), not timed
@@ -37,7 +42,9 @@ struct NetworkAllocationResult {
 
 /// Runs the workload over `transport` (Tcp or Mqtt) twice on one team: a cold round (the team just
 /// started; its fires are then put out) and the timed round (the same fires again, on the team
-/// whose connections are open, as a running team's are). Set-up is not timed; a round's clock runs
+/// whose connections are open, as a running team's are). Set-up is not timed: over TCP it has
+/// each proxy watch its teammates (as rapteam proxy does), which opens a connection per pair and
+/// starts the heartbeats; over MQTT it connects every client to the broker; a round's clock runs
 /// from the first fire sensed until the last message of the allocation was delivered: every role
 /// held, every message sent delivered, and nothing more sent for `quiet` after. Stops at `limit`
 /// (wall clock, the whole run) if that never happens. Throws std::runtime_error when the broker or
@@ -46,6 +53,10 @@ NetworkAllocationResult run_allocation_over_network(
     const testing::AllocationWorkload& workload, BenchTransport transport,
     std::chrono::milliseconds quiet = std::chrono::milliseconds(50),
     std::chrono::seconds limit = std::chrono::seconds(120));
+
+/// Raises this process's soft limit of open file descriptors to `needed` if it is lower. Throws
+/// std::runtime_error (saying how many and what the hard limit is) when the hard limit is lower.
+void ensure_descriptors(std::size_t needed);
 
 /// This process's peak resident set (VmHWM of /proc/self/status) in bytes; 0 if unknown.
 std::size_t peak_rss_bytes();

@@ -45,6 +45,14 @@ def main() -> int:
                     failures.append(f"{name}: no {field}")
             if not run.get("settled"):
                 failures.append(f"{name}: did not settle")
+        if name == "tcp":
+            # The timed round runs on the running team's connections, one per pair of the four
+            # proxies, all open before it, none opened by it (unless one broke, which loopback
+            # does not do).
+            if run.get("connections_open") != 6 or run.get("connections_opened") != 0:
+                failures.append(f"tcp: {run.get('connections_open')} connections open before "
+                                f"the timed round, {run.get('connections_opened')} opened in it; "
+                                "expected 6 and 0")
     if sorted(out.get("wall_time_vs_memory", {})) != sorted(transports):
         failures.append(f"wall_time_vs_memory: {out.get('wall_time_vs_memory')}")
     for failure in failures:
