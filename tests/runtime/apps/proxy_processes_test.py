@@ -603,8 +603,10 @@ def same_final_state_as_the_simulated_run(team, faults=False):
 
     spawned = time.time()
     if TRANSPORT == "memory":
+        # Seed 5: the two proxies of one process exchange few frames (no heartbeats where other
+        # frames flow), and seed 7's draws duplicated none of them.
         children_here = {"both": Child([RAPTEAM, "proxy"] + team.args(*RAPS) + [
-            "--json", *extra, *fault_args(7), *senses], "both")}
+            "--json", *extra, *fault_args(5), *senses], "both")}
         watch = {"brigade-1": "both", "brigade-2": "both"}
     else:
         children_here = {"brigade-2": team.start("brigade-2", *extra, *fault_args(11)),

@@ -59,7 +59,9 @@ TEST(TcpLink, AnAnswerGoesBackOnTheConnectionItsQuestionCameOnInTheOrderSent) {
   // One connection, a's: b never dialled a.
   EXPECT_EQ(left.counters().connections_opened, 1u);
   EXPECT_EQ(right.counters().connections_opened, 0u);
-  EXPECT_EQ(right.counters().frames_sent, 200u);
+  // Written by b on a's connection (counted once the write completes, which may come after the
+  // frames arrived).
+  EXPECT_TRUE(run_until(io, [&] { return right.counters().frames_sent == 200u; })) << log.all();
   EXPECT_EQ(left.counters().frames_received, 200u);
   EXPECT_EQ(log.warnings_with("refused"), 0u) << log.all();
 }
