@@ -49,19 +49,19 @@ std::size_t peak_rss_bytes() {
   return 0;
 }
 
-void ensure_descriptors(std::size_t needed) {
+bool ensure_descriptors(std::size_t needed) {
   rlimit limit{};
-  if (getrlimit(RLIMIT_NOFILE, &limit) != 0 || limit.rlim_cur >= needed) {
-    return;
+  if (getrlimit(RLIMIT_NOFILE, &limit) != 0) {
+    return false;
+  }
+  if (limit.rlim_cur >= needed) {
+    return true;
   }
   if (limit.rlim_max < needed) {
-    throw std::runtime_error(
-        fmt::format("this team needs {} file descriptors open at once, and this process may have "
-                    "{} (ulimit -Hn); raise the limit or run fewer proxies",
-                    needed, limit.rlim_max));
+    return false;
   }
   limit.rlim_cur = needed;
-  setrlimit(RLIMIT_NOFILE, &limit);
+  return setrlimit(RLIMIT_NOFILE, &limit) == 0;
 }
 
 double process_cpu_seconds() {
@@ -136,14 +136,18 @@ NetworkAllocationResult run_allocation_over_network(const testing::AllocationWor
     // and heartbeats flow before the first fire, as on a running team. Each pair is watched from
     // one side; the other hears its Hello and answers on the connection it came over (watched
     // from both at once, both would dial). One connection per pair: two descriptors in here.
+    // A team too large for that in one process (more descriptors than the hard limit allows,
+    // more peers than a listener accepts) opens its connections on demand instead, in the rounds.
     const std::size_t n = proxies.size();
-    ensure_descriptors(n * (n - 1) + 256);
-    for (std::size_t i = 0; i < n; ++i) {
+    const bool all_open =
+        n - 1 <= net::TcpLinkConfig{}.max_incoming && ensure_descriptors(n * (n - 1) + 256);
+    for (std::size_t i = 0; all_open && i < n; ++i) {
       for (std::size_t k = i + 1; k < n; ++k) {
         reliable.watch(proxies[i]->id(), proxies[k]->id());
       }
     }
-    while (reliable.counters().hellos < n * (n - 1)) {  // every side's, the answers included
+    while (all_open &&
+           reliable.counters().hellos < n * (n - 1)) {  // every side's, the answers included
       if (Clock::now() >= deadline) {
         throw std::runtime_error(
             fmt::format("the proxies' connections did not all open: {} of {} Hellos sent",

@@ -44,19 +44,20 @@ struct NetworkAllocationResult {
 /// started; its fires are then put out) and the timed round (the same fires again, on the team
 /// whose connections are open, as a running team's are). Set-up is not timed: over TCP it has
 /// each proxy watch its teammates (as rapteam proxy does), which opens a connection per pair and
-/// starts the heartbeats; over MQTT it connects every client to the broker; a round's clock runs
-/// from the first fire sensed until the last message of the allocation was delivered: every role
-/// held, every message sent delivered, and nothing more sent for `quiet` after. Stops at `limit`
-/// (wall clock, the whole run) if that never happens. Throws std::runtime_error when the broker or
-/// a socket cannot be had.
+/// starts the heartbeats (unless the team is too large to have them all open in one process:
+/// then they open on demand, in the rounds); over MQTT it connects every client to the broker; a
+/// round's clock runs from the first fire sensed until the last message of the allocation was
+/// delivered: every role held, every message sent delivered, and nothing more sent for `quiet`
+/// after. Stops at `limit` (wall clock, the whole run) if that never happens. Throws
+/// std::runtime_error when the broker or a socket cannot be had.
 NetworkAllocationResult run_allocation_over_network(
     const testing::AllocationWorkload& workload, BenchTransport transport,
     std::chrono::milliseconds quiet = std::chrono::milliseconds(50),
     std::chrono::seconds limit = std::chrono::seconds(120));
 
-/// Raises this process's soft limit of open file descriptors to `needed` if it is lower. Throws
-/// std::runtime_error (saying how many and what the hard limit is) when the hard limit is lower.
-void ensure_descriptors(std::size_t needed);
+/// Raises this process's soft limit of open file descriptors to `needed` if it is lower; false
+/// when it cannot (the hard limit is lower).
+bool ensure_descriptors(std::size_t needed);
 
 /// This process's peak resident set (VmHWM of /proc/self/status) in bytes; 0 if unknown.
 std::size_t peak_rss_bytes();
