@@ -53,6 +53,10 @@ nlohmann::json run_one(const testing::AllocationWorkload& workload, const std::s
     out["setup_seconds"] = r.setup_seconds;
     out["cpu_seconds"] = r.cpu_seconds;
     out["settled"] = r.settled;
+    if (transport_named(name) == BenchTransport::Mqtt) {
+      out["mqtt_messages"] = r.mqtt_messages;
+      out["broker_cpu_seconds"] = r.broker_cpu_seconds;
+    }
     out.erase("simulated_seconds");  // the real clock: the same as seconds
   }
   out["transport"] = name;

@@ -60,6 +60,15 @@ double process_cpu_seconds() {
   return secs(usage.ru_utime) + secs(usage.ru_stime);
 }
 
+double process_cpu_seconds(int pid) {
+  std::ifstream schedstat("/proc/" + std::to_string(pid) + "/schedstat");
+  double nanoseconds = 0;
+  if (!(schedstat >> nanoseconds)) {
+    return -1;
+  }
+  return nanoseconds / 1e9;
+}
+
 NetworkAllocationResult run_allocation_over_network(const testing::AllocationWorkload& w,
                                                     BenchTransport transport,
                                                     std::chrono::milliseconds quiet,
@@ -196,12 +205,21 @@ NetworkAllocationResult run_allocation_over_network(const testing::AllocationWor
   const auto frames_before = reliable.counters();
   const auto started = Clock::now();
   const double cpu_started = process_cpu_seconds();
+  const std::uint64_t published_before = mqtt ? mqtt->published() : 0;
+  const double broker_cpu_started = broker ? process_cpu_seconds(broker->pid()) : -1;
   for (std::size_t j = 0; j < w.roles; ++j) {
     auto [sensor, fire] = testing::allocation_fire(w, j);
     by_id.at(sensor)->inject(std::move(fire), state::Origin::Rap);
   }
   const auto end = settle(started, [&] { return held() >= w.roles; });
   out.cpu_seconds = process_cpu_seconds() - cpu_started;
+  if (mqtt) {
+    out.mqtt_messages = mqtt->published() - published_before;
+    const double broker_cpu = process_cpu_seconds(broker->pid());
+    if (broker_cpu >= 0 && broker_cpu_started >= 0) {
+      out.broker_cpu_seconds = broker_cpu - broker_cpu_started;
+    }
+  }
   out.settled = end.has_value();
   const auto last_moved = end.value_or(Clock::now());
 

@@ -31,6 +31,11 @@ struct NetworkAllocationResult {
   /// CPU time (user and system, every thread of this process) the timed round took; the
   /// broker's, over MQTT, is its own process's and not counted.
   double cpu_seconds = 0;
+  /// Over MQTT: the messages the link published in the timed round (a batch of frames counts
+  /// once: what the broker routed), and the broker's CPU time over the round (its process's
+  /// /proc/PID/schedstat); -1 where unknown.
+  std::uint64_t mqtt_messages = 0;
+  double broker_cpu_seconds = -1;
   double setup_seconds = 0;  ///< building the team (and, over MQTT, connecting it), not timed
   bool settled = false;      ///< false: the time limit came first
 };
@@ -52,5 +57,9 @@ std::size_t peak_rss_bytes();
 
 /// The CPU time (user and system) this process has used so far, in seconds.
 double process_cpu_seconds();
+
+/// The CPU time process `pid` has used so far, in seconds (the first field of
+/// /proc/PID/schedstat, in nanoseconds); -1 if it cannot be read.
+double process_cpu_seconds(int pid);
 
 }  // namespace rapteam::cli

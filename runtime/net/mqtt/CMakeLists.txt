@@ -5,6 +5,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MOSQUITTO REQUIRED IMPORTED_TARGET GLOBAL libmosquitto)
 
 rapteam_add_library(rapteam_net_mqtt ALIAS rapteam::net_mqtt INSTALL SOURCES
+  batch.cpp
   mqtt_link.cpp
   session.cpp
   topics.cpp)

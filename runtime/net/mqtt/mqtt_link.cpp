@@ -2,9 +2,11 @@
 #include <fstream>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include <mosquitto.h>
 
+#include <rapteam/net/mqtt_batch.hpp>
 #include <rapteam/net/mqtt_link.hpp>
 #include <rapteam/wire/codec.hpp>
 
@@ -82,17 +84,18 @@ void MqttLink::open(const RapId& local, FrameHandler on_frame, PeerHandler on_pe
         throw error("cannot read the TLS file '" + *file + "'");
   }
 
-  auto session = std::make_shared<Session>();
+  auto session = std::make_shared<Session>(io_);
   session->link = this;
-  session->io = &io_;
-  session->self = session;
   session->local = local;
+  session->prefix = config_.prefix;
   session->status_topic = mqtt::status_topic(config_.prefix, local);
   session->inbox_filter = mqtt::inbox_filter(config_.prefix, local);
   session->status_filter = mqtt::status_filter(config_.prefix);
   session->host = config_.host;
   session->port = config_.port;
   session->keepalive_seconds = static_cast<int>(config_.keepalive.count());
+  session->tls = config_.tls.has_value();
+  session->max_payload_bytes = config_.limits.max_frame_bytes;
   session->reconnect_delay = config_.reconnect_delay;
   session->reconnect_delay_max = std::max(config_.reconnect_delay, config_.reconnect_delay_max);
   session->on_frame = std::move(on_frame);
@@ -133,13 +136,13 @@ void MqttLink::open(const RapId& local, FrameHandler on_frame, PeerHandler on_pe
     mosquitto_tls_insecure_set(mosq, tls.insecure);
   }
 
-  // The network thread connects (and reconnects) in the background: open() never waits for the
-  // broker. A broker not up yet is retried like a lost one.
-  session->start();
-  sessions_.emplace(local, std::move(session));
+  // Connecting goes on in the background: open() never waits for the broker. A broker not up yet
+  // is retried like a lost one.
+  sessions_.emplace(local, session);
   log_.write(LogLevel::Info, local,
              "mqtt: connecting to " + endpoint(config_) + " as user '" + username +
                  "', client id '" + client_id + "'");
+  session->start();
 }
 
 void MqttLink::close(const RapId& proxy) {
@@ -149,20 +152,10 @@ void MqttLink::close(const RapId& proxy) {
   const RapId local = proxy;  // `proxy` may be the key erased below
   std::shared_ptr<Session> session = it->second;
   sessions_.erase(it);
-  session->open = false;
-
-  // The clean leave: "left" replaces the retained status (and the broker drops the will on a
-  // clean disconnection). Wait, bounded, until the broker has it and every frame sent before it
-  // (a Bye among them), so that nothing sent before close() is lost.
-  const int rc = session->publish(session->status_topic, mqtt::kLeft, true);
-  {
-    std::unique_lock lock(session->mutex);
-    if (rc == MOSQ_ERR_SUCCESS)
-      session->changed.wait_for(lock, config_.leave_timeout, [&] {
-        return !session->connected || session->acknowledged >= session->requested;
-      });
-  }
-  session->stop();  // joins the network thread: no callback after this
+  // Frames sent before close() go before "left" (a Bye among them); leave() waits, bounded, until
+  // the broker has them all, and then disconnects cleanly.
+  session->flush();
+  session->leave(config_.leave_timeout);
   log_.write(LogLevel::Info, local, "mqtt: left " + endpoint(config_));
   if (on_connection_)
     on_connection_(local, {MqttConnection::State::Closed, {}});
@@ -193,11 +186,9 @@ void MqttLink::send(const wire::Frame& frame) {
                "mqtt: dropped a frame to '" + frame.to + "' that cannot be encoded: " + e.what());
     return;
   }
-  const std::string topic = mqtt::inbox_topic(config_.prefix, frame.to, frame.from);
-  const int rc = session.publish(topic, bytes, false);
-  if (rc != MOSQ_ERR_SUCCESS)
-    log_.write(LogLevel::Warning, frame.from,
-               "mqtt: could not publish to " + topic + ": " + mosquitto_strerror(rc));
+  session.outbox[frame.to].push_back(std::move(bytes));
+  ++session.outbox_frames;
+  session.schedule_flush();
 }
 
 std::uint64_t MqttLink::unacknowledged(const RapId& local) const {
@@ -210,7 +201,7 @@ MqttConnection MqttLink::connection(const RapId& local) const {
   return it == sessions_.end() ? MqttConnection{} : it->second->connection;
 }
 
-void MqttLink::deliver(Session& session, std::string topic, std::string payload) {
+void MqttLink::deliver(Session& session, const std::string& topic, const std::string& payload) {
   const RapId& local = session.local;
   const auto parsed = mqtt::parse_topic(config_.prefix, topic);
   if (!parsed) {
@@ -230,20 +221,32 @@ void MqttLink::deliver(Session& session, std::string topic, std::string payload)
   };
   if (parsed->proxy != local)
     return drop("not this proxy's inbox");
-  wire::Frame frame;
+  std::vector<wire::Frame> frames;
   try {
-    frame = wire::decode(payload, config_.limits);
+    frames = mqtt::unpack(payload, config_.limits);
   } catch (const wire::DecodeError& e) {
     return drop(std::string("malformed frame: ") + e.what());
   }
-  if (frame.to != local)
-    return drop("the frame is addressed to '" + frame.to + "'");
-  // The ACL lets a client publish only under its own name: a `from` that differs is forged.
-  if (frame.from != parsed->sender)
-    return drop("the frame claims to be from '" + frame.from + "' but '" + parsed->sender +
-                "' published it");
-  if (session.on_frame)
+  // A message is taken whole or not at all: all its frames came from one publisher, so one that
+  // is misaddressed or forged condemns the rest.
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const wire::Frame& frame = frames[i];
+    const std::string which = frames.size() == 1
+                                  ? "the frame"
+                                  : "frame " + std::to_string(i + 1) + " of " +
+                                        std::to_string(frames.size()) + " in the batch";
+    if (frame.to != local)
+      return drop(which + " is addressed to '" + frame.to + "'");
+    // The ACL lets a client publish only under its own name: a `from` that differs is forged.
+    if (frame.from != parsed->sender)
+      return drop(which + " claims to be from '" + frame.from + "' but '" + parsed->sender +
+                  "' published it");
+  }
+  for (wire::Frame& frame : frames) {
+    if (!session.open || !session.on_frame)
+      return;  // a handler closed the proxy
     session.on_frame(std::move(frame));
+  }
 }
 
 void MqttLink::peer_status(Session& session, const RapId& peer, const std::string& status) {

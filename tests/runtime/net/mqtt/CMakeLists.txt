@@ -6,6 +6,7 @@ target_link_libraries(mqtt_test_peer PRIVATE rapteam::net_mqtt)
 rapteam_set_compile_options(mqtt_test_peer)
 
 rapteam_add_test(net_mqtt_test SOURCES
+  mqtt_batch_test.cpp
   mqtt_link_test.cpp
   mqtt_tls_test.cpp
   mqtt_transport_test.cpp

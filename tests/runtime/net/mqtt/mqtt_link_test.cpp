@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <rapteam/net/mqtt_batch.hpp>
+
 #include "mqtt_test_support.hpp"
 
 namespace rapteam::net::mqtt_test {
@@ -61,6 +63,87 @@ TEST_F(MqttLinkTest, FramesFlowBetweenTwoProxiesThroughTheBrokerInTheOrderSent) 
   ASSERT_EQ(at_alpha.size(), 1u);
   EXPECT_EQ(summary(at_alpha[0]), summary(data_frame("bravo", "alpha", 1)));
   EXPECT_EQ(alpha_link.dropped() + bravo_link.dropped(), 0u);
+}
+
+TEST_F(MqttLinkTest, FramesToOneTeammateInOneTurnGoInOneMessageAndArriveInOrder) {
+  MqttLink alpha_link(io_, config(), log_);
+  MqttLink bravo_link(io_, config(), log_);
+  std::vector<wire::Frame> at_bravo, at_charlie;
+  alpha_link.open("alpha", {}, {});
+  bravo_link.open("bravo", [&](wire::Frame f) { at_bravo.push_back(std::move(f)); }, {});
+  bravo_link.open("charlie", [&](wire::Frame f) { at_charlie.push_back(std::move(f)); }, {});
+  ASSERT_TRUE(connected(alpha_link, "alpha")) << log_.all();
+  ASSERT_TRUE(connected(bravo_link, "bravo")) << log_.all();
+  ASSERT_TRUE(connected(bravo_link, "charlie")) << log_.all();
+
+  // One turn: five frames for bravo, one for charlie. Two messages for the broker.
+  for (std::uint64_t seq = 1; seq <= 5; ++seq)
+    alpha_link.send(data_frame("alpha", "bravo", seq));
+  alpha_link.send(data_frame("alpha", "charlie", 1));
+  EXPECT_EQ(alpha_link.unacknowledged("alpha"), 6u);  // waiting for the turn's end counts
+  ASSERT_TRUE(run_until(io_, [&] { return at_bravo.size() >= 5 && !at_charlie.empty(); }))
+      << log_.all();
+  EXPECT_EQ(alpha_link.published(), 2u);
+  ASSERT_EQ(at_bravo.size(), 5u);
+  for (std::uint64_t seq = 1; seq <= 5; ++seq)
+    EXPECT_EQ(summary(at_bravo[seq - 1]), summary(data_frame("alpha", "bravo", seq)));
+  EXPECT_EQ(summary(at_charlie.at(0)), summary(data_frame("alpha", "charlie", 1)));
+
+  // The next turn's frame is a message of its own.
+  alpha_link.send(data_frame("alpha", "bravo", 6));
+  ASSERT_TRUE(run_until(io_, [&] { return at_bravo.size() >= 6; })) << log_.all();
+  EXPECT_EQ(alpha_link.published(), 3u);
+  EXPECT_EQ(at_bravo.back().seq, 6u);
+  EXPECT_EQ(alpha_link.dropped() + bravo_link.dropped(), 0u);
+}
+
+// Frames wait for the end of the turn; a proxy that leaves in the same turn must not leave them
+// behind (they go before its "left", as they would have before batching).
+TEST_F(MqttLinkTest, FramesSentJustBeforeCloseStillArrive) {
+  MqttLink alpha_link(io_, config(), log_);
+  MqttLink bravo_link(io_, config(), log_);
+  std::vector<wire::Frame> at_bravo;
+  alpha_link.open("alpha", {}, {});
+  bravo_link.open("bravo", [&](wire::Frame f) { at_bravo.push_back(std::move(f)); }, {});
+  ASSERT_TRUE(connected(alpha_link, "alpha")) << log_.all();
+  ASSERT_TRUE(connected(bravo_link, "bravo")) << log_.all();
+
+  for (std::uint64_t seq = 1; seq <= 3; ++seq)
+    alpha_link.send(data_frame("alpha", "bravo", seq));
+  alpha_link.close("alpha");
+  ASSERT_TRUE(run_until(io_, [&] { return at_bravo.size() >= 3; })) << log_.all();
+  ASSERT_EQ(at_bravo.size(), 3u);
+  for (std::uint64_t seq = 1; seq <= 3; ++seq)
+    EXPECT_EQ(at_bravo[seq - 1].seq, seq);
+}
+
+TEST_F(MqttLinkTest, ABatchWithAForgedFrameIsDroppedWholeAndAGoodBatchIsTaken) {
+  MqttLink bravo_link(io_, config(), log_);
+  std::vector<wire::Frame> at_bravo;
+  bravo_link.open("bravo", [&](wire::Frame f) { at_bravo.push_back(std::move(f)); }, {});
+  ASSERT_TRUE(connected(bravo_link, "bravo")) << log_.all();
+
+  RawClient charlie(broker_->port(), "raw-charlie", "charlie", "charlie-secret");
+  ASSERT_EQ(charlie.wait_connected(), 0);
+  const auto batch = [](std::vector<wire::Frame> frames) {
+    std::vector<std::string> encoded;
+    for (const auto& frame : frames)
+      encoded.push_back(wire::encode(frame));
+    return mqtt::pack(std::move(encoded), wire::Limits{}.max_frame_bytes).at(0);
+  };
+  ASSERT_TRUE(charlie.publish(
+      "rapteam/bravo/inbox/charlie",
+      batch({data_frame("charlie", "bravo", 1), data_frame("alpha", "bravo", 2)})));  // forged
+  ASSERT_TRUE(charlie.publish(
+      "rapteam/bravo/inbox/charlie",
+      batch({data_frame("charlie", "bravo", 3), data_frame("charlie", "bravo", 4)})));
+  ASSERT_TRUE(run_until(io_, [&] { return at_bravo.size() >= 2; })) << log_.all();
+  ASSERT_EQ(at_bravo.size(), 2u);
+  EXPECT_EQ(at_bravo[0].seq, 3u);
+  EXPECT_EQ(at_bravo[1].seq, 4u);
+  EXPECT_EQ(bravo_link.dropped(), 1u);
+  EXPECT_NE(log_.find("bravo", "frame 2 of 2 in the batch claims to be from 'alpha'"), nullptr)
+      << log_.all();
 }
 
 TEST_F(MqttLinkTest, AProxyBrieflyAwayReceivesWhatWasSentMeanwhile) {
@@ -294,10 +377,13 @@ TEST_F(MqttLinkTest, TheAclStopsAProxyReadingAnotherProxysInbox) {
 
   charlie_link.send(data_frame("charlie", "alpha", 1));
   charlie_link.send(data_frame("charlie", "bravo", 2));
+  // The link publishes at the end of the io_context's turn: run it until the broker has both.
+  ASSERT_TRUE(run_until(io_, [&] {
+    return !at_alpha.empty() && charlie_link.unacknowledged("charlie") == 0;
+  })) << log_.all();
   // The broker delivers one publisher's messages to a subscriber in order: had the first reached
   // the spy, it would have come before the second.
   const auto got = spy.wait_received(1);
-  ASSERT_TRUE(run_until(io_, [&] { return !at_alpha.empty(); })) << log_.all();
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].first, "rapteam/bravo/inbox/charlie");
   EXPECT_EQ(at_alpha[0].seq, 1u);

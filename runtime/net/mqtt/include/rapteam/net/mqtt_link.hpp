@@ -2,12 +2,17 @@
 // machines that share a broker. Each proxy opened here is one MQTT client of its own:
 //
 //   client id  <client_id_prefix><proxy>        (client_id_prefix defaults to "<prefix>/")
-//   inbox      <prefix>/<proxy>/inbox/<sender>  one encoded frame (wire::encode) per message
+//   inbox      <prefix>/<proxy>/inbox/<sender>  the frames <sender> sends <proxy>: one encoded
+//                                               frame (wire::encode) per message, or a batch of
+//                                               them (rapteam/net/mqtt_batch.hpp)
 //   status     <prefix>/<proxy>/status          retained: "online", "failed" (the will), "left"
 //
-// Frames go with QoS 1 on a persistent session (clean_session false), so a proxy that is briefly
-// away receives what was sent meanwhile once it is back. The sender's name is the last level of
-// the inbox topic, which the broker's ACL lets a client write only under its own user name
+// The frames a proxy sends one teammate in one turn of the io_context (send() after send(), or
+// from the handlers that run before the turn ends) go in one message, a batch, published when the
+// turn ends: the broker routes one message, and QoS 1 acknowledges it once each way, for all of
+// them. Frames go with QoS 1 on a persistent session (clean_session false), so a proxy that is
+// briefly away receives what was sent meanwhile once it is back. The sender's name is the last
+// level of the inbox topic, which the broker's ACL lets a client write only under its own user name
 // (examples/deployment/mosquitto/acl): a frame whose `from` is not that name, or whose `to` is not
 // the inbox's proxy, is dropped and logged, as is a payload that does not decode.
 //
@@ -20,13 +25,14 @@
 // every frame sent before. A status seen at start-up counts too: a teammate already "failed" is
 // reported Failed; one "online" or "left" is reported nothing.
 //
-// Threads: each client's network loop (libmosquitto's mosquitto_loop, reconnecting with back-off)
-// runs on a thread of its own; everything it learns is handed to the io_context with
-// boost::asio::post, so every handler (frames, peers, connection) and every log line runs on the
-// thread that runs the io_context, one at a time. open(), close() and send() must be called on
-// that thread too (or before it runs). The io_context must outlive the link, and something must
-// keep it running (a work guard): an io_context that ran out of work stops, and handlers posted
-// to a stopped io_context wait until it is restarted.
+// Threads: none of its own. Every client's socket is watched by the io_context's reactor and
+// read, written and kept alive from handlers on the io_context (session.hpp), so every handler
+// (frames, peers, connection) and every log line runs on the thread that runs the io_context, one
+// at a time. open(), close() and send() must be called on that thread too (or while it does not
+// run). The io_context must outlive the link, and something must keep it running (a work guard):
+// nothing moves while it does not run, except within close(), which runs the leaving client's
+// socket itself. A host name (not an address) is resolved on the io_context's thread, blocking it
+// while the resolver answers.
 //
 // Over ReliableTransport, turn its heartbeats off (ReliableParams::detect_failures = false: the
 // will is the failure detector) and give it a first retry no sooner than a burst takes to cross
@@ -124,9 +130,10 @@ class MqttLink final : public Link {
   /// refuses the settings (a TLS file it cannot read, ...), with the reason.
   void open(const RapId& local, FrameHandler on_frame, PeerHandler on_peer) override;
   void close(const RapId& local) override;
-  /// Publishes `frame` to frame.to's inbox. A frame from a proxy not open here, to an id that is
-  /// not a topic level, or over the limits is dropped and logged. While the broker is away
-  /// libmosquitto keeps the frame and sends it on reconnection.
+  /// Publishes `frame` to frame.to's inbox when this turn of the io_context ends, in one message
+  /// with the other frames from frame.from to frame.to of the turn. A frame from a proxy not open
+  /// here, to an id that is not a topic level, or over the limits is dropped and logged. While
+  /// the broker is away libmosquitto keeps the message and sends it on reconnection.
   void send(const wire::Frame& frame) override;
 
   /// Told each change of a proxy's connection (e.g. so that a program stops when the broker
@@ -135,20 +142,25 @@ class MqttLink final : public Link {
   /// The connection of `local` (Closed if it is not open here).
   MqttConnection connection(const RapId& local) const;
 
-  /// What `local` published (frames and statuses) that the broker has not acknowledged yet:
-  /// 0 once everything sent so far is safe at the broker (or `local` is not open).
+  /// What `local` sent or published (frames, batches of them, statuses) that the broker has not
+  /// acknowledged yet: 0 once everything sent so far is safe at the broker (or `local` is not
+  /// open).
   std::uint64_t unacknowledged(const RapId& local) const;
 
   /// Messages received and dropped (malformed, misaddressed, forged sender), for tests and
   /// status lines.
   std::uint64_t dropped() const { return dropped_; }
 
+  /// MQTT messages published carrying frames (a batch counts once), for benchmarks: what the
+  /// broker routed for this link.
+  std::uint64_t published() const { return published_; }
+
   const MqttConfig& config() const { return config_; }
 
-  struct Session;  // one proxy's client and its network thread (session.hpp)
+  struct Session;  // one proxy's client and what drives it (session.hpp)
 
  private:
-  void deliver(Session& session, std::string topic, std::string payload);
+  void deliver(Session& session, const std::string& topic, const std::string& payload);
   void peer_status(Session& session, const RapId& peer, const std::string& status);
   void connection_changed(Session& session, MqttConnection connection);
 
@@ -158,6 +170,7 @@ class MqttLink final : public Link {
   ConnectionHandler on_connection_;
   std::map<RapId, std::shared_ptr<Session>> sessions_;
   std::uint64_t dropped_ = 0;
+  std::uint64_t published_ = 0;
 };
 
 }  // namespace rapteam::net

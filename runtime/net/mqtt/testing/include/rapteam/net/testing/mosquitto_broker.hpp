@@ -71,6 +71,8 @@ class MosquittoBroker {
   /// Starts it again on the same port with the same files (its persistent sessions back).
   void restart();
   bool running() const { return process_ != nullptr; }
+  /// The broker's process id while it runs (-1 otherwise), e.g. to read its CPU time.
+  pid_t pid() const { return process_ ? process_->pid() : -1; }
 
  private:
   void start();
