@@ -1,7 +1,7 @@
 // Two proxies through a Mosquitto broker on loopback (ReliableTransport over MqttLink, QoS 1,
 // persistent sessions, the shipped broker configuration) beside comm::InProcessTransport in the
 // same run: messages per second one way, and round-trip latency percentiles (one message there,
-// one back, nothing else in flight). Wall-clock time: the broker and the network threads are real.
+// one back, nothing else in flight). Wall-clock time: the broker and the sockets are real.
 // Run: build/release/bench/runtime/net_mqtt_bench [--benchmark_format=json].
 #include <algorithm>
 #include <chrono>

@@ -1,6 +1,6 @@
 // The codec of the wire format (interfaces/wire-format.md): frames to bytes and back, and the
 // length-prefixed framing of a byte stream (TCP). A datagram-like link (an MQTT message) carries
-// one encoded frame per message, without the prefix.
+// one encoded frame without the prefix, or a batch of prefixed ones (rapteam/net/mqtt_batch.hpp).
 #pragma once
 
 #include <cstdint>
