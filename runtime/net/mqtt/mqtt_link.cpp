@@ -188,7 +188,12 @@ void MqttLink::send(const wire::Frame& frame) {
   }
   session.outbox[frame.to].push_back(std::move(bytes));
   ++session.outbox_frames;
-  session.schedule_flush();
+  // In a handler, the turn's other frames may follow: publish when it ends. Outside (the
+  // io_context not running on this thread) there is no turn to wait for.
+  if (io_.get_executor().running_in_this_thread())
+    session.schedule_flush();
+  else
+    session.flush();
 }
 
 std::uint64_t MqttLink::unacknowledged(const RapId& local) const {

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include <boost/asio/post.hpp>
 #include <gtest/gtest.h>
 
 #include <rapteam/net/mqtt_batch.hpp>
@@ -76,24 +77,34 @@ TEST_F(MqttLinkTest, FramesToOneTeammateInOneTurnGoInOneMessageAndArriveInOrder)
   ASSERT_TRUE(connected(bravo_link, "bravo")) << log_.all();
   ASSERT_TRUE(connected(bravo_link, "charlie")) << log_.all();
 
-  // One turn: five frames for bravo, one for charlie. Two messages for the broker.
-  for (std::uint64_t seq = 1; seq <= 5; ++seq)
-    alpha_link.send(data_frame("alpha", "bravo", seq));
-  alpha_link.send(data_frame("alpha", "charlie", 1));
-  EXPECT_EQ(alpha_link.unacknowledged("alpha"), 6u);  // waiting for the turn's end counts
+  // One turn (a handler): five frames for bravo, one for charlie. Two messages for the broker.
+  std::uint64_t waiting = 0;
+  boost::asio::post(io_, [&] {
+    for (std::uint64_t seq = 1; seq <= 5; ++seq)
+      alpha_link.send(data_frame("alpha", "bravo", seq));
+    alpha_link.send(data_frame("alpha", "charlie", 1));
+    waiting = alpha_link.unacknowledged("alpha");  // waiting for the turn's end counts
+  });
   ASSERT_TRUE(run_until(io_, [&] { return at_bravo.size() >= 5 && !at_charlie.empty(); }))
       << log_.all();
+  EXPECT_EQ(waiting, 6u);
   EXPECT_EQ(alpha_link.published(), 2u);
   ASSERT_EQ(at_bravo.size(), 5u);
   for (std::uint64_t seq = 1; seq <= 5; ++seq)
     EXPECT_EQ(summary(at_bravo[seq - 1]), summary(data_frame("alpha", "bravo", seq)));
   EXPECT_EQ(summary(at_charlie.at(0)), summary(data_frame("alpha", "charlie", 1)));
 
-  // The next turn's frame is a message of its own.
-  alpha_link.send(data_frame("alpha", "bravo", 6));
+  // A frame of the next turn is a message of its own; so is each frame sent while the io_context
+  // does not run (there is no turn to wait for).
+  boost::asio::post(io_, [&] { alpha_link.send(data_frame("alpha", "bravo", 6)); });
   ASSERT_TRUE(run_until(io_, [&] { return at_bravo.size() >= 6; })) << log_.all();
   EXPECT_EQ(alpha_link.published(), 3u);
-  EXPECT_EQ(at_bravo.back().seq, 6u);
+  alpha_link.send(data_frame("alpha", "bravo", 7));
+  alpha_link.send(data_frame("alpha", "bravo", 8));
+  EXPECT_EQ(alpha_link.published(), 5u);
+  ASSERT_TRUE(run_until(io_, [&] { return at_bravo.size() >= 8; })) << log_.all();
+  for (std::uint64_t seq = 6; seq <= 8; ++seq)
+    EXPECT_EQ(at_bravo.at(seq - 1).seq, seq);
   EXPECT_EQ(alpha_link.dropped() + bravo_link.dropped(), 0u);
 }
 
@@ -108,9 +119,11 @@ TEST_F(MqttLinkTest, FramesSentJustBeforeCloseStillArrive) {
   ASSERT_TRUE(connected(alpha_link, "alpha")) << log_.all();
   ASSERT_TRUE(connected(bravo_link, "bravo")) << log_.all();
 
-  for (std::uint64_t seq = 1; seq <= 3; ++seq)
-    alpha_link.send(data_frame("alpha", "bravo", seq));
-  alpha_link.close("alpha");
+  boost::asio::post(io_, [&] {
+    for (std::uint64_t seq = 1; seq <= 3; ++seq)
+      alpha_link.send(data_frame("alpha", "bravo", seq));
+    alpha_link.close("alpha");  // in the same turn
+  });
   ASSERT_TRUE(run_until(io_, [&] { return at_bravo.size() >= 3; })) << log_.all();
   ASSERT_EQ(at_bravo.size(), 3u);
   for (std::uint64_t seq = 1; seq <= 3; ++seq)
@@ -377,13 +390,10 @@ TEST_F(MqttLinkTest, TheAclStopsAProxyReadingAnotherProxysInbox) {
 
   charlie_link.send(data_frame("charlie", "alpha", 1));
   charlie_link.send(data_frame("charlie", "bravo", 2));
-  // The link publishes at the end of the io_context's turn: run it until the broker has both.
-  ASSERT_TRUE(run_until(io_, [&] {
-    return !at_alpha.empty() && charlie_link.unacknowledged("charlie") == 0;
-  })) << log_.all();
   // The broker delivers one publisher's messages to a subscriber in order: had the first reached
   // the spy, it would have come before the second.
   const auto got = spy.wait_received(1);
+  ASSERT_TRUE(run_until(io_, [&] { return !at_alpha.empty(); })) << log_.all();
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].first, "rapteam/bravo/inbox/charlie");
   EXPECT_EQ(at_alpha[0].seq, 1u);

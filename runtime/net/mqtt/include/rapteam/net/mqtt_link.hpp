@@ -7,12 +7,13 @@
 //                                               them (rapteam/net/mqtt_batch.hpp)
 //   status     <prefix>/<proxy>/status          retained: "online", "failed" (the will), "left"
 //
-// The frames a proxy sends one teammate in one turn of the io_context (send() after send(), or
-// from the handlers that run before the turn ends) go in one message, a batch, published when the
-// turn ends: the broker routes one message, and QoS 1 acknowledges it once each way, for all of
-// them. Frames go with QoS 1 on a persistent session (clean_session false), so a proxy that is
-// briefly away receives what was sent meanwhile once it is back. The sender's name is the last
-// level of the inbox topic, which the broker's ACL lets a client write only under its own user name
+// The frames a proxy sends one teammate in one turn of the io_context (from a handler, and from
+// the handlers ready to run after it) go in one message, a batch, published when the turn ends:
+// the broker routes one message, and QoS 1 acknowledges it once each way, for all of them. A frame
+// sent while the io_context is not running on the calling thread is published at once. Frames go
+// with QoS 1 on a persistent session (clean_session false), so a proxy that is briefly away
+// receives what was sent meanwhile once it is back. The sender's name is the last level of the
+// inbox topic, which the broker's ACL lets a client write only under its own user name
 // (examples/deployment/mosquitto/acl): a frame whose `from` is not that name, or whose `to` is not
 // the inbox's proxy, is dropped and logged, as is a payload that does not decode.
 //
@@ -131,7 +132,8 @@ class MqttLink final : public Link {
   void open(const RapId& local, FrameHandler on_frame, PeerHandler on_peer) override;
   void close(const RapId& local) override;
   /// Publishes `frame` to frame.to's inbox when this turn of the io_context ends, in one message
-  /// with the other frames from frame.from to frame.to of the turn. A frame from a proxy not open
+  /// with the other frames from frame.from to frame.to of the turn (at once when called while the
+  /// io_context does not run on this thread). A frame from a proxy not open
   /// here, to an id that is not a topic level, or over the limits is dropped and logged. While
   /// the broker is away libmosquitto keeps the message and sends it on reconnection.
   void send(const wire::Frame& frame) override;
