@@ -12,6 +12,7 @@ rapteam_add_library(rapteam_semantics ALIAS rapteam::semantics INSTALL SOURCES
   coordination/plan_rules.cpp
   coordination/communication_rules.cpp
   coordination/peer_rules.cpp
+  coordination/outbox.cpp
   allocation/capability_model.cpp
   allocation/allocation_rules.cpp
   autonomy/autonomy_rules.cpp

@@ -144,7 +144,7 @@ void Semantics::resolve_claim(const RapId& from, const msg::RoleAccepted& claim)
   if (!plan->active()) {
     // A late claim on an ended plan: make sure the claimant learns it is over.
     if (claim.holder != my_id()) {
-      effects_.send(Message{
+      send(Message{
           {}, claim.holder, msg::PlanEnded{plan->id, *plan->ended, {my_id(), claim.holder}, {}}});
     }
     return;
@@ -171,7 +171,7 @@ void Semantics::resolve_claim(const RapId& from, const msg::RoleAccepted& claim)
   } else if (claim.holder != my_id()) {
     // A claim that loses to the holder this proxy knows: the claimant must hear that it lost
     // (it may not know the winner's proxy), and then gives the role up.
-    effects_.send(Message{
+    send(Message{
         {},
         claim.holder,
         msg::RoleAccepted{plan->id, claim.label, role.holder, role.assigned_at, {my_id()}}});
@@ -197,7 +197,7 @@ void Semantics::send_role_accepted_as(const state::PlanInstance& plan, const msg
   }
   std::sort(relay.told.begin(), relay.told.end());
   for (const RapId& rap : recipients) {
-    effects_.send(Message{{}, rap, relay});
+    send(Message{{}, rap, relay});
   }
 }
 

@@ -99,6 +99,7 @@ void Semantics::settle() {
   if (!rendezvous_due_.empty()) {
     tell_rendezvous();
   }
+  flush_outbox();
   settling_ = false;
 }
 

@@ -86,6 +86,9 @@ MessageBody body_of(MessageType type, MapReader& r) {
       m.level = r.u32("level");
       m.asked = r.texts("asked");
       m.round = r.u32("round");
+      if (const json* also = r.optional("also")) {
+        m.also = texts_at(*also, r.path("also"));
+      }
       return m;
     }
     case MessageType::RoleAccepted: {

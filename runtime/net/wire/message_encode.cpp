@@ -69,11 +69,15 @@ struct Fields {
             {"evidence", evidence_json(m.evidence)}};
   }
   json operator()(const msg::AllocationPass& m) const {
-    return {{"plan", plan_json(m.plan)},
-            {"label", m.label},
-            {"level", m.level},
-            {"asked", texts_json(m.asked)},
-            {"round", m.round}};
+    json out{{"plan", plan_json(m.plan)},
+             {"label", m.label},
+             {"level", m.level},
+             {"asked", texts_json(m.asked)},
+             {"round", m.round}};
+    if (!m.also.empty()) {  // absent: the pass carries one role
+      out["also"] = texts_json(m.also);
+    }
+    return out;
   }
   json operator()(const msg::RoleAccepted& m) const {
     return {{"plan", m.plan},

@@ -176,7 +176,7 @@ void Semantics::pass_on(AllocationTask& task) {
   const RoleRef role = task.role;
   state_.tasks.erase(role);
   log(LogLevel::Debug, fmt::format("passes {} (level {}) to {}", role.str(), pass.level, target));
-  effects_.send(Message{{}, target, std::move(pass)});
+  send(Message{{}, target, std::move(pass)});
 }
 
 // Algorithm 3, lines 13-15: this proxy fails at the role-allocation role, de-assigns itself and
@@ -343,7 +343,7 @@ void Semantics::expert_assign(AllocationTask& task, const RapId& rap) {
     return;
   }
   state_.team.note_pass(task.role, rap_index, effects_.now());
-  effects_.send(Message{{}, rap, msg::RoleAssigned{plan->descriptor(), task.role.label, my_id()}});
+  send(Message{{}, rap, msg::RoleAssigned{plan->descriptor(), task.role.label, my_id()}});
 }
 
 // Holding (section 4.2: the chief "will 'hold' the role until either a fire brigade becomes
@@ -446,7 +446,7 @@ void Semantics::reallocate_on_failure(const RoleRef& role, const std::string& re
   // still believed in the old holder would let that earlier claim win over the next holder's.
   for (const RapId& member : plan->members) {
     if (member != my_id()) {
-      effects_.send(Message{{}, member, msg::RoleReleased{plan->id, role.label, my_id(), reason}});
+      send(Message{{}, member, msg::RoleReleased{plan->id, role.label, my_id(), reason}});
     }
   }
   AllocationTask task;
@@ -479,61 +479,81 @@ bool Semantics::resolve_conflict(state::PlanInstance& plan, std::size_t role, co
 
 void Semantics::on_allocation_pass(const RapId& from, const msg::AllocationPass& pass) {
   if (auto how = state_.plans.ended(pass.plan.id)) {
-    effects_.send(Message{{}, from, msg::PlanEnded{pass.plan.id, *how, {my_id(), from}, {}}});
+    send(Message{{}, from, msg::PlanEnded{pass.plan.id, *how, {my_id(), from}, {}}});
     return;
   }
-  // The plan's rendezvous teammate may hear of the plan first by this pass, which then stands in
-  // for the plan-established its instantiator did not send (establish): it joins as a member.
+  // A pass stands in for the plan-established its sender did not send beside it (the plan's
+  // rendezvous teammate, establish; or a teammate the plan was announced to, flush_outbox): a
+  // receiver the plan's members list, or the rendezvous, joins as a member, as a
+  // plan-established makes it join.
   const top::PlanTemplate* templ = team_.plans().find(pass.plan.template_name);
-  const bool meets_here = templ != nullptr && rendezvous(*templ, pass.plan.id) == state_.me.index;
-  state::PlanInstance* plan = join(pass.plan, from, meets_here);
+  const bool listed = std::find(pass.plan.members.begin(), pass.plan.members.end(), my_id()) !=
+                      pass.plan.members.end();
+  const bool member =
+      listed || (templ != nullptr && rendezvous(*templ, pass.plan.id) == state_.me.index);
+  state::PlanInstance* plan = join(pass.plan, from, member);
   if (plan == nullptr) {
     return;
   }
-  if (meets_here) {
+  if (member) {
     check_postconditions(*plan);  // as on a plan-established: it may know the plan is over
     if (!plan->active()) {
       return;
     }
   }
-  auto index = plan->role_index(pass.label);
   const top::TeamSpec* team = team_of(*plan);
   const std::size_t max_level = team != nullptr ? team->max_meta_level : 2;
-  if (!index || pass.level < 1 || pass.level > max_level) {
-    log(LogLevel::Warning, fmt::format("allocation pass from {} for {}/{} at level {} ignored: no "
-                                       "such role or level",
-                                       from, pass.plan.id, pass.label, pass.level));
-    return;
+  std::vector<std::string> labels{pass.label};
+  labels.insert(labels.end(), pass.also.begin(), pass.also.end());
+  for (const std::string& label : labels) {
+    if (!plan->active()) {
+      return;
+    }
+    auto index = plan->role_index(label);
+    if (!index || pass.level < 1 || pass.level > max_level) {
+      log(LogLevel::Warning, fmt::format("allocation pass from {} for {}/{} at level {} ignored: "
+                                         "no such role or level",
+                                         from, pass.plan.id, label, pass.level));
+      continue;
+    }
+    const RoleRef role{plan->id, label};
+    // A role this proxy passed on earlier came back (it was passed round, or escalated): it no
+    // longer counts towards the load of the teammate it was passed to.
+    state_.team.resolve_pass(role);
+    auto& state = plan->roles[*index];
+    if (state.status == Status::Assigned && state.holder == from) {
+      // Its holder passes it: it gave the role up, and the pass stands in for the role-released
+      // it did not send beside it (flush_outbox). Handled as that message would be.
+      const std::size_t holder = index_of(from);
+      const std::uint32_t load_before = expected_load(holder);
+      clear_holder(*plan, *index);
+      retry_held_roles({{holder, load_before}});
+    }
+    if (state.status == Status::Waiting) {
+      // The sender knows the role is open (a Sequence predecessor finished, a time limit ran
+      // out) even if this proxy has not heard yet.
+      state.status = Status::Open;
+    }
+    if (state.status == Status::Assigned) {
+      // Already filled: tell the sender, so that it stops counting on it.
+      send(Message{
+          {},
+          from,
+          msg::RoleAccepted{plan->id, label, state.holder, state.assigned_at, {my_id(), from}}});
+      continue;
+    }
+    if (state.status != Status::Open || state_.tasks.contains(role)) {
+      continue;
+    }
+    AllocationTask task;
+    task.role = role;
+    task.level = pass.level;
+    task.asked = pass.asked;
+    task.round = pass.round;
+    task.passed_by = from;
+    state_.tasks.emplace(role, std::move(task));
+    push(TaskReady{role});
   }
-  const RoleRef role{plan->id, pass.label};
-  // A role this proxy passed on earlier came back (it was passed round, or escalated): it no
-  // longer counts towards the load of the teammate it was passed to.
-  state_.team.resolve_pass(role);
-  auto& state = plan->roles[*index];
-  if (state.status == Status::Waiting) {
-    // The sender knows the role is open (a Sequence predecessor finished, a time limit ran out)
-    // even if this proxy has not heard yet.
-    state.status = Status::Open;
-  }
-  if (state.status == Status::Assigned) {
-    // Already filled: tell the sender, so that it stops counting on it.
-    effects_.send(Message{
-        {},
-        from,
-        msg::RoleAccepted{plan->id, pass.label, state.holder, state.assigned_at, {my_id(), from}}});
-    return;
-  }
-  if (state.status != Status::Open || state_.tasks.contains(role)) {
-    return;
-  }
-  AllocationTask task;
-  task.role = role;
-  task.level = pass.level;
-  task.asked = pass.asked;
-  task.round = pass.round;
-  task.passed_by = from;
-  state_.tasks.emplace(role, std::move(task));
-  push(TaskReady{role});
 }
 
 // Algorithm 2, line 10 ("new role"): an expert gave this RAP the role. It takes it unless it
@@ -548,7 +568,7 @@ void Semantics::on_role_assigned(const RapId& from, const msg::RoleAssigned& ass
       }
       return;
     }
-    effects_.send(Message{
+    send(Message{
         {}, from, msg::AssignmentRefused{assigned.plan.id, assigned.label, my_id(), reason}});
   };
   if (state_.plans.ended(assigned.plan.id)) {
@@ -909,7 +929,7 @@ void Semantics::send_role_accepted(const state::PlanInstance& plan, std::size_t 
   std::sort(told.begin(), told.end());
   const auto& state = plan.roles[role];
   for (const RapId& rap : recipients) {
-    effects_.send(Message{
+    send(Message{
         {},
         rap,
         msg::RoleAccepted{plan.id, plan.label(role), state.holder, state.assigned_at, told}});

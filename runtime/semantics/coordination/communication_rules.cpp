@@ -158,10 +158,10 @@ void Semantics::communicate_capability() {
     return;
   }
   for (std::size_t rap : experts) {
-    effects_.send(Message{{}, raps[rap].id, msg::CapabilityInfo{report}});
+    send(Message{{}, raps[rap].id, msg::CapabilityInfo{report}});
   }
   for (std::size_t rap : peers) {
-    effects_.send(Message{{}, raps[rap].id, msg::CapabilityInfo{report}});
+    send(Message{{}, raps[rap].id, msg::CapabilityInfo{report}});
   }
   told.at = now;
   if (!experts.empty()) {
@@ -189,7 +189,7 @@ void Semantics::communicate_progress(const state::PlanInstance& plan, std::size_
   }
   const auto& state = plan.roles[role];
   for (const RapId& rap : recipients) {
-    effects_.send(Message{
+    send(Message{
         {}, rap, msg::RoleProgress{plan.id, plan.label(role), my_id(), state.progress, done}});
   }
 }

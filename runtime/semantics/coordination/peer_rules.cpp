@@ -156,17 +156,17 @@ void Semantics::on_peer_back(const RapId& peer) {
 // role and since when (the earlier claim keeps a role: resolve_conflict), and which roles are
 // done (a Sequence successor waits for it).
 void Semantics::brief_rejoined(const state::PlanInstance& plan, const RapId& peer) {
-  effects_.send(Message{{}, peer, msg::PlanEstablished{plan.descriptor()}});
+  send(Message{{}, peer, msg::PlanEstablished{plan.descriptor()}});
   for (std::size_t i = 0; i < plan.roles.size(); ++i) {
     const auto& role = plan.roles[i];
     if (role.status == Status::Assigned) {
-      effects_.send(
+      send(
           Message{{},
                   peer,
                   msg::RoleAccepted{
                       plan.id, plan.label(i), role.holder, role.assigned_at, {my_id(), peer}}});
     } else if (role.status == Status::Done) {
-      effects_.send(
+      send(
           Message{{}, peer, msg::RoleProgress{plan.id, plan.label(i), role.holder, 1.0, true}});
     }
   }
@@ -215,7 +215,7 @@ void Semantics::on_leaving(const std::string& reason) {
     }
     for (const RapId& member : plan.members) {
       if (member != my_id() && !believes_failed(member) && told.insert(member).second) {
-        effects_.send(Message{{}, member, msg::CapabilityInfo{report}});
+        send(Message{{}, member, msg::CapabilityInfo{report}});
       }
     }
   }

@@ -172,18 +172,46 @@ void Semantics::establish(state::PlanInstance& plan) {
     }
     return;
   }
+  // communicate? said the team is worth telling; of it, only the teammates that may act on the
+  // plan are told (seed 003 section 4: "incapable RAPs may never know anything about it"). The
+  // decision was taken on the whole team, so a smaller audience never turns a "no" into a "yes".
   std::vector<RapId> recipients;
   recipients.reserve(others);
   for (std::size_t rap : members) {
-    if (rap != state_.me.index) {
+    if (rap != state_.me.index && told_of_plan(*plan.plan, rap)) {
       recipients.push_back(team_.roster().raps()[rap].id);
     }
   }
   plan.members.insert(recipients.begin(), recipients.end());
   const PlanDescriptor descriptor = plan.descriptor();
   for (const RapId& rap : recipients) {
-    effects_.send(Message{{}, rap, msg::PlanEstablished{descriptor}});
+    send(Message{{}, rap, msg::PlanEstablished{descriptor}});
   }
+}
+
+bool Semantics::told_of_plan(const top::PlanTemplate& plan, std::size_t rap) const {
+  const top::RapSpec& spec = team_.roster().raps()[rap];
+  if (spec.allocation_expert) {
+    return true;  // it may be asked to allocate any role of the plan, or to decide its time limit
+  }
+  // The plan and the sub-plans it may start, each once (a template may be reached twice).
+  std::vector<const top::PlanTemplate*> tree{&plan};
+  bool any_role = false;
+  for (std::size_t i = 0; i < tree.size(); ++i) {
+    for (const top::RoleSpec& role : tree[i]->roles) {
+      any_role = true;
+      if (spec.capability(role.capability) > 0) {
+        return true;
+      }
+    }
+    for (const auto& ref : tree[i]->subplans) {
+      const top::PlanTemplate* child = team_.plans().find(ref.template_name);
+      if (child != nullptr && std::find(tree.begin(), tree.end(), child) == tree.end()) {
+        tree.push_back(child);
+      }
+    }
+  }
+  return !any_role;
 }
 
 std::optional<std::size_t> Semantics::rendezvous(const top::PlanTemplate& plan,
@@ -203,8 +231,7 @@ void Semantics::tell_rendezvous() {
     if (plan == nullptr || !plan->active()) {
       continue;  // it ended while this event was handled: its plan-ended told the teammate
     }
-    effects_.send(
-        Message{{}, team_.roster().raps()[meet].id, msg::PlanEstablished{plan->descriptor()}});
+    send(Message{{}, team_.roster().raps()[meet].id, msg::PlanEstablished{plan->descriptor()}});
   }
 }
 
@@ -426,7 +453,7 @@ void Semantics::end_commitment(state::PlanInstance& plan, Termination how,
   told.insert(told.end(), recipients.begin(), recipients.end());
   std::sort(told.begin(), told.end());
   for (const RapId& rap : recipients) {
-    effects_.send(Message{{}, rap, msg::PlanEnded{plan.id, how, told, evidence}});
+    send(Message{{}, rap, msg::PlanEnded{plan.id, how, told, evidence}});
   }
   // Sub-plans end with their parent: their purpose went with it.
   const std::vector<std::string> children = plan.children;
@@ -514,7 +541,7 @@ void Semantics::on_rap_decide(const std::string& plan_id, std::optional<Terminat
   }
   for (const RapId& member : plan->members) {
     if (member != my_id()) {
-      effects_.send(Message{{}, member, msg::PlanDecision{plan->id, std::nullopt, my_id()}});
+      send(Message{{}, member, msg::PlanDecision{plan->id, std::nullopt, my_id()}});
     }
   }
   continue_after_time_limit(*plan);

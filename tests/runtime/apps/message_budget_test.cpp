@@ -1,14 +1,15 @@
 // The message budget of the default rescue run (issue 11, section 2). The issue's target is 20
 // messages per allocated role. With the capability rule of docs/communication.md ("Only news")
 // the runtime sent 52.7 on the default seed (44-60 over seeds 1-5); the churn round of issue 11
-// (a brigade keeps a role it took with an empty tank, docs/rescue.md) cut the messages by 40%
-// (8,696 -> 5,193) but the allocated roles with them (165 -> 110: the churn spread holders over
-// more roles), to 47.2 per allocated role (42.9-49.9 over seeds 1-5). The budget is 50: the test
-// fails when proxies become chattier than that. What is left, and why 20 is out of reach in
-// this regime without changing Algorithm 3, is in docs/communication.md ("Measured"). Runs
-// `rapteam run --json --no-db` as a user would (about half a second in a release build, a few
-// seconds under the sanitizers) and reads the summary's counts; the failure message gives the
-// counts per message type.
+// (a brigade keeps a role it took with an empty tank, docs/rescue.md) brought it to 47.2
+// (42.9-49.9). The round after it (a plan announced only to the teammates that may act on it;
+// one pass for the roles of one plan going to one teammate, standing in for that teammate's
+// plan-established and role-released) cut it to 27.6 (3,041 messages for 110 allocated roles;
+// 25.7-30.2 over seeds 1-5, destroyed share unchanged). The budget is 28: the test fails when
+// proxies become chattier than that. Why 20 is not reached with seed-justified rules is in
+// docs/communication.md ("Measured"). Runs `rapteam run --json --no-db` as a user would (about
+// half a second in a release build, a few seconds under the sanitizers) and reads the summary's
+// counts; the failure message gives the counts per message type.
 #include <string>
 
 #include <gtest/gtest.h>
@@ -18,7 +19,7 @@
 
 namespace {
 
-constexpr double kBudgetPerAllocatedRole = 50.0;
+constexpr double kBudgetPerAllocatedRole = 28.0;
 
 TEST(MessageBudget, TheDefaultRescueRunStaysWithinItsMessagesPerAllocatedRole) {
 #if RAPTEAM_WITH_RESCUE

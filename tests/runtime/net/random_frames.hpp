@@ -141,7 +141,7 @@ class RandomFrames {
       case MessageType::PlanEnded:
         return msg::PlanEnded{text(), termination(), texts(), evidence()};
       case MessageType::AllocationPass:
-        return msg::AllocationPass{plan(), text(), u32(), texts(), u32()};
+        return msg::AllocationPass{plan(), text(), u32(), texts(), u32(), texts()};
       case MessageType::RoleAccepted:
         return msg::RoleAccepted{text(), text(), text(), time(), texts()};
       case MessageType::RoleReleased:

@@ -39,9 +39,12 @@ TEST_F(Instantiation, TwoProxiesThatSeeTheSameFireAtOnceEndUpWithOnePlanAndOneHo
   EXPECT_EQ(team().active_plans("Fight Fire"), std::vector<std::string>{"Fight Fire[location=b3]"});
   // Both took the role at the same moment; the tie goes to the lower id, everywhere.
   EXPECT_EQ(team().holders("Fight Fire", at("b3"), "Primary"), std::vector<RapId>{"brigade-1"});
-  for (const char* proxy : {"brigade-1", "brigade-2", "brigade-3", "chief", "observer"}) {
+  for (const char* proxy : {"brigade-1", "brigade-2", "brigade-3", "chief"}) {
     EXPECT_EQ(holder(proxy, "Fight Fire", at("b3"), "Primary"), "brigade-1") << proxy;
   }
+  // The observer can do no role of the plan: it is not told of it (docs/communication.md, "Who
+  // hears of a plan"; seed 003: "incapable RAPs may never know anything about it").
+  EXPECT_EQ(plan("observer", "Fight Fire", at("b3")), nullptr);
   ASSERT_EQ(rap("brigade-2").revocations().size(), 1u);
   EXPECT_EQ(rap("brigade-2").revocations()[0].reason, RevokeReason::Reassigned);
   EXPECT_TRUE(rap("brigade-1").holds({"Fight Fire[location=b3]", "Primary"}));

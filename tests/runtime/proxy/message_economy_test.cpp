@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -215,6 +216,99 @@ TEST_F(MessageEconomy, APassToThePlansRendezvousTeammateStandsInForItsPlanEstabl
   settle();
   EXPECT_TRUE(team().active_plans("Fight Fire").empty());
   EXPECT_FALSE(rap(*holder_id).holds(kPrimary));
+}
+
+// Seed 003's Figure 2: a Fight Fire plan with two roles.
+constexpr const char* kTwoRoleFire = R"(
+<TeamPlanTemplate Name="Fight Fire">
+  <Team><Id Name="Response Team"></Id></Team>
+  <Precondition>
+    <Key Name="location" Type="Input"></Key>
+    <Key Name="extinguished" Value="False"></Key>
+  </Precondition>
+  <Postcondition Type="achieved">
+    <Key Name="extinguished" Type="True"></Key>
+  </Postcondition>
+  <Role Name="FightFire" Label="Primary"></Role>
+  <Role Name="FightFire" Label="Secondary"></Role>
+</TeamPlanTemplate>)";
+
+// Seed 003, section 4: "incapable RAPs may never know anything about it". The observer can do
+// no role of a Fight Fire plan and allocates nothing: a plan brigade-1 starts is announced to the
+// brigades and the chief, not to it (before issue 11's establishment rule: to all four).
+TEST_F(MessageEconomy, APlanIsNotAnnouncedToATeammateThatCanDoNoneOfItsRoles) {
+  load_team();
+  receivers(MessageType::PlanEstablished);
+  const auto claims = messages(MessageType::RoleAccepted);
+  sense("brigade-1", fire("b3"));
+  settle();
+  EXPECT_EQ(receivers(MessageType::PlanEstablished),
+            (Receivers{"brigade-2", "brigade-3", "chief"}));
+  EXPECT_EQ(plan("observer", "Fight Fire", at("b3")), nullptr);
+  for (const char* proxy : {"brigade-1", "brigade-2", "brigade-3", "chief"}) {
+    EXPECT_EQ(holder(proxy, "Fight Fire", at("b3"), "Primary"), "brigade-1") << proxy;
+  }
+  // Nor does it hear the role's holder or the plan's end: it is not a member.
+  EXPECT_EQ(messages(MessageType::RoleAccepted) - claims, 3u);
+  sense("brigade-2", fire("b3", /*extinguished=*/true));
+  settle();
+  EXPECT_TRUE(team().active_plans("Fight Fire").empty());
+  EXPECT_EQ(receivers(MessageType::PlanEnded), (Receivers{"brigade-1", "brigade-3", "chief"}));
+  EXPECT_FALSE(rap("brigade-1").holds(kPrimary));
+}
+
+// Seed 003, section 4.2: "creating role-reallocation roles for several roles and sending all the
+// role-reallocation roles to a capable RAP". Every brigade is busy, so both roles of the fire the
+// observer finds travel the same way, brigade-1, brigade-2, brigade-3, then up to the chief: one
+// pass per hop carries both (4 messages; 8 before), and the first pass stands in for the
+// plan-established to brigade-1 (3 announcements; 4 before).
+TEST_F(MessageEconomy, RolesOfOnePlanPassedToOneTeammateTogetherTravelInOnePass) {
+  load(rescue_roster("100%"), kTwoRoleFire);
+  sense("brigade-1", fire("b1"));
+  settle();
+  sense("brigade-3", fire("b2"));
+  settle();
+  for (const auto& [where, label, who] :
+       {std::tuple{"b1", "Primary", "brigade-1"}, std::tuple{"b1", "Secondary", "brigade-2"},
+        std::tuple{"b2", "Primary", "brigade-3"}}) {
+    ASSERT_EQ(holder("chief", "Fight Fire", at(where), label), who) << where << " " << label;
+  }
+  receivers(MessageType::AllocationPass);
+  const auto announced = messages(MessageType::PlanEstablished);
+  sense("observer", fire("b5"));
+  settle();
+  EXPECT_EQ(receivers(MessageType::AllocationPass),
+            (Receivers{"brigade-1", "brigade-2", "brigade-3", "chief"}));
+  EXPECT_EQ(messages(MessageType::PlanEstablished) - announced, 3u);
+  // Each role was still offered to every brigade and went up to the chief, who holds both: as
+  // brigades become free he assigns them.
+  sense("brigade-3", fire("b2", /*extinguished=*/true));
+  settle();
+  sense("brigade-1", fire("b1", /*extinguished=*/true));
+  settle();
+  const auto primary = holder("observer", "Fight Fire", at("b5"), "Primary");
+  const auto secondary = holder("observer", "Fight Fire", at("b5"), "Secondary");
+  ASSERT_TRUE(primary.has_value());
+  ASSERT_TRUE(secondary.has_value());
+  EXPECT_NE(*primary, *secondary);
+  EXPECT_TRUE(plan("brigade-1", "Fight Fire", at("b5"))->member);
+}
+
+// A RAP gives its role up and its proxy passes the role on at once: the pass says the role is
+// open, so the teammate it goes to is not also sent the role-released; it hears of the release
+// from the pass, as it would from the message (it no longer counts the old holder).
+TEST_F(MessageEconomy, APassFromTheRolesHolderStandsInForItsRoleReleased) {
+  load_team();
+  sense("observer", fire("b3"));
+  settle();
+  ASSERT_EQ(holder("brigade-2", "Fight Fire", at("b3"), "Primary"), "brigade-1");
+  receivers(MessageType::RoleReleased);
+  rap("brigade-1").give_up(kPrimary, "tank empty");
+  settle();
+  EXPECT_EQ(receivers(MessageType::RoleReleased), (Receivers{"brigade-3", "chief", "observer"}));
+  for (const char* proxy : {"brigade-1", "brigade-2", "brigade-3", "chief", "observer"}) {
+    EXPECT_EQ(holder(proxy, "Fight Fire", at("b3"), "Primary"), "brigade-2") << proxy;
+  }
 }
 
 }  // namespace

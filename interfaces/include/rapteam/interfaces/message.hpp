@@ -91,6 +91,10 @@ struct AllocationPass {
   std::uint32_t level = 1;
   std::vector<RapId> asked;  ///< asked(r) at this level, in the order asked
   std::uint32_t round = 0;  ///< maxAsked = infinite: how many times the capable RAPs were all asked
+  /// Further roles of the same plan passed to the receiver at the same moment, at the same level
+  /// with the same `asked` and `round`: each is handled as if passed alone, after `label`
+  /// (docs/communication.md, "One message for the same news"). Usually empty.
+  std::vector<std::string> also;
   friend bool operator==(const AllocationPass&, const AllocationPass&) = default;
 };
 

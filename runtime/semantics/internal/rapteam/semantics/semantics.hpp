@@ -300,6 +300,11 @@ class Semantics {
   void start_plans(const state::BeliefRecord& record);
   void instantiate(const top::PlanTemplate& plan, Binding binding, const std::string& parent);
   void establish(state::PlanInstance& plan);
+  /// Whether the teammate at roster index `rap` is told when a plan of template `plan` is
+  /// announced to its team (docs/communication.md, "Who hears of a plan"): it is an allocation
+  /// expert, or it can do a role of the plan or of a sub-plan it may start (transitively), or
+  /// the plan and its sub-plans have no roles at all (the commitment is all there is).
+  bool told_of_plan(const top::PlanTemplate& plan, std::size_t rap) const;
   /// The plan's rendezvous teammate (roster index) as a member of the plan's team sees it: where
   /// simultaneous instantiations meet in a team the plan is not announced to
   /// (docs/communication.md); nullopt when it is announced.
@@ -465,6 +470,16 @@ class Semantics {
   const RapId& my_id() const { return state_.me.spec->id; }
   std::pair<state::PlanInstance*, std::size_t> find_role(const RoleRef& role);
   void log(LogLevel level, std::string text) { effects_.log(level, text); }
+  /// Every message the rules send goes through here: it is queued, and flush_outbox sends the
+  /// event's messages, in order, at the end of settle.
+  void send(Message message) { outbox_.push_back(std::move(message)); }
+  /// Sends the queued messages; where several carry one piece of news to one teammate they
+  /// travel as one (docs/communication.md, "One message for the same news"): role-allocation
+  /// passes of one plan to the same teammate at the same level with the same asked set and
+  /// round become one pass (AllocationPass::also), and a pass stands in for an earlier
+  /// plan-established of its plan and role-released of its roles by this proxy to that teammate,
+  /// taking the place of the first of them.
+  void flush_outbox();
 
   ProxyState& state_;
   const state::TeamContext& team_;
@@ -477,6 +492,7 @@ class Semantics {
   // tell_rendezvous.
   std::vector<std::pair<std::string, std::size_t>> rendezvous_due_;
   TimePoint passes_expired_at_{};
+  std::vector<Message> outbox_;  // the messages of the event being handled (send)
 };
 
 }  // namespace rapteam::proxy
