@@ -160,14 +160,12 @@ void Semantics::brief_rejoined(const state::PlanInstance& plan, const RapId& pee
   for (std::size_t i = 0; i < plan.roles.size(); ++i) {
     const auto& role = plan.roles[i];
     if (role.status == Status::Assigned) {
-      send(
-          Message{{},
-                  peer,
-                  msg::RoleAccepted{
-                      plan.id, plan.label(i), role.holder, role.assigned_at, {my_id(), peer}}});
+      send(Message{{},
+                   peer,
+                   msg::RoleAccepted{
+                       plan.id, plan.label(i), role.holder, role.assigned_at, {my_id(), peer}}});
     } else if (role.status == Status::Done) {
-      send(
-          Message{{}, peer, msg::RoleProgress{plan.id, plan.label(i), role.holder, 1.0, true}});
+      send(Message{{}, peer, msg::RoleProgress{plan.id, plan.label(i), role.holder, 1.0, true}});
     }
   }
 }
