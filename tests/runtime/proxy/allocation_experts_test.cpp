@@ -64,7 +64,7 @@ class AllocationExperts : public PlanTest {
     ASSERT_EQ(holder("packer", "Pack Order", of("o1"), "Packer"), "packer");
     sense(finder, order("o2"));
     advance(std::chrono::milliseconds(100));
-    ASSERT_FALSE(holder("desk", "Pack Order", of("o2"), "Packer"));
+    ASSERT_FALSE(holder(finder, "Pack Order", of("o2"), "Packer"));
     const auto tasks = team().proxy("supervisor").tasks();
     ASSERT_EQ(tasks.size(), 1u);
     ASSERT_EQ(tasks.front().role, packing("o2"));
@@ -112,7 +112,8 @@ TEST_F(AllocationExperts, AHeldRoleTheExpertsProxyOncePassedOnIsAssignedWhenTheR
   packer_busy_and_o2_held("supervisor");
   rap("packer").done(packing("o1"));
   advance(std::chrono::milliseconds(100));
-  EXPECT_EQ(holder("desk", "Pack Order", of("o2"), "Packer"), "packer");
+  // The desk can do no role of the plan and was not told of it (docs/communication.md).
+  EXPECT_EQ(holder("supervisor", "Pack Order", of("o2"), "Packer"), "packer");
   EXPECT_TRUE(team().proxy("supervisor").tasks().empty());
 }
 
@@ -134,7 +135,7 @@ TEST_F(AllocationExperts, AnExpertWhoseOwnRapFinishesItsRoleAssignsAHeldRoleToIt
   sense("packer", order("o1"));
   sense("supervisor", order("o2"));
   advance(std::chrono::milliseconds(100));
-  ASSERT_EQ(holder("desk", "Pack Order", of("o2"), "Packer"), "supervisor");
+  ASSERT_EQ(holder("packer", "Pack Order", of("o2"), "Packer"), "supervisor");
   sense("desk", order("o3"));
   advance(std::chrono::milliseconds(100));
   ASSERT_FALSE(holder("desk", "Pack Order", of("o3"), "Packer"));

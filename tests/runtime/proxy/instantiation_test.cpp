@@ -118,8 +118,10 @@ TEST_F(Instantiation, EvidenceRelayedWithPlanEndedStartsNoPlanAtTheReceivers) {
   const auto order = [] { return Belief("Order", "o1").set("order", "o1").set("ready", true); };
   sense("observer", order());
   settle();
-  ASSERT_EQ(messages(MessageType::PlanEstablished), 4u);  // the observer told its 4 teammates
-  sense("observer", order().set("picked", true));         // ends Pick, starts Pack
+  // The observer told its 4 teammates: 3 by plan-established, brigade-1 by the pass of Pick's
+  // role, which stands in for it (docs/communication.md, "One message for the same news").
+  ASSERT_EQ(messages(MessageType::PlanEstablished), 3u);
+  sense("observer", order().set("picked", true));  // ends Pick, starts Pack
   settle();
   const Binding o1 = binding("order", "o1");
   std::uint64_t instantiated = 0;
@@ -135,8 +137,8 @@ TEST_F(Instantiation, EvidenceRelayedWithPlanEndedStartsNoPlanAtTheReceivers) {
     EXPECT_EQ(plan(proxy, "Pack", o1)->instantiated_here, std::string(proxy) == "observer")
         << proxy;
   }
-  EXPECT_EQ(instantiated, 2u);  // Pick once, Pack once
-  EXPECT_EQ(messages(MessageType::PlanEstablished), 8u);
+  EXPECT_EQ(instantiated, 2u);                            // Pick once, Pack once
+  EXPECT_EQ(messages(MessageType::PlanEstablished), 6u);  // 3 for Pick, 3 for Pack
   EXPECT_EQ(team().holders("Pack", o1, "Pack"), std::vector<RapId>{"brigade-1"});
 }
 

@@ -18,6 +18,21 @@ namespace {
 
 const RoleRef kPrimary{"Fight Fire[location=b3]", "Primary"};
 
+// Seed 003's Figure 2: a Fight Fire plan with two roles.
+constexpr const char* kTwoRoleFire = R"(
+<TeamPlanTemplate Name="Fight Fire">
+  <Team><Id Name="Response Team"></Id></Team>
+  <Precondition>
+    <Key Name="location" Type="Input"></Key>
+    <Key Name="extinguished" Value="False"></Key>
+  </Precondition>
+  <Postcondition Type="achieved">
+    <Key Name="extinguished" Type="True"></Key>
+  </Postcondition>
+  <Role Name="FightFire" Label="Primary"></Role>
+  <Role Name="FightFire" Label="Secondary"></Role>
+</TeamPlanTemplate>)";
+
 /// A capability that falls with the RAP's reported distance `d` (a state field) from every fire:
 /// c = roster value x (1 - d / 100), clamped; the roster's value while nothing is reported.
 class DistanceModel final : public allocation::CapabilityModel {
@@ -44,9 +59,9 @@ class DistanceModel final : public allocation::CapabilityModel {
 
 class MessageEconomy : public PlanTest {
  protected:
-  void load_team(HarnessOptions options = {}) {
+  void load_team(HarnessOptions options = {}, const char* plans = kFightFire) {
     options.team.trace = true;
-    load(rescue_roster("100%"), kFightFire, std::move(options));
+    load(rescue_roster("100%"), plans, std::move(options));
     settle();
     team().team().transport().on_delivery([this](const Message& m) {
       delivered_.push_back(std::string(to_string(m.type())) + " " + m.from + "->" + m.to);
@@ -218,21 +233,6 @@ TEST_F(MessageEconomy, APassToThePlansRendezvousTeammateStandsInForItsPlanEstabl
   EXPECT_FALSE(rap(*holder_id).holds(kPrimary));
 }
 
-// Seed 003's Figure 2: a Fight Fire plan with two roles.
-constexpr const char* kTwoRoleFire = R"(
-<TeamPlanTemplate Name="Fight Fire">
-  <Team><Id Name="Response Team"></Id></Team>
-  <Precondition>
-    <Key Name="location" Type="Input"></Key>
-    <Key Name="extinguished" Value="False"></Key>
-  </Precondition>
-  <Postcondition Type="achieved">
-    <Key Name="extinguished" Type="True"></Key>
-  </Postcondition>
-  <Role Name="FightFire" Label="Primary"></Role>
-  <Role Name="FightFire" Label="Secondary"></Role>
-</TeamPlanTemplate>)";
-
 // Seed 003, section 4: "incapable RAPs may never know anything about it". The observer can do
 // no role of a Fight Fire plan and allocates nothing: a plan brigade-1 starts is announced to the
 // brigades and the chief, not to it (before issue 11's establishment rule: to all four).
@@ -263,7 +263,7 @@ TEST_F(MessageEconomy, APlanIsNotAnnouncedToATeammateThatCanDoNoneOfItsRoles) {
 // pass per hop carries both (4 messages; 8 before), and the first pass stands in for the
 // plan-established to brigade-1 (3 announcements; 4 before).
 TEST_F(MessageEconomy, RolesOfOnePlanPassedToOneTeammateTogetherTravelInOnePass) {
-  load(rescue_roster("100%"), kTwoRoleFire);
+  load_team({}, kTwoRoleFire);
   sense("brigade-1", fire("b1"));
   settle();
   sense("brigade-3", fire("b2"));

@@ -176,7 +176,8 @@ TEST_F(PeerFailure, AProxyThatWasAwayKeepsItsRoleOverTheLaterReplacement) {
   // STEAM's one holder per role: the earlier claim keeps it (resolve_conflict), so the RAP that
   // held the role all along keeps it and the replacement gives it back.
   EXPECT_EQ(team().holders("Fight Fire", at("b3"), "Primary"), std::vector<RapId>{"brigade-1"});
-  for (const char* proxy : {"brigade-1", "brigade-2", "brigade-3", "chief", "observer"}) {
+  // The observer can do no role of the plan and was not told of it (docs/communication.md).
+  for (const char* proxy : {"brigade-1", "brigade-2", "brigade-3", "chief"}) {
     EXPECT_EQ(holder(proxy, "Fight Fire", at("b3"), "Primary"), "brigade-1") << proxy;
   }
   ASSERT_FALSE(rap("brigade-2").revocations().empty());
