@@ -193,6 +193,9 @@ TeamRun::TeamRun(ScenarioFile file, TeamRunOptions options)
   team_->transport().on_delivery([this](const Message& m) {
     if (const auto* pass = std::get_if<msg::AllocationPass>(&m.body)) {
       journal_.add(RoleRef{pass->plan.id, pass->label}, m.to, "passed", pass->level, m.from);
+      for (const std::string& label : pass->also) {  // roles that travelled with it
+        journal_.add(RoleRef{pass->plan.id, label}, m.to, "passed", pass->level, m.from);
+      }
     }
     if (messages_) {
       messages_->add(fmt::format("{:.1f} s {} -> {}: {}", to_seconds(team_->executor().now()),
