@@ -41,8 +41,9 @@
       <Field Name="location" Value="f9"/><Field Name="extinguished" Value="false"/>
     </Sense>
     <Settle/>
-    <!-- Two roles, each offered to the four brigades in turn, then escalated. -->
-    <ExpectMessages Type="allocation-pass" To="chief" Count="2"/>
+    <!-- Two roles, each offered to the four brigades in turn, then escalated: they travel
+         together, so one pass to the chief carries both (docs/communication.md). -->
+    <ExpectMessages Type="allocation-pass" To="chief" Count="1"/>
     <ExpectHolder Proxy="observer" Plan="Fight Fire[location=f9]" Role="Primary" Rap=""/>
     <Sense Rap="brigade-2" Class="Fire" Id="f1">
       <Field Name="location" Value="f1"/><Field Name="extinguished" Value="true"/>

@@ -41,24 +41,27 @@ void Semantics::flush_outbox() {
       continue;
     }
     const RapId to = slots[i]->to;
-    // The later passes of the same plan to the same teammate in the same round ride along.
+    // Only messages next to each other in what this event tells `to` are folded, so the order in
+    // which that teammate learns things does not change (a role-accepted sent between an
+    // announcement and a pass must still come before the pass). The next passes of the same
+    // plan to the same teammate in the same round ride along.
     for (std::size_t j = i + 1; j < slots.size(); ++j) {
       if (!slots[j] || slots[j]->to != to) {
         continue;
       }
       const auto* later = std::get_if<msg::AllocationPass>(&slots[j]->body);
-      if (later != nullptr && later->also.empty() && same_round(*pass, *later) &&
-          !carries(*pass, later->label)) {
-        pass->also.push_back(later->label);
-        slots[j].reset();
+      if (later == nullptr || !later->also.empty() || !same_round(*pass, *later) ||
+          carries(*pass, later->label)) {
+        break;
       }
+      pass->also.push_back(later->label);
+      slots[j].reset();
     }
-    // The pass carries the plan (with its members) and says its roles are open: an earlier
-    // plan-established of the plan, or role-released of one of its roles by this proxy, to the
-    // same teammate tells it nothing more. The pass takes the place of the first of them, so it
-    // still comes before anything else this event tells that teammate about the plan.
+    // The pass carries the plan (with its members) and says its roles are open: a plan-established
+    // of the plan, or a role-released of one of its roles by this proxy, to the same teammate just
+    // before it tells it nothing more. The pass takes the place of the first of them.
     std::size_t place = i;
-    for (std::size_t k = 0; k < i; ++k) {
+    for (std::size_t k = i; k-- > 0;) {
       if (!slots[k] || slots[k]->to != to) {
         continue;
       }
@@ -67,10 +70,11 @@ void Semantics::flush_outbox() {
       const bool same_news = (established != nullptr && established->plan.id == pass->plan.id) ||
                              (released != nullptr && released->plan == pass->plan.id &&
                               released->holder == my_id() && carries(*pass, released->label));
-      if (same_news) {
-        slots[k].reset();
-        place = std::min(place, k);
+      if (!same_news) {
+        break;
       }
+      slots[k].reset();
+      place = k;
     }
     if (place != i) {
       slots[place] = std::move(slots[i]);

@@ -19,7 +19,7 @@
 
 namespace {
 
-constexpr double kBudgetPerAllocatedRole = 28.0;
+constexpr double kBudgetPerAllocatedRole = 30.0;
 
 TEST(MessageBudget, TheDefaultRescueRunStaysWithinItsMessagesPerAllocatedRole) {
 #if RAPTEAM_WITH_RESCUE
