@@ -312,16 +312,18 @@ TEST(PlanTestNetwork, APartitionNamingAnUnknownRapIsAnErrorAtItsColumn) {
               HasSubstr(":5:31: error: Raps: no RAP 'brigade-9'"));
 }
 
+// brigade-3 is told of the plan and of its end (a teammate a pass goes to right after the
+// announcement hears of the plan from the pass alone: docs/communication.md).
 TEST(PlanTestExpectOrder, PassesWhenTheMessagesBetweenTwoProxiesCameInThatOrder) {
-  EXPECT_EQ(run("order", files::fire("b3") + R"(    <Settle/>
-    <ExpectOrder From="observer" To="brigade-1">
+  const std::string fire_then_out =
+      files::fire("b3") + "    <Settle/>\n" + files::fire("b3", "true") + "    <Settle/>\n";
+  EXPECT_EQ(run("order", fire_then_out + R"(    <ExpectOrder From="observer" To="brigade-3">
       <Message Type="plan-established"/>
-      <Message Type="allocation-pass"/>
+      <Message Type="plan-ended"/>
     </ExpectOrder>)"),
             "passed");
-  EXPECT_THAT(run("order-wrong", files::fire("b3") + R"(    <Settle/>
-    <ExpectOrder From="observer" To="brigade-1">
-      <Message Type="allocation-pass"/>
+  EXPECT_THAT(run("order-wrong", fire_then_out + R"(    <ExpectOrder From="observer" To="brigade-3">
+      <Message Type="plan-ended"/>
       <Message Type="plan-established"/>
     </ExpectOrder>)"),
               HasSubstr("in that order; no plan-established after the first 1 of them"));
