@@ -39,9 +39,12 @@ TEST_F(Instantiation, TwoProxiesThatSeeTheSameFireAtOnceEndUpWithOnePlanAndOneHo
   EXPECT_EQ(team().active_plans("Fight Fire"), std::vector<std::string>{"Fight Fire[location=b3]"});
   // Both took the role at the same moment; the tie goes to the lower id, everywhere.
   EXPECT_EQ(team().holders("Fight Fire", at("b3"), "Primary"), std::vector<RapId>{"brigade-1"});
-  for (const char* proxy : {"brigade-1", "brigade-2", "brigade-3", "chief", "observer"}) {
+  for (const char* proxy : {"brigade-1", "brigade-2", "brigade-3", "chief"}) {
     EXPECT_EQ(holder(proxy, "Fight Fire", at("b3"), "Primary"), "brigade-1") << proxy;
   }
+  // The observer can do no role of the plan: it is not told of it (docs/communication.md, "Who
+  // hears of a plan"; seed 003: "incapable RAPs may never know anything about it").
+  EXPECT_EQ(plan("observer", "Fight Fire", at("b3")), nullptr);
   ASSERT_EQ(rap("brigade-2").revocations().size(), 1u);
   EXPECT_EQ(rap("brigade-2").revocations()[0].reason, RevokeReason::Reassigned);
   EXPECT_TRUE(rap("brigade-1").holds({"Fight Fire[location=b3]", "Primary"}));
@@ -115,8 +118,10 @@ TEST_F(Instantiation, EvidenceRelayedWithPlanEndedStartsNoPlanAtTheReceivers) {
   const auto order = [] { return Belief("Order", "o1").set("order", "o1").set("ready", true); };
   sense("observer", order());
   settle();
-  ASSERT_EQ(messages(MessageType::PlanEstablished), 4u);  // the observer told its 4 teammates
-  sense("observer", order().set("picked", true));         // ends Pick, starts Pack
+  // The observer told its 4 teammates: 3 by plan-established, brigade-1 by the pass of Pick's
+  // role, which stands in for it (docs/communication.md, "One message for the same news").
+  ASSERT_EQ(messages(MessageType::PlanEstablished), 3u);
+  sense("observer", order().set("picked", true));  // ends Pick, starts Pack
   settle();
   const Binding o1 = binding("order", "o1");
   std::uint64_t instantiated = 0;
@@ -132,8 +137,8 @@ TEST_F(Instantiation, EvidenceRelayedWithPlanEndedStartsNoPlanAtTheReceivers) {
     EXPECT_EQ(plan(proxy, "Pack", o1)->instantiated_here, std::string(proxy) == "observer")
         << proxy;
   }
-  EXPECT_EQ(instantiated, 2u);  // Pick once, Pack once
-  EXPECT_EQ(messages(MessageType::PlanEstablished), 8u);
+  EXPECT_EQ(instantiated, 2u);                            // Pick once, Pack once
+  EXPECT_EQ(messages(MessageType::PlanEstablished), 6u);  // 3 for Pick, 3 for Pack
   EXPECT_EQ(team().holders("Pack", o1, "Pack"), std::vector<RapId>{"brigade-1"});
 }
 
