@@ -50,8 +50,10 @@ class Proxy::Hooks final : public Effects {
   void revoke_rap(const RoleInfo& role, RevokeReason reason) override {
     rap_call([role, reason](RapAdapter& a) { a.revoked(role, reason); });
   }
-  void tell_teammate_free(const RapId& teammate, const std::vector<RoleRef>& roles) override {
-    rap_call([teammate, roles](RapAdapter& a) { a.teammate_free(teammate, roles); });
+  void tell_teammate_free(const RapId& teammate, std::vector<RoleRef> roles) override {
+    // Moved, not copied: an expert's proxy may hold thousands of roles a teammate is free for.
+    rap_call(
+        [teammate, roles = std::move(roles)](RapAdapter& a) { a.teammate_free(teammate, roles); });
   }
   Executor::TimerId schedule(Duration delay, Timer timer) override;
   void cancel(Executor::TimerId id) override;

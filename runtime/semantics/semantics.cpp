@@ -188,11 +188,19 @@ std::string Semantics::capability_name(const state::PlanInstance& plan, std::siz
 
 double Semantics::capability_of(std::size_t rap, const state::PlanInstance& plan, std::size_t role,
                                 std::uint32_t level) const {
+  if (rap >= team_.roster().raps().size()) {
+    return 0.0;
+  }
+  return capability_of(rap, state_.team.find(rap), plan, role, level);
+}
+
+double Semantics::capability_of(std::size_t rap, const state::KnownRap* known,
+                                const state::PlanInstance& plan, std::size_t role,
+                                std::uint32_t level) const {
   const auto& raps = team_.roster().raps();
   if (rap >= raps.size()) {
     return 0.0;
   }
-  const state::KnownRap* known = state_.team.find(rap);
   const bool available =
       rap == state_.me.index ? state_.me.available : (known == nullptr || known->available);
   if (!available) {

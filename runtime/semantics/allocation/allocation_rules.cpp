@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -219,6 +220,7 @@ void Semantics::wait_and_retry(AllocationTask& task) {
     return;
   }
   task.held = true;
+  state_.held_rounds.insert(task.role);
   log(LogLevel::Info,
       fmt::format("holds {}: nobody took it this round; it goes round again when something "
                   "changes",
@@ -226,18 +228,26 @@ void Semantics::wait_and_retry(AllocationTask& task) {
 }
 
 void Semantics::recirculate_held_roles() {
-  for (auto& [role, task] : state_.tasks) {
-    if (task.stage != Stage::Waiting || !task.held) {
+  // In role order, as a walk over every task would meet them (held_rounds is a superset).
+  for (auto it = state_.held_rounds.begin(); it != state_.held_rounds.end();) {
+    const RoleRef& role = *it;
+    auto found = state_.tasks.find(role);
+    if (found == state_.tasks.end() || found->second.stage != Stage::Waiting ||
+        !found->second.held) {
+      it = state_.held_rounds.erase(it);
       continue;
     }
+    AllocationTask& task = found->second;
     auto [plan, index] = find_role(role);
     if (plan == nullptr) {
+      ++it;
       continue;
     }
     task.held = false;
     const TimePoint due = task.round_ended_at + recirculation_delay(*plan);
     const Duration wait = due > effects_.now() ? due - effects_.now() : Duration::zero();
     task.timer = effects_.schedule(wait, Timer{Timer::Kind::RetryAllocation, role, 0});
+    it = state_.held_rounds.erase(it);
   }
 }
 
@@ -283,6 +293,7 @@ void Semantics::perform_allocation_autonomously(AllocationTask& task) {
     return;
   }
   task.proxy_performs = true;
+  state_.proxy_performed.insert(task.role);
   if (!task.assigned_to.empty()) {
     return;
   }
@@ -355,10 +366,17 @@ void Semantics::expert_assign(AllocationTask& task, const RapId& rap) {
 void Semantics::retry_held_roles(const std::vector<std::pair<std::size_t, std::uint32_t>>& before) {
   recirculate_held_roles();  // the same news may change a peer's answer too
   std::vector<RoleRef> waiting;
-  for (const auto& [role, task] : state_.tasks) {
-    if (task.stage == Stage::Performing && task.assigned_to.empty() && task.proxy_performs) {
-      waiting.push_back(role);
+  for (auto it = state_.proxy_performed.begin(); it != state_.proxy_performed.end();) {
+    auto found = state_.tasks.find(*it);
+    if (found == state_.tasks.end() || found->second.stage != Stage::Performing ||
+        !found->second.proxy_performs) {
+      it = state_.proxy_performed.erase(it);
+      continue;
     }
+    if (found->second.assigned_to.empty()) {
+      waiting.push_back(*it);
+    }
+    ++it;
   }
   for (const RoleRef& role : waiting) {
     auto it = state_.tasks.find(role);
@@ -377,21 +395,24 @@ void Semantics::retry_held_roles(const std::vector<std::pair<std::size_t, std::u
       continue;
     }
     std::vector<RoleRef> roles;
-    for (const auto& [role, task] : state_.tasks) {
+    for (auto& [role, task] : state_.tasks) {
       if (task.stage != Stage::Performing || !task.told_rap || task.proxy_performs ||
           !task.assigned_to.empty()) {
         continue;
       }
-      auto [plan, index] = find_role(role);
+      if (task.plan == nullptr) {
+        std::tie(task.plan, task.index) = find_role(role);
+      }
+      const state::PlanInstance* plan = task.plan;
       if (plan != nullptr && plan->active() && in_team(rap, *plan->plan) &&
-          capability_of(rap, *plan, index, 1) > 0.0) {
+          capability_of(rap, *plan, task.index, 1) > 0.0) {
         roles.push_back(role);
       }
     }
     if (!roles.empty()) {
       log(LogLevel::Debug, fmt::format("tells its RAP that {} is free for {} held role(s)",
                                        raps[rap].id, roles.size()));
-      effects_.tell_teammate_free(raps[rap].id, roles);
+      effects_.tell_teammate_free(raps[rap].id, std::move(roles));
     }
   }
 }
@@ -658,8 +679,11 @@ std::optional<std::size_t> Semantics::select(const state::PlanInstance& plan, st
   if (!capabilities_.per_capability_only() || is_allocation_role(plan, role, level)) {
     for (const auto& candidate : candidates) {
       if (!is_excluded(candidate.rap)) {
-        consider(candidate.rap, capability_of(candidate.rap, plan, role, level),
-                 is_free(candidate.rap));
+        // One look-up of what is known of it, for its capability and its load alike: this walk
+        // scores every capable teammate, a thousand in a large team, on every pass.
+        const state::KnownRap* known = state_.team.find(candidate.rap);
+        consider(candidate.rap, capability_of(candidate.rap, known, plan, role, level),
+                 state::TeamKnowledge::estimated_load(known) < raps[candidate.rap].capacity);
       }
     }
     return best;

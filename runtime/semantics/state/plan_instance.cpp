@@ -63,13 +63,13 @@ std::string PlanTable::base_key(std::string_view template_name, const Binding& b
 }
 
 PlanInstance* PlanTable::find(std::string_view id) {
-  auto it = plans_.find(id);
-  return it == plans_.end() ? nullptr : &it->second;
+  auto it = by_id_.find(id);
+  return it == by_id_.end() ? nullptr : it->second;
 }
 
 const PlanInstance* PlanTable::find(std::string_view id) const {
-  auto it = plans_.find(id);
-  return it == plans_.end() ? nullptr : &it->second;
+  auto it = by_id_.find(id);
+  return it == by_id_.end() ? nullptr : it->second;
 }
 
 PlanInstance* PlanTable::active_for(std::string_view template_name, const Binding& binding) {
@@ -91,6 +91,9 @@ PlanInstance& PlanTable::add(PlanInstance instance) {
     active_[key] = instance.id;
   }
   auto [it, inserted] = plans_.emplace(instance.id, std::move(instance));
+  if (inserted) {
+    by_id_.emplace(it->first, &it->second);
+  }
   return it->second;
 }
 

@@ -20,7 +20,10 @@ const KnownRap* TeamKnowledge::find(std::size_t rap) const {
 }
 
 std::uint32_t TeamKnowledge::estimated_load(std::size_t rap) const {
-  const KnownRap* known = find(rap);
+  return estimated_load(find(rap));
+}
+
+std::uint32_t TeamKnowledge::estimated_load(const KnownRap* known) {
   if (known == nullptr) {
     return 0;
   }

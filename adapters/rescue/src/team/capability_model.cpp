@@ -54,7 +54,8 @@ double RescueCapabilityModel::capability(const allocation::CapabilityQuery& quer
       base = *reported;
     }
   }
-  if (base <= 0.0 || query.capability != capability::fight_fire || query.known == nullptr) {
+  if (base <= 0.0 || query.capability != capability::fight_fire || query.known == nullptr ||
+      query.known->state.empty()) {
     return base;  // no report yet: the roster's estimate is all this proxy has
   }
   const auto building = bound_building(query.plan.binding);

@@ -110,6 +110,9 @@ void SimulatedChief::teammate_free(const RapId& teammate, const std::vector<Role
       continue;
     }
     const double p = task_priority(it->second);
+    if (p < best_p) {
+      continue;  // less important: how near the brigade is cannot make up for it
+    }
     double c = 0.0;
     for (const auto& v : context_->teammates(r)) {
       if (v.id == teammate) {

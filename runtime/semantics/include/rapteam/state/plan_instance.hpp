@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include <rapteam/core/termination.hpp>
@@ -75,8 +76,14 @@ inline constexpr std::string_view kTimeLimitRole = "#time-limit";
 inline constexpr std::string_view kAllocationCapability = "#role-allocation";
 
 /// Every plan instance a proxy knows, active or ended (ended ones answer late messages).
+/// Instances are never removed, so a pointer to one stays valid for the table's life.
 class PlanTable {
  public:
+  PlanTable() = default;
+  // The id index points into the table's own entries: a copy would point into the original.
+  PlanTable(const PlanTable&) = delete;
+  PlanTable& operator=(const PlanTable&) = delete;
+
   PlanInstance* find(std::string_view id);
   const PlanInstance* find(std::string_view id) const;
   /// The active instance for a template and binding, if any.
@@ -101,6 +108,10 @@ class PlanTable {
   static std::string base_key(std::string_view template_name, const Binding& binding);
 
   std::map<std::string, PlanInstance, std::less<>> plans_;
+  // find() by id in O(1): every message names its plan, and ids share long prefixes
+  // ("Fight Fire[location=b..."), which makes the ordered map's comparisons costly in a team
+  // that knows thousands of plans. The views point at plans_'s keys.
+  std::unordered_map<std::string_view, PlanInstance*> by_id_;
   std::map<std::string, std::string, std::less<>> active_;          // base key -> instance id
   std::map<std::string, std::uint32_t, std::less<>> incarnations_;  // base key -> last used
   std::map<std::string, Termination, std::less<>> ended_elsewhere_;

@@ -52,6 +52,8 @@ class TeamKnowledge {
   /// The load this proxy expects `rap` to have: what it last reported, less the roles seen given
   /// up since, or what it was seen taking (the larger), plus what was passed to it since.
   std::uint32_t estimated_load(std::size_t rap) const;
+  /// The same from the entry find() returned (null: nothing known, 0).
+  static std::uint32_t estimated_load(const KnownRap* known);
 
   void apply(std::size_t rap, const CapabilityReport& report, TimePoint at);
   void note_holder(const RoleRef& role, std::size_t rap);

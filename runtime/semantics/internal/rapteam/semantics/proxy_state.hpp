@@ -49,6 +49,11 @@ struct AllocationTask {
   /// or been displaced): its end is not every answer, so one more round follows after the delay.
   bool own_rap_skipped = false;
   TimePoint round_ended_at{};  ///< Waiting: when the last round ended
+  /// The plan instance and role index of `role`, once a rule that runs per task on every load
+  /// change (Semantics::retry_held_roles) looked them up: plan instances are never removed from
+  /// the PlanTable, so the pointer stays valid. Null until then.
+  state::PlanInstance* plan = nullptr;
+  std::size_t index = 0;
 };
 
 /// An offer this proxy's RAP was asked about and declined (it said no, or its proxy said no for
@@ -107,6 +112,12 @@ struct ProxyState {
   state::TeamKnowledge team;
   OwnRap me;
   std::map<RoleRef, AllocationTask> tasks;  ///< at most one per role
+  /// Indexes of `tasks` for the rules that run on every change of a teammate's load
+  /// (Semantics::retry_held_roles), so that they do not walk every task: an allocation expert's
+  /// proxy may hold thousands. Each holds every role whose task is in its condition and may
+  /// still hold roles whose task left it since; the rules check the task and drop those.
+  std::set<RoleRef> held_rounds;      ///< Waiting and held: a finite maxAsked round ended
+  std::set<RoleRef> proxy_performed;  ///< Performing and proxy_performs
   std::map<OfferId, PendingOffer> offers;
   /// The offers its RAP declined, by role and level (level 1: the domain role).
   std::map<std::pair<RoleRef, std::uint32_t>, Refusal> refusals;

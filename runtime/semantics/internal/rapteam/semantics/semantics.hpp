@@ -208,7 +208,7 @@ class Effects {
   virtual void tell_rap(const RoleInfo& role) = 0;
   virtual void revoke_rap(const RoleInfo& role, RevokeReason reason) = 0;
   /// RapAdapter::teammate_free: `teammate` has a free slot for the allocation roles `roles`.
-  virtual void tell_teammate_free(const RapId& teammate, const std::vector<RoleRef>& roles) = 0;
+  virtual void tell_teammate_free(const RapId& teammate, std::vector<RoleRef> roles) = 0;
   /// Runs `timer` on this proxy after `delay` (through its event loop, then settles).
   virtual Executor::TimerId schedule(Duration delay, Timer timer) = 0;
   virtual void cancel(Executor::TimerId id) = 0;
@@ -447,6 +447,10 @@ class Semantics {
   std::string capability_name(const state::PlanInstance& plan, std::size_t role,
                               std::uint32_t level) const;
   double capability_of(std::size_t rap, const state::PlanInstance& plan, std::size_t role,
+                       std::uint32_t level) const;
+  /// The same, given what this proxy knows of `rap` (state::TeamKnowledge::find(rap)).
+  double capability_of(std::size_t rap, const state::KnownRap* known,
+                       const state::PlanInstance& plan, std::size_t role,
                        std::uint32_t level) const;
   /// The role's priority in [0, 1]: the plan's, or a Priority belief's about the plan's binding.
   double priority_of(const state::PlanInstance& plan, std::size_t role) const;
