@@ -138,12 +138,9 @@ void Incoming::write_more() {
       detach();
     return;
   }
-  // The batch is the write's own, as an Outgoing's is.
-  auto batch = std::make_shared<std::string>();
-  batch->swap(queue_.bytes);
-  queue_.bytes.reserve(batch->capacity());
-  const std::size_t frames = std::exchange(queue_.frames, 0);
-  queue_.in_flight = true;
+  auto [taken, count] = queue_.take();
+  const std::shared_ptr<std::string> batch = std::move(taken);
+  const std::size_t frames = count;
   stream_->async_write(
       asio::buffer(*batch), [self = shared_from_this(), batch, frames, stream = stream_](
                                 const error_code& error, std::size_t) {

@@ -106,6 +106,16 @@ struct WriteQueue {
     return true;
   }
   bool busy() const { return frames > 0 || in_flight; }
+  /// What the next write sends: every queued frame, in a buffer of the write's own (a connection
+  /// that fails and is replaced while the write is pending cannot have it reused under it), and
+  /// how many frames it holds. Marks the write in flight; the queue keeps its capacity.
+  std::pair<std::shared_ptr<std::string>, std::size_t> take() {
+    auto batch = std::make_shared<std::string>();
+    batch->swap(bytes);
+    bytes.reserve(batch->capacity());
+    in_flight = true;
+    return {std::move(batch), std::exchange(frames, 0)};
+  }
   void clear() {
     bytes.clear();
     frames = 0;

@@ -155,13 +155,9 @@ void Outgoing::write_more() {
       detach();
     return;
   }
-  // The batch is the write's own: a connection that fails and is replaced while the write is
-  // pending cannot have its buffer reused under it.
-  auto batch = std::make_shared<std::string>();
-  batch->swap(queue_.bytes);
-  queue_.bytes.reserve(batch->capacity());
-  const std::size_t frames = std::exchange(queue_.frames, 0);
-  queue_.in_flight = true;
+  auto [taken, count] = queue_.take();
+  const std::shared_ptr<std::string> batch = std::move(taken);
+  const std::size_t frames = count;
   const std::uint64_t generation = generation_;
   auto self = shared_from_this();
   stream_->async_write(asio::buffer(*batch), [self, generation, batch, frames, stream = stream_](
