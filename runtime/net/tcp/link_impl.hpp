@@ -79,11 +79,13 @@ class Incoming;
 /// A proxy opened on the link.
 struct Local {
   Local(asio::io_context& io, RapId id_, Link::FrameHandler handler)
-      : id(std::move(id_)), on_frame(std::move(handler)), acceptor(io) {}
+      : id(std::move(id_)), on_frame(std::move(handler)), acceptor(io), accept_pause(io) {}
   RapId id;
   Link::FrameHandler on_frame;
   std::unique_ptr<asio::ssl::context> tls;  // null on a plain link
   tcp::acceptor acceptor;
+  asio::steady_timer accept_pause;  // waits accept_retry after a failed accept
+  std::size_t accepts_failing = 0;  // failed accepts in a row (logged at the first and after)
   Endpoint bound;
   std::set<std::shared_ptr<Incoming>> incoming;
   /// The latest connection accepted from each peer whose Hello it checked: frames to that peer

@@ -21,8 +21,28 @@ void Impl::accept(const std::shared_ptr<Local>& local) {
     if (!local->open)
       return;  // closed: `this` may be gone, the acceptor is
     if (error) {
-      log(LogLevel::Warning, local->id, "accepting a connection failed: " + error.message());
-    } else if (local->incoming.size() >= config.max_incoming) {
+      // The connection that failed waits in the backlog still: accepting again at once would
+      // fail again at once (out of descriptors, say) and spin. Pause, log the run once.
+      ++counters.accepts_failed;
+      if (local->accepts_failing++ == 0) {
+        log(LogLevel::Warning, local->id,
+            "accepting a connection failed: " + error.message() + "; trying again every " +
+                std::to_string(config.accept_retry.count()) + " ms until it works");
+      }
+      local->accept_pause.expires_after(config.accept_retry);
+      local->accept_pause.async_wait([this, local](const error_code& cancelled) {
+        if (local->open && !cancelled)
+          accept(local);
+      });
+      return;
+    }
+    if (local->accepts_failing > 0) {
+      log(LogLevel::Info, local->id,
+          "accepting connections again after " + std::to_string(local->accepts_failing) +
+              " failed attempts");
+      local->accepts_failing = 0;
+    }
+    if (local->incoming.size() >= config.max_incoming) {
       ++counters.connections_refused;
       log(LogLevel::Warning, local->id,
           "refused a connection: " + std::to_string(config.max_incoming) +
@@ -65,6 +85,7 @@ TcpLink::~TcpLink() {
     local->open = false;
     error_code ignored;
     local->acceptor.close(ignored);
+    local->accept_pause.cancel();
     for (const auto& connection : local->incoming)
       connection->detach();
     // An Incoming holds its Local: the set must go, or the two keep each other alive.
@@ -131,6 +152,7 @@ void TcpLink::close(const RapId& local) {
   entry->open = false;
   error_code ignored;
   entry->acceptor.close(ignored);
+  entry->accept_pause.cancel();
   // What the proxy sent last (a Bye) on the connections peers opened to it still goes out too.
   for (const auto& connection : entry->incoming)
     connection->finish();

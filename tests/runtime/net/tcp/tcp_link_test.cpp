@@ -1,11 +1,18 @@
 // TcpLink over plain TCP on loopback: frames flow both ways, in order, to a peer that starts
-// late, and a connection that sends something other than frames is closed alone. Every wait is
-// bounded (run_until); nothing here asserts how long anything took.
+// late; a connection that sends something other than frames is closed alone; a listener out of
+// file descriptors pauses between accepts. Every wait is bounded (run_until); nothing here
+// asserts how long anything took.
+#include <algorithm>
+#include <filesystem>
+
 #include <boost/asio/connect.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/read.hpp>
 #include <boost/asio/write.hpp>
+#include <fcntl.h>
 #include <gmock/gmock.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <rapteam/net/tcp_link.hpp>
 #include <rapteam/wire/codec.hpp>
@@ -308,6 +315,63 @@ TEST(TcpLink, AClosedProxyStillSendsWhatItQueuedLast) {
       << log.all();
   link.send(data_frame("a", "b", 2));  // closed: dropped
   EXPECT_EQ(link.counters().frames_dropped, 1u);
+}
+
+// Holds every file descriptor this process may still open (its soft limit lowered a little
+// above the highest open one), until it goes; then gives them back and restores the limit.
+class DescriptorsUsedUp {
+ public:
+  DescriptorsUsedUp() {
+    getrlimit(RLIMIT_NOFILE, &saved_);
+    int highest = 0;
+    for (const auto& entry : std::filesystem::directory_iterator("/proc/self/fd"))
+      highest = std::max(highest, std::stoi(entry.path().filename().string()));
+    rlimit lowered = saved_;
+    lowered.rlim_cur = static_cast<rlim_t>(highest) + 16;
+    setrlimit(RLIMIT_NOFILE, &lowered);
+    for (int fd; held_.size() < 4096 && (fd = ::open("/dev/null", O_RDONLY)) >= 0;)
+      held_.push_back(fd);
+  }
+  ~DescriptorsUsedUp() {
+    for (const int fd : held_)
+      ::close(fd);
+    setrlimit(RLIMIT_NOFILE, &saved_);
+  }
+  DescriptorsUsedUp(const DescriptorsUsedUp&) = delete;
+  DescriptorsUsedUp& operator=(const DescriptorsUsedUp&) = delete;
+
+ private:
+  rlimit saved_{};
+  std::vector<int> held_;
+};
+
+TEST(TcpLink, AListenerOutOfDescriptorsPausesBetweenAcceptsAndAcceptsOnceTheyAreFree) {
+  boost::asio::io_context io;
+  KeptLog log;
+  auto config = plain_config(&log);
+  config.accept_retry = std::chrono::milliseconds(50);
+  TcpLink link(io, config);
+  Received at_b;
+  link.open("b", keep(at_b), nullptr);
+  // The connection waits in b's backlog, its Hello and a frame sent, when b has no descriptor
+  // left to accept it with.
+  RawClient peer(io, endpoint_of(link, "b"));
+  peer.write(hello_from("x", "b") + wire::encode_for_stream(data_frame("x", "b", 1)));
+  {
+    DescriptorsUsedUp used_up;
+    run_for(io, std::chrono::milliseconds(300));
+    // Without the pause it tries again at once, thousands of times in 300 ms, at full CPU.
+    EXPECT_GE(link.counters().accepts_failed, 1u);
+    EXPECT_LE(link.counters().accepts_failed, 10u);
+    EXPECT_EQ(log.warnings_with("accepting a connection failed"), 1u) << log.all();
+    EXPECT_EQ(at_b.data(), 0u);
+  }
+  ASSERT_TRUE(run_until(io, [&] { return at_b.data() == 1; })) << log.all();
+  EXPECT_EQ(at_b.data_seqs("x"), (std::vector<std::uint64_t>{1}));
+  bool said_so = false;
+  for (const auto& line : log.lines)
+    said_so |= line.text.find("accepting connections again after") != std::string::npos;
+  EXPECT_TRUE(said_so) << log.all();
 }
 
 TEST(TcpLink, PlainTcpMustBeAskedForAndIsLoggedAsAWarning) {

@@ -82,6 +82,10 @@ struct TcpLinkConfig {
   std::chrono::milliseconds handshake_timeout{5000};
   /// Incoming connections open at once per listening proxy; one more is refused (logged).
   std::size_t max_incoming = 256;
+  /// After accepting a connection fails (most often for want of file descriptors, which a
+  /// waiting connection does not cure), the listener waits this long before it tries again,
+  /// instead of trying at once, forever, at full CPU. Logged once per run of failures.
+  std::chrono::milliseconds accept_retry{100};
 
   /// Where refusals and connection trouble are logged (not owned; may be null: nothing logged).
   LogSink* log = nullptr;
@@ -123,6 +127,7 @@ class TcpLink final : public Link {
     std::size_t connections_refused = 0;  ///< incoming connections closed for a reason logged
     std::size_t connects_failed = 0;      ///< outgoing connections that failed or broke
     std::size_t connections_opened = 0;   ///< outgoing connections made (connected, TLS done)
+    std::size_t accepts_failed = 0;       ///< accepts that failed (each followed by accept_retry)
   };
   const Counters& counters() const;
 
