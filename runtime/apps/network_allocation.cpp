@@ -1,6 +1,7 @@
 // The allocation workload over real loopback sockets (network_allocation.hpp).
 #include "network_allocation.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <numeric>
@@ -49,19 +50,22 @@ std::size_t peak_rss_bytes() {
   return 0;
 }
 
-bool ensure_descriptors(std::size_t needed) {
+/// Raises the soft limit on open descriptors to `needed` if the hard limit allows; throws, saying
+/// what the team needs, when it does not.
+void ensure_descriptors(std::size_t needed, std::size_t proxies) {
   rlimit limit{};
-  if (getrlimit(RLIMIT_NOFILE, &limit) != 0) {
-    return false;
-  }
-  if (limit.rlim_cur >= needed) {
-    return true;
+  if (getrlimit(RLIMIT_NOFILE, &limit) != 0 || limit.rlim_cur >= needed) {
+    return;
   }
   if (limit.rlim_max < needed) {
-    return false;
+    throw std::runtime_error(fmt::format(
+        "{} proxies over TCP in one process need {} file descriptors open at once (two for each "
+        "pair's connection), and this process may have {} (ulimit -Hn): raise the hard limit or "
+        "run fewer proxies",
+        proxies, needed, limit.rlim_max));
   }
   limit.rlim_cur = needed;
-  return setrlimit(RLIMIT_NOFILE, &limit) == 0;
+  setrlimit(RLIMIT_NOFILE, &limit);
 }
 
 double process_cpu_seconds() {
@@ -107,6 +111,10 @@ NetworkAllocationResult run_allocation_over_network(const testing::AllocationWor
   if (transport == BenchTransport::Tcp) {
     net::TcpLinkConfig config;
     config.security = net::TcpLinkConfig::Security::PlainForLoopbackBenchmarks;
+    // Every proxy has a connection from each teammate that dialled it (about half of them).
+    config.max_incoming = std::max(config.max_incoming, roster->raps().size());
+    ensure_descriptors(roster->raps().size() * (roster->raps().size() - 1) + 256,
+                       roster->raps().size());
     tcp = std::make_unique<net::TcpLink>(io, config);
     link = tcp.get();
   } else if (transport == BenchTransport::Mqtt) {
@@ -145,18 +153,13 @@ NetworkAllocationResult run_allocation_over_network(const testing::AllocationWor
     // and heartbeats flow before the first fire, as on a running team. Each pair is watched from
     // one side; the other hears its Hello and answers on the connection it came over (watched
     // from both at once, both would dial). One connection per pair: two descriptors in here.
-    // A team too large for that in one process (more descriptors than the hard limit allows,
-    // more peers than a listener accepts) opens its connections on demand instead, in the rounds.
     const std::size_t n = proxies.size();
-    const bool all_open =
-        n - 1 <= net::TcpLinkConfig{}.max_incoming && ensure_descriptors(n * (n - 1) + 256);
-    for (std::size_t i = 0; all_open && i < n; ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t k = i + 1; k < n; ++k) {
         reliable.watch(proxies[i]->id(), proxies[k]->id());
       }
     }
-    while (all_open &&
-           reliable.counters().hellos < n * (n - 1)) {  // every side's, the answers included
+    while (reliable.counters().hellos < n * (n - 1)) {  // every side's, the answers included
       if (Clock::now() >= deadline) {
         throw std::runtime_error(
             fmt::format("the proxies' connections did not all open: {} of {} Hellos sent",

@@ -49,12 +49,13 @@ struct NetworkAllocationResult {
 /// started; its fires are then put out) and the timed round (the same fires again, on the team
 /// whose connections are open, as a running team's are). Set-up is not timed: over TCP it has
 /// each proxy watch its teammates (as rapteam proxy does), which opens a connection per pair and
-/// starts the heartbeats (unless the team is too large to have them all open in one process:
-/// then they open on demand, in the rounds); over MQTT it connects every client to the broker; a
+/// starts the heartbeats; over MQTT it connects every client to the broker; a
 /// round's clock runs from the first fire sensed until the last message of the allocation was
 /// delivered: every role held, every message sent delivered, and nothing more sent for `quiet`
 /// after. Stops at `limit` (wall clock, the whole run) if that never happens. Throws
-/// std::runtime_error when the broker or a socket cannot be had.
+/// std::runtime_error when the broker or a socket cannot be had, and, over TCP, before anything
+/// runs when the process may not open a descriptor for each end of every pair's connection
+/// (`ulimit -Hn`; the message says how many the team needs).
 NetworkAllocationResult run_allocation_over_network(
     const testing::AllocationWorkload& workload, BenchTransport transport,
     std::chrono::milliseconds quiet = std::chrono::milliseconds(50),
