@@ -20,6 +20,7 @@ packages=(
   openssl               # inspecting the team's keys; the MQTT TLS test makes its certificates
   libmosquitto-dev      # rapteam::net_mqtt: the MQTT link (libmosquitto)
   mosquitto             # the broker the MQTT tests and benchmarks start on loopback
+  mosquitto-clients     # mosquitto_pub: the process tests' malformed frame, published by hand
   chromium              # headless browser for the page tests (CTest web.browser.*)
   chromium-driver       # chromedriver: tests/web/webdriver.py drives Chromium over its HTTP API
 )
