@@ -33,7 +33,7 @@ BenchTransport transport_named(const std::string& name) {
 /// One run, as a JSON object: AllocationResult's fields, and the transport, messages per role,
 /// peak RSS; over a network also frames (per role), retransmissions and the untimed set-up.
 nlohmann::json run_one(const testing::AllocationWorkload& workload, const std::string& name,
-                       const std::function<void(std::size_t)>& progress) {
+                       std::size_t threads, const std::function<void(std::size_t)>& progress) {
   nlohmann::json out;
   if (transport_named(name) == BenchTransport::Memory) {
     // Building the team of a hundred proxies is counted too: it takes a few milliseconds.
@@ -41,8 +41,10 @@ nlohmann::json run_one(const testing::AllocationWorkload& workload, const std::s
     out = nlohmann::json::parse(testing::run_allocation_workload(workload, progress).json());
     out["cpu_seconds"] = process_cpu_seconds() - cpu_started;
   } else {
-    const NetworkAllocationResult r = run_allocation_over_network(workload, transport_named(name));
+    const NetworkAllocationResult r =
+        run_allocation_over_network(workload, transport_named(name), threads);
     out = nlohmann::json::parse(r.allocation.json());
+    out["threads"] = r.threads;
     out["frames"] = r.frames;
     out["frames_per_role"] =
         workload.roles > 0 ? static_cast<double>(r.frames) / static_cast<double>(workload.roles)
@@ -77,7 +79,8 @@ bool succeeded(const nlohmann::json& run) {
 }
 
 /// run_one in a child process: its JSON through a pipe (or an "error" if it failed).
-nlohmann::json run_in_child(const testing::AllocationWorkload& workload, const std::string& name) {
+nlohmann::json run_in_child(const testing::AllocationWorkload& workload, const std::string& name,
+                            std::size_t threads) {
   int fds[2];
   if (pipe(fds) != 0) {
     return {{"transport", name}, {"error", "pipe() failed"}};
@@ -91,7 +94,7 @@ nlohmann::json run_in_child(const testing::AllocationWorkload& workload, const s
     close(fds[0]);
     std::string text;
     try {
-      text = run_one(workload, name, {}).dump();
+      text = run_one(workload, name, threads, {}).dump();
     } catch (const std::exception& e) {
       text = nlohmann::json{{"transport", name}, {"error", e.what()}}.dump();
     }
@@ -136,6 +139,7 @@ void add_bench_command(CLI::App& app) {
   auto workload = std::make_shared<testing::AllocationWorkload>();
   auto max_asked = std::make_shared<std::string>("infinite");
   auto quiet = std::make_shared<bool>(false);
+  auto threads = std::make_shared<std::size_t>(0);
   auto transports = std::make_shared<std::vector<std::string>>(std::vector<std::string>{"memory"});
   allocate->add_option("--proxies", workload->proxies, "N: proxies able to fight fires")
       ->check(CLI::Range(std::size_t{1}, testing::kMaxWorkloadProxies))
@@ -162,7 +166,15 @@ void add_bench_command(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::IsMember({"memory", "tcp", "mqtt"}))
       ->capture_default_str();
-  allocate->callback([workload, max_asked, quiet, transports] {
+  allocate
+      ->add_option("--threads", *threads,
+                   "over tcp and mqtt: groups of proxies, each on a thread of its own with its own "
+                   "io_context and link, as separate processes would be (0: one per core, less "
+                   "the broker's over mqtt); the "
+                   "in-process transport runs on one thread, its simulated clock")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{256}))
+      ->capture_default_str();
+  allocate->callback([workload, max_asked, quiet, transports, threads] {
     // The range `rapteam run` allows: a share of the team above 100 % means nothing.
     auto parsed = top::MaxAsked::parse(*max_asked);
     if (!parsed) {
@@ -181,7 +193,7 @@ void add_bench_command(CLI::App& app) {
         if (!*quiet) {
           std::fprintf(stderr, "allocating over %s...\n", name.c_str());
         }
-        runs.push_back(run_in_child(*workload, name));
+        runs.push_back(run_in_child(*workload, name, *threads));
         ok = ok && succeeded(runs.back());
       }
       nlohmann::json out{{"runs", runs}};
@@ -221,7 +233,7 @@ void add_bench_command(CLI::App& app) {
     };
     nlohmann::json result;
     try {
-      result = run_one(*workload, transports->front(), progress);
+      result = run_one(*workload, transports->front(), *threads, progress);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "rapteam bench allocate: %s\n", e.what());
       throw CLI::RuntimeError(command::kExitFailed);

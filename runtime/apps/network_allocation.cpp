@@ -2,17 +2,21 @@
 #include "network_allocation.hpp"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <fstream>
 #include <memory>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <unordered_map>
 #include <vector>
 
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
+#include <boost/asio/post.hpp>
 #include <fmt/format.h>
 #include <sys/resource.h>
 
@@ -88,196 +92,387 @@ double process_cpu_seconds(int pid) {
   return nanoseconds / 1e9;
 }
 
+namespace {
+
+/// Part of the team on a thread of its own: its io_context, clock, link and reliable transport,
+/// and its proxies. What the coordinating thread reads while the group runs it publishes in
+/// atomics; everything else is touched by the group's thread alone until it has been joined.
+struct Group {
+  boost::asio::io_context io;
+  boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work =
+      boost::asio::make_work_guard(io);
+  net::AsioExecutor executor{io};
+  std::unique_ptr<net::TcpLink> tcp;
+  std::unique_ptr<net::MqttLink> mqtt;
+  std::unique_ptr<net::ReliableTransport> reliable;
+  std::vector<std::unique_ptr<proxy::Proxy>> proxies;
+  std::thread thread;
+  std::atomic<bool> stop{false};
+
+  // Published by the group's thread after each handler.
+  std::atomic<std::uint64_t> sent{0};       // proxy messages sent, every type
+  std::atomic<std::uint64_t> delivered{0};  // and delivered to this group's proxies
+  std::atomic<std::uint64_t> hellos{0};
+  std::atomic<Clock::rep> last_moved{0};  // when sent or delivered last changed
+  std::atomic<double> cpu_when_moved{0};  // the process's CPU time then (read at most each ms)
+  /// Roles the group's proxies hold, counted once nothing had moved for a millisecond, and the
+  /// sent + delivered count it was counted at (the coordinator trusts it only while that holds).
+  std::atomic<std::size_t> held{0};
+  std::atomic<std::uint64_t> held_at{~std::uint64_t{0}};
+  std::atomic<bool> connected{false};  // over MQTT: every client of the group is connected
+
+  std::size_t roles_held() const {
+    std::size_t n = 0;
+    for (const auto& p : proxies) {
+      n += p->roles_held().size();
+    }
+    return n;
+  }
+
+  /// Runs one handler of the io_context (or waits up to a millisecond for one), then publishes.
+  void step() {
+    io.run_one_for(std::chrono::milliseconds(1));
+    const auto& counters = reliable->counters();
+    const std::uint64_t s = sum(counters.messages.sent);
+    const std::uint64_t d = sum(counters.messages.delivered);
+    const auto now = Clock::now();
+    hellos.store(counters.hellos, std::memory_order_relaxed);
+    if (s + d != moved_) {
+      moved_ = s + d;
+      sent.store(s, std::memory_order_relaxed);
+      delivered.store(d, std::memory_order_relaxed);
+      last_moved.store(now.time_since_epoch().count(), std::memory_order_release);
+      if (now - cpu_read_at_ >= std::chrono::milliseconds(1)) {
+        cpu_when_moved.store(process_cpu_seconds(), std::memory_order_relaxed);
+        cpu_read_at_ = now;
+      }
+    } else if (held_at.load(std::memory_order_relaxed) != moved_ &&
+               now - Clock::time_point(
+                         Clock::duration(last_moved.load(std::memory_order_relaxed))) >=
+                   std::chrono::milliseconds(1)) {
+      held.store(roles_held(), std::memory_order_relaxed);
+      held_at.store(moved_, std::memory_order_release);
+    }
+    if (mqtt && !connected.load(std::memory_order_relaxed)) {
+      bool all = true;
+      for (const auto& p : proxies) {
+        all = all && mqtt->connection(p->id()).state == net::MqttConnection::State::Connected;
+      }
+      connected.store(all, std::memory_order_release);
+    }
+  }
+
+  /// The group's thread: steps until told to stop.
+  void run() {
+    while (!stop.load(std::memory_order_acquire)) {
+      step();
+    }
+  }
+
+ private:
+  std::uint64_t moved_ = ~std::uint64_t{0};  // sent + delivered when last published
+  Clock::time_point cpu_read_at_{};
+};
+
+}  // namespace
+
 NetworkAllocationResult run_allocation_over_network(const testing::AllocationWorkload& w,
-                                                    BenchTransport transport,
+                                                    BenchTransport transport, std::size_t threads,
                                                     std::chrono::milliseconds quiet,
                                                     std::chrono::seconds limit) {
+  if (transport != BenchTransport::Tcp && transport != BenchTransport::Mqtt) {
+    throw std::invalid_argument("run_allocation_over_network: tcp or mqtt");
+  }
   const auto setup_started = Clock::now();
   auto roster = testing::allocation_roster(w);
   auto team = std::make_shared<const state::TeamContext>(testing::allocation_plans(), roster);
-
-  boost::asio::io_context io;
-  auto work = boost::asio::make_work_guard(io);
-  net::AsioExecutor executor(io);
+  const std::size_t n = roster->raps().size();
+  if (threads == 0) {
+    // One per core; over MQTT the broker, on this machine too, keeps one busy.
+    const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+    threads = transport == BenchTransport::Mqtt && cores > 1 ? cores - 1 : cores;
+  }
+  threads = std::clamp<std::size_t>(threads, 1, n);
   NullLogSink log;
 
   // The parameters rapteam proxy uses over each link (docs/deployment.md).
   net::ReliableParams params;
   params.incarnation = 1;
   std::optional<net::testing::MosquittoBroker> broker;
-  std::unique_ptr<net::TcpLink> tcp;
-  std::unique_ptr<net::MqttLink> mqtt;
-  net::Link* link = nullptr;
+  net::TcpLinkConfig tcp_config;
+  net::MqttConfig mqtt_config;
   if (transport == BenchTransport::Tcp) {
-    net::TcpLinkConfig config;
-    config.security = net::TcpLinkConfig::Security::PlainForLoopbackBenchmarks;
+    tcp_config.security = net::TcpLinkConfig::Security::PlainForLoopbackBenchmarks;
     // Every proxy has a connection from each teammate that dialled it (about half of them).
-    config.max_incoming = std::max(config.max_incoming, roster->raps().size());
-    ensure_descriptors(roster->raps().size() * (roster->raps().size() - 1) + 256,
-                       roster->raps().size());
-    tcp = std::make_unique<net::TcpLink>(io, config);
-    link = tcp.get();
-  } else if (transport == BenchTransport::Mqtt) {
+    tcp_config.max_incoming = std::max(tcp_config.max_incoming, n);
+    ensure_descriptors(n * (n - 1) + 256, n);
+  } else {
     net::testing::BrokerOptions options;
-    net::MqttConfig config;
     for (const auto& rap : roster->raps()) {
       options.users.push_back({rap.id, password_of(rap.id)});
-      config.credentials[rap.id] = {rap.id, password_of(rap.id)};
+      mqtt_config.credentials[rap.id] = {rap.id, password_of(rap.id)};
     }
     broker.emplace(options);
-    config.port = broker->port();
-    mqtt = std::make_unique<net::MqttLink>(io, config, log);
-    link = mqtt.get();
+    mqtt_config.port = broker->port();
     params.detect_failures = false;  // the broker's last will is the failure detector
     params.retry_initial = std::chrono::seconds(2);
-  } else {
-    throw std::invalid_argument("run_allocation_over_network: tcp or mqtt");
   }
-  net::ReliableTransport reliable(executor, *link, log, params);
 
-  std::vector<std::unique_ptr<proxy::Proxy>> proxies;
-  proxies.reserve(roster->raps().size());
-  std::unordered_map<RapId, proxy::Proxy*> by_id;
-  for (const auto& spec : roster->raps()) {
-    proxies.push_back(std::make_unique<proxy::Proxy>(proxy::ProxyConfig{spec.id, team, {}, nullptr},
-                                                     proxy::ProxyServices{executor, reliable, log},
-                                                     nullptr));
-    by_id[spec.id] = proxies.back().get();
+  // The team, dealt out over the groups in turn; each proxy is opened on its group's link.
+  std::vector<std::unique_ptr<Group>> groups;
+  for (std::size_t g = 0; g < threads; ++g) {
+    auto group = std::make_unique<Group>();
+    net::Link* link = nullptr;
+    if (transport == BenchTransport::Tcp) {
+      group->tcp = std::make_unique<net::TcpLink>(group->io, tcp_config);
+      link = group->tcp.get();
+    } else {
+      group->mqtt = std::make_unique<net::MqttLink>(group->io, mqtt_config, log);
+      link = group->mqtt.get();
+    }
+    group->reliable = std::make_unique<net::ReliableTransport>(group->executor, *link, log, params);
+    groups.push_back(std::move(group));
   }
-  for (auto& p : proxies) {
-    p->start();
+  std::unordered_map<RapId, std::pair<Group*, proxy::Proxy*>> by_id;
+  for (std::size_t i = 0; i < n; ++i) {
+    Group& group = *groups[i % threads];
+    const RapId& id = roster->raps()[i].id;
+    group.proxies.push_back(std::make_unique<proxy::Proxy>(
+        proxy::ProxyConfig{id, team, {}, nullptr},
+        proxy::ProxyServices{group.executor, *group.reliable, log}, nullptr));
+    by_id[id] = {&group, group.proxies.back().get()};
   }
-  const auto deadline = Clock::now() + limit;
-  if (tcp) {
+  for (auto& group : groups) {
+    for (auto& p : group->proxies) {
+      p->start();
+    }
+  }
+  if (transport == BenchTransport::Tcp) {
+    // Each group's link learns where the other groups' proxies listen (its own it knows).
+    for (auto& group : groups) {
+      for (auto& other : groups) {
+        for (std::size_t k = 0; other != group && k < other->proxies.size(); ++k) {
+          const RapId& id = other->proxies[k]->id();
+          group->tcp->set_peer(id, *other->tcp->local_endpoint(id));
+        }
+      }
+    }
     // As rapteam proxy does, each proxy watches its teammates: every pair's connection is open
     // and heartbeats flow before the first fire, as on a running team. Each pair is watched from
     // one side; the other hears its Hello and answers on the connection it came over (watched
     // from both at once, both would dial). One connection per pair: two descriptors in here.
-    const std::size_t n = proxies.size();
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t k = i + 1; k < n; ++k) {
-        reliable.watch(proxies[i]->id(), proxies[k]->id());
+        by_id.at(roster->raps()[i].id)
+            .first->reliable->watch(roster->raps()[i].id, roster->raps()[k].id);
       }
     }
-    while (reliable.counters().hellos < n * (n - 1)) {  // every side's, the answers included
+  }
+  // The groups run on threads of their own, the coordinator (this thread) polling what they
+  // publish; a team of one group runs on this thread instead, a handler between two looks.
+  const bool on_threads = groups.size() > 1;
+  const auto start_threads = [&] {
+    for (auto& group : groups) {
+      group->stop.store(false, std::memory_order_release);
+      if (on_threads) {
+        group->thread = std::thread([g = group.get()] { g->run(); });
+      }
+    }
+  };
+  const auto stop_threads = [&] {
+    for (auto& group : groups) {
+      group->stop.store(true, std::memory_order_release);
+    }
+    for (auto& group : groups) {
+      if (group->thread.joinable()) {
+        group->thread.join();
+      }
+    }
+  };
+  // Stops and joins every group's thread, whatever ends this function.
+  struct Joiner {
+    const std::function<void()> stop;
+    ~Joiner() { stop(); }
+  } joiner{stop_threads};
+  start_threads();
+  const auto pause = [&] {
+    if (on_threads) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    } else {
+      groups.front()->step();
+    }
+  };
+
+  const auto deadline = Clock::now() + limit;
+  const auto total = [&](auto member) {
+    std::uint64_t t = 0;
+    for (const auto& group : groups) {
+      t += ((*group).*member).load(std::memory_order_acquire);
+    }
+    return t;
+  };
+  if (transport == BenchTransport::Tcp) {
+    while (total(&Group::hellos) < n * (n - 1)) {  // every side's, the answers included
       if (Clock::now() >= deadline) {
         throw std::runtime_error(
             fmt::format("the proxies' connections did not all open: {} of {} Hellos sent",
-                        reliable.counters().hellos, n * (n - 1)));
+                        total(&Group::hellos), n * (n - 1)));
       }
-      io.run_one_for(std::chrono::milliseconds(10));
+      pause();
     }
-  }
-  if (mqtt) {
+  } else {
     // Connecting a hundred clients is set-up, as binding the TCP ports is.
     const auto connected = [&] {
-      for (const auto& p : proxies) {
-        if (mqtt->connection(p->id()).state != net::MqttConnection::State::Connected) {
-          return false;
-        }
-      }
-      return true;
+      return std::all_of(groups.begin(), groups.end(), [](const auto& g) {
+        return g->connected.load(std::memory_order_acquire);
+      });
     };
     while (!connected()) {
       if (Clock::now() >= deadline) {
         throw std::runtime_error("the proxies' MQTT clients did not connect to the broker");
       }
-      io.run_one_for(std::chrono::milliseconds(10));
+      pause();
     }
   }
   NetworkAllocationResult out;
+  out.threads = threads;
   out.setup_seconds = std::chrono::duration<double>(Clock::now() - setup_started).count();
 
-  const auto& counters = reliable.counters().messages;
-  const auto held = [&] {
-    std::size_t n = 0;
-    for (const auto& p : proxies) {
-      n += p->roles_held().size();
+  // Roles held, from every group's count taken since its last movement; nothing if one is stale.
+  const auto held = [&]() -> std::optional<std::size_t> {
+    std::size_t h = 0;
+    for (const auto& group : groups) {
+      const std::uint64_t at = group->held_at.load(std::memory_order_acquire);
+      if (at != group->sent.load(std::memory_order_relaxed) +
+                    group->delivered.load(std::memory_order_relaxed)) {
+        return std::nullopt;
+      }
+      h += group->held.load(std::memory_order_relaxed);
     }
-    return n;
+    return h;
   };
   // Runs until settled: every message sent was delivered (all proxies are here), `done()`, and
-  // nothing moved for `quiet`. Returns the time of the last movement after `from`, or nothing
-  // if the time limit came first.
-  // The process's CPU time at the last movement settle saw (read at most once a millisecond: the
-  // CPU clock is a system call, and the harness must not pay one per handler), so that the CPU
-  // figure ends where the wall-clock one does, within a millisecond, and leaves out the quiet
-  // wait after it.
-  double cpu_when_moved = 0;
-  const auto settle = [&](Clock::time_point from,
-                          const std::function<bool()>& done) -> std::optional<Clock::time_point> {
-    std::uint64_t moved = sum(counters.sent) + sum(counters.delivered);
-    auto last_moved = from;
-    auto cpu_read_at = Clock::time_point{};
+  // nothing moved for `quiet`. Returns the time of the last movement after `from`, or nothing if
+  // the time limit came first.
+  const auto settle =
+      [&](Clock::time_point from,
+          const std::function<bool(std::size_t)>& done) -> std::optional<Clock::time_point> {
     while (Clock::now() < deadline) {
-      io.run_one_for(std::chrono::milliseconds(1));
-      const std::uint64_t now_moved = sum(counters.sent) + sum(counters.delivered);
-      const auto now = Clock::now();
-      if (now_moved != moved) {
-        moved = now_moved;
-        last_moved = now;
-        if (now - cpu_read_at >= std::chrono::milliseconds(1)) {
-          cpu_when_moved = process_cpu_seconds();
-          cpu_read_at = now;
-        }
+      pause();
+      auto last_moved = from;
+      for (const auto& group : groups) {
+        last_moved = std::max(
+            last_moved,
+            Clock::time_point(Clock::duration(group->last_moved.load(std::memory_order_acquire))));
+      }
+      if (Clock::now() - last_moved < quiet || total(&Group::sent) != total(&Group::delivered)) {
         continue;
       }
-      if (now - last_moved >= quiet && sum(counters.sent) == sum(counters.delivered) && done()) {
+      if (const auto h = held(); h && done(*h)) {
         return last_moved;
       }
     }
     return std::nullopt;
   };
+  // Tells the sensors their RAPs sensed these fires, each on its proxy's own thread: one handler
+  // per group, in the order given (a handler posted per fire would wake a thread per fire).
+  const auto sense = [&](std::vector<std::pair<RapId, Belief>> fires) {
+    std::unordered_map<Group*, std::vector<std::pair<proxy::Proxy*, Belief>>> by_group;
+    for (auto& [sensor, fire] : fires) {
+      const auto [group, p] = by_id.at(sensor);
+      by_group[group].emplace_back(p, std::move(fire));
+    }
+    for (auto& [group, batch] : by_group) {
+      boost::asio::post(group->io, [batch = std::move(batch)]() mutable {
+        for (auto& [p, fire] : batch) {
+          p->inject(std::move(fire), state::Origin::Rap);
+        }
+      });
+    }
+  };
   const auto sense_all = [&](const std::string& prefix, bool extinguished) {
+    std::vector<std::pair<RapId, Belief>> fires;
     for (std::size_t j = 0; j < w.roles; ++j) {
       auto [sensor, fire] = testing::allocation_fire(w, j);
       const std::string location = prefix + fire.id();
-      by_id.at(sensor)->inject(
-          Belief("Fire", location).set("location", location).set("extinguished", extinguished),
-          state::Origin::Rap);
+      fires.emplace_back(
+          sensor,
+          Belief("Fire", location).set("location", location).set("extinguished", extinguished));
     }
+    sense(std::move(fires));
+  };
+  // Totals of every group, read once its thread has been joined (or before it started).
+  const auto messages_sent = [&] {
+    std::array<std::uint64_t, kMessageTypeCount> by_type{};
+    for (const auto& group : groups) {
+      for (std::size_t t = 0; t < kMessageTypeCount; ++t) {
+        by_type[t] += group->reliable->counters().messages.sent[t];
+      }
+    }
+    return by_type;
   };
 
   // The cold round: a team just started (over MQTT, its first messages find the broker's routes
   // cold; over TCP its connections are open, but nothing else has run yet). Its fires are then
   // put out, which ends their plans and hands the roles back.
   const auto cold_started = Clock::now();
-  const std::uint64_t sent_before_cold = counters.total_sent();
+  const std::uint64_t sent_before_cold = total(&Group::sent);
   sense_all("cold-", false);
-  const auto cold_end = settle(cold_started, [&] { return held() >= w.roles; });
+  const auto cold_end = settle(cold_started, [&](std::size_t h) { return h >= w.roles; });
   if (cold_end) {
     out.cold_seconds = std::chrono::duration<double>(*cold_end - cold_started).count();
   }
-  out.cold_messages = counters.total_sent() - sent_before_cold;
+  out.cold_messages = total(&Group::sent) - sent_before_cold;
   sense_all("cold-", true);
-  settle(Clock::now(), [&] { return held() == 0; });
+  settle(Clock::now(), [&](std::size_t h) { return h == 0; });
 
   // The timed round: the same workload on the running team, its connections open, as
-  // `rapteam bench allocate` runs it in process.
-  const auto before = counters.sent;
-  const auto frames_before = reliable.counters();
+  // `rapteam bench allocate` runs it in process. The groups' threads are paused for the
+  // counters read before it (each group's are its thread's), then go on.
+  stop_threads();
+  const auto before = messages_sent();
+  std::vector<net::ReliableCounters> frames_before;
+  std::size_t connections_before = 0;
+  std::uint64_t published_before = 0;
+  for (const auto& group : groups) {
+    frames_before.push_back(group->reliable->counters());
+    connections_before += group->tcp ? group->tcp->counters().connections_opened : 0;
+    published_before += group->mqtt ? group->mqtt->published() : 0;
+  }
+  const double broker_cpu_started = broker ? process_cpu_seconds(broker->pid()) : -1;
   const auto started = Clock::now();
   const double cpu_started = process_cpu_seconds();
-  const std::size_t connections_before = tcp ? tcp->counters().connections_opened : 0;
-  const std::uint64_t published_before = mqtt ? mqtt->published() : 0;
-  const double broker_cpu_started = broker ? process_cpu_seconds(broker->pid()) : -1;
+  start_threads();
+  std::vector<std::pair<RapId, Belief>> fires;
   for (std::size_t j = 0; j < w.roles; ++j) {
     auto [sensor, fire] = testing::allocation_fire(w, j);
-    by_id.at(sensor)->inject(std::move(fire), state::Origin::Rap);
+    fires.emplace_back(sensor, std::move(fire));
   }
-  const auto end = settle(started, [&] { return held() >= w.roles; });
+  sense(std::move(fires));
+  const auto end = settle(started, [&](std::size_t h) { return h >= w.roles; });
+  double cpu_when_moved = 0;
+  for (const auto& group : groups) {
+    cpu_when_moved = std::max(cpu_when_moved, group->cpu_when_moved.load());
+  }
   out.cpu_seconds = (end ? cpu_when_moved : process_cpu_seconds()) - cpu_started;
-  if (mqtt) {
-    out.mqtt_messages = mqtt->published() - published_before;
-    const double broker_cpu = process_cpu_seconds(broker->pid());
+  const double broker_cpu = broker ? process_cpu_seconds(broker->pid()) : -1;
+  stop_threads();
+  if (broker) {
+    for (const auto& group : groups) {
+      out.mqtt_messages += group->mqtt->published();
+    }
+    out.mqtt_messages -= published_before;
     if (broker_cpu >= 0 && broker_cpu_started >= 0) {
       out.broker_cpu_seconds = broker_cpu - broker_cpu_started;
     }
   }
   out.settled = end.has_value();
-  if (tcp) {
+  if (transport == BenchTransport::Tcp) {
     out.connections_open = connections_before;
-    out.connections_opened = tcp->counters().connections_opened - connections_before;
+    for (const auto& group : groups) {
+      out.connections_opened += group->tcp->counters().connections_opened;
+    }
+    out.connections_opened -= connections_before;
   }
   const auto last_moved = end.value_or(Clock::now());
 
@@ -285,9 +480,11 @@ NetworkAllocationResult run_allocation_over_network(const testing::AllocationWor
   r.proxies = w.proxies;
   r.roles = w.roles;
   std::unordered_map<std::string, std::size_t> holders;
-  for (const auto& p : proxies) {
-    for (const RoleRef& role : p->roles_held()) {
-      ++holders[role.plan];
+  for (const auto& group : groups) {
+    for (const auto& p : group->proxies) {
+      for (const RoleRef& role : p->roles_held()) {
+        ++holders[role.plan];
+      }
     }
   }
   for (const auto& [plan, count] : holders) {
@@ -299,21 +496,28 @@ NetworkAllocationResult run_allocation_over_network(const testing::AllocationWor
   }
   r.seconds = std::chrono::duration<double>(last_moved - started).count();
   r.simulated_seconds = r.seconds;  // the real clock
+  const auto after = messages_sent();
   for (std::size_t t = 0; t < kMessageTypeCount; ++t) {
-    r.messages_by_type[t] = counters.sent[t] - before[t];
+    r.messages_by_type[t] = after[t] - before[t];
     r.messages += r.messages_by_type[t];
   }
   const auto frames_of = [](const net::ReliableCounters& c) {
     return c.data_frames + c.retransmissions + c.acks + c.heartbeats + c.hellos;
   };
-  out.frames = frames_of(reliable.counters()) - frames_of(frames_before);
-  out.retransmissions = reliable.counters().retransmissions - frames_before.retransmissions;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const auto& now = groups[g]->reliable->counters();
+    out.frames += frames_of(now) - frames_of(frames_before[g]);
+    out.retransmissions += now.retransmissions - frames_before[g].retransmissions;
+  }
 
   // Proxies before the transport they are attached to, the transport before its link.
-  for (auto& p : proxies) {
-    p->stop();
+  for (auto& group : groups) {
+    for (auto& p : group->proxies) {
+      p->stop();
+    }
+    group->proxies.clear();
+    group->reliable.reset();
   }
-  proxies.clear();
   return out;
 }
 

@@ -42,6 +42,7 @@ struct NetworkAllocationResult {
   std::uint64_t mqtt_messages = 0;
   double broker_cpu_seconds = -1;
   double setup_seconds = 0;  ///< building the team (and, over MQTT, connecting it), not timed
+  std::size_t threads = 1;   ///< groups of proxies, each on a thread of its own
   bool settled = false;      ///< false: the time limit came first
 };
 
@@ -56,8 +57,15 @@ struct NetworkAllocationResult {
 /// std::runtime_error when the broker or a socket cannot be had, and, over TCP, before anything
 /// runs when the process may not open a descriptor for each end of every pair's connection
 /// (`ulimit -Hn`; the message says how many the team needs).
+///
+/// The team is dealt out, in roster order, over `threads` groups (0: one per core, as
+/// std::thread::hardware_concurrency says, less the one the broker keeps busy over MQTT; never
+/// more than the proxies), each with its own
+/// io_context on a thread of its own, its own clock, link and reliable transport, as proxies in
+/// separate processes would be: proxies of two groups talk over the same loopback sockets as
+/// two of one group. One group is one thread, as every run was until 2026-12-18.
 NetworkAllocationResult run_allocation_over_network(
-    const testing::AllocationWorkload& workload, BenchTransport transport,
+    const testing::AllocationWorkload& workload, BenchTransport transport, std::size_t threads = 0,
     std::chrono::milliseconds quiet = std::chrono::milliseconds(50),
     std::chrono::seconds limit = std::chrono::seconds(120));
 

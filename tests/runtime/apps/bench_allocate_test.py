@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Smoke test of `rapteam bench allocate --transport memory,tcp,mqtt` (issue 12): a small team
 allocates its roles on each transport in one run, and the JSON has every figure the benchmark
-reports (wall time, messages per role, peak RSS, the comparison with the in-process run). The
+reports (wall time, messages per role, peak RSS, the comparison with the in-process run), with
+the team over two threads, as `--threads 2` asks. The
 figures themselves are not checked: speed is measured, never asserted. MQTT is left out where
 Mosquitto is not installed. Bounded: the command has its own time limit, and this one's is 60 s.
 
@@ -19,8 +20,9 @@ def main() -> int:
     transports = ["memory", "tcp"]
     if shutil.which("mosquitto") or os.path.exists("/usr/sbin/mosquitto"):
         transports.append("mqtt")
+    # Two groups of proxies on two threads: the pairs across them talk as the pairs within.
     command = [rapteam, "bench", "allocate", "--proxies", "4", "--roles", "20", "--quiet",
-               "--transport", ",".join(transports)]
+               "--threads", "2", "--transport", ",".join(transports)]
     done = subprocess.run(command, capture_output=True, text=True, timeout=60)
     if done.returncode != 0:
         print(f"{' '.join(command)} exited {done.returncode}\n{done.stdout}\n{done.stderr}")
@@ -45,6 +47,8 @@ def main() -> int:
                     failures.append(f"{name}: no {field}")
             if not run.get("settled"):
                 failures.append(f"{name}: did not settle")
+            if run.get("threads") != 2:
+                failures.append(f"{name}: ran on {run.get('threads')} threads, asked 2")
         if name == "tcp":
             # The timed round runs on the running team's connections, one per pair of the four
             # proxies, all open before it, none opened by it (unless one broke, which loopback
