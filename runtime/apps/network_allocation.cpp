@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <exception>
 #include <fstream>
 #include <memory>
 #include <numeric>
@@ -162,12 +163,20 @@ struct Group {
     }
   }
 
-  /// The group's thread: steps until told to stop.
+  /// The group's thread: steps until told to stop, or until a handler throws (kept in `error`
+  /// for the coordinator to throw again on its own thread).
   void run() {
-    while (!stop.load(std::memory_order_acquire)) {
-      step();
+    try {
+      while (!stop.load(std::memory_order_acquire)) {
+        step();
+      }
+    } catch (...) {
+      error = std::current_exception();
+      failed.store(true, std::memory_order_release);
     }
   }
+  std::exception_ptr error;  // written before `failed` is set, read after it is seen
+  std::atomic<bool> failed{false};
 
  private:
   std::uint64_t moved_ = ~std::uint64_t{0};  // sent + delivered when last published
@@ -298,6 +307,12 @@ NetworkAllocationResult run_allocation_over_network(const testing::AllocationWor
   const auto pause = [&] {
     if (on_threads) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      for (const auto& group : groups) {
+        if (group->failed.load(std::memory_order_acquire)) {
+          stop_threads();
+          std::rethrow_exception(group->error);
+        }
+      }
     } else {
       groups.front()->step();
     }
