@@ -247,6 +247,7 @@ json network_status(const Network& n, const std::vector<RapId>& proxies) {
     out["frames_dropped"] = t.frames_dropped;
     out["connections_refused"] = t.connections_refused;
     out["connects_failed"] = t.connects_failed;
+    out["accepts_failed"] = t.accepts_failed;  // out of descriptors, most often
   }
   if (n.mqtt) {
     out["frames_dropped"] = n.mqtt->dropped();

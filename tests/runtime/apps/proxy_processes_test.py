@@ -198,6 +198,9 @@ def one_process_commits_allocates_and_ends(team):
     check(final.get("transport", {}).get("kind") == TRANSPORT, "the status names the transport")
     if TRANSPORT != "memory":
         check(final["transport"].get("data_frames", 0) > 0, "the status counts data frames")
+    if TRANSPORT == "tcp":
+        check(final["transport"].get("accepts_failed") == 0,
+              "the status counts failed accepts (none here)")
     for line in r.stderr.splitlines():
         json.loads(line)  # every log line is a JSON object
 
