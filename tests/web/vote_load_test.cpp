@@ -1,8 +1,8 @@
-// The voting page's load test (issue 15): 1,000 WebSocket voters on loopback connect, then vote
-// (one every 3 ms) in one voting period; every vote is counted exactly once, and each reaches
-// another client. The latency from a vote to its appearance on that client is reported (p50, p99;
-// the target is p99 < 1 s), never asserted: speed is not a unit test's business. Bounded in count
-// and time.
+// The voting page's assets, and its load test (issue 15): 1,000 WebSocket voters on loopback
+// connect, then vote (one every 3 ms) in one voting period; every vote is counted exactly once, and
+// each reaches another client. The latency from a vote to its appearance on that client is reported
+// (p50, p99; the target is p99 < 1 s), never asserted: speed is not a unit test's business. Bounded
+// in count and time.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <rapteam/sdv_cli/vote_page.hpp>
 #include <rapteam/sdv_cli/vote_server.hpp>
 
 #include "ws_client.hpp"
@@ -21,6 +22,21 @@ namespace rapteam::web::testing {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The image the page shows is served from the caller's string, not from a copy that died when
+// the assets were made (the crowd proxy's and rapteam vote's pages read freed memory for /image).
+TEST(VotePage, TheImageAssetIsAViewOfTheCallersImage) {
+  const std::string type = "image/svg+xml";
+  const std::string image = "<svg xmlns='http://www.w3.org/2000/svg' width='320' height='240'>" +
+                            std::string(200, ' ') + "</svg>";
+  const auto assets = sdv_cli::VotePage::assets(type, image);
+  const auto it = std::find_if(assets.begin(), assets.end(),
+                               [](const web::Asset& a) { return a.path == "image"; });
+  ASSERT_NE(it, assets.end());
+  EXPECT_EQ(it->body.data(), image.data());
+  EXPECT_EQ(it->body, image);
+  EXPECT_EQ(it->content_type.data(), type.data());
+}
 
 TEST(VoteLoad, AThousandVotersEachCountedOnceAndSeenByAnotherClient) {
   constexpr int kVoters = 1000;

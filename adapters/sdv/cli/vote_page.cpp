@@ -18,12 +18,14 @@ constexpr std::size_t kPlotted = 200;  // voters whose scores the history keeps 
 
 }  // namespace
 
-std::vector<web::Asset> VotePage::assets(std::string image_type, std::string image) {
+std::vector<web::Asset> VotePage::assets(std::string_view image_type, std::string_view image) {
   auto assets = web::assets::common();
   for (const auto& a : web::assets::vote_pages()) {
     assets.push_back(a);
   }
-  assets.push_back(web::Asset{"image", std::move(image_type), std::move(image)});
+  // Views of the caller's strings (until 2026-12-18 of parameters taken by value, which died
+  // when this returned: the server then read freed memory for /image).
+  assets.push_back(web::Asset{"image", image_type, image});
   return assets;
 }
 

@@ -19,7 +19,8 @@ class io_context;  // Boost.Asio's; declared here so that this header stays chea
 
 namespace rapteam::web {
 
-/// One static file a server ships: `path` without the leading slash ("chief.html").
+/// One static file a server ships: `path` without the leading slash ("chief.html"). Views: what
+/// they point at (compiled-in pages, or a caller's string) must outlive the Server.
 struct Asset {
   std::string_view path;
   std::string_view content_type;

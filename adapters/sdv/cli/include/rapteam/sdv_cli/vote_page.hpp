@@ -59,7 +59,9 @@ class VotePage {
   /// The page that index.html redirects to.
   static constexpr const char* kIndex = "vote.html";
   /// The files the page needs: the shared ones, the voting page's, and the image as /image.
-  [[nodiscard]] static std::vector<web::Asset> assets(std::string image_type, std::string image);
+  /// An Asset holds views: `image_type` and `image` must outlive the server built from these.
+  [[nodiscard]] static std::vector<web::Asset> assets(std::string_view image_type,
+                                                      std::string_view image);
 
   explicit VotePage(Owner& owner) : owner_(owner) {}
   VotePage(const VotePage&) = delete;
