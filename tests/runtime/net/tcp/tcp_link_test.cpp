@@ -357,15 +357,21 @@ TEST(TcpLink, AListenerOutOfDescriptorsPausesBetweenAcceptsAndAcceptsOnceTheyAre
   // left to accept it with.
   RawClient peer(io, endpoint_of(link, "b"));
   peer.write(hello_from("x", "b") + wire::encode_for_stream(data_frame("x", "b", 1)));
+  std::size_t failed = 0;
+  std::size_t delivered = 0;
   {
+    // Nothing but the link runs while no descriptor is left: the sanitizers' runtime needs some
+    // for checks of its own, so the results are looked at after.
     DescriptorsUsedUp used_up;
     run_for(io, std::chrono::milliseconds(300));
-    // Without the pause it tries again at once, thousands of times in 300 ms, at full CPU.
-    EXPECT_GE(link.counters().accepts_failed, 1u);
-    EXPECT_LE(link.counters().accepts_failed, 10u);
-    EXPECT_EQ(log.warnings_with("accepting a connection failed"), 1u) << log.all();
-    EXPECT_EQ(at_b.data(), 0u);
+    failed = link.counters().accepts_failed;
+    delivered = at_b.data();
   }
+  // Without the pause it tries again at once, thousands of times in 300 ms, at full CPU.
+  EXPECT_GE(failed, 1u);
+  EXPECT_LE(failed, 10u);
+  EXPECT_EQ(log.warnings_with("accepting a connection failed"), 1u) << log.all();
+  EXPECT_EQ(delivered, 0u);
   ASSERT_TRUE(run_until(io, [&] { return at_b.data() == 1; })) << log.all();
   EXPECT_EQ(at_b.data_seqs("x"), (std::vector<std::uint64_t>{1}));
   bool said_so = false;
