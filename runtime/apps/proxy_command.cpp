@@ -426,7 +426,8 @@ int run_proxies(const ProxyCommandOptions& o,
     r.transport = std::make_unique<CountingTransport>(network.transport());
     std::unique_ptr<RapAdapter> adapter;
     try {
-      adapter = spec.remote            ? net::make_remote_rap(spec, io, log)
+      // Its hello deadline on the real clock, as the links' timers are (--time-scale).
+      adapter = spec.remote            ? net::make_remote_rap(spec, io, log, &executor)
                 : spec.adapter.empty() ? std::make_unique<testing::ScriptedRap>()
                                        : registry->make(spec, roster_ptr);
     } catch (const std::exception& e) {

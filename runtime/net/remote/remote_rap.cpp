@@ -56,14 +56,16 @@ const std::vector<std::string>& request_types() {
 
 class RemoteRap final : public RapAdapter, private Connection::Handler {
  public:
-  RemoteRap(const top::RapSpec& spec, asio::io_context& io, LogSink& log)
+  RemoteRap(const top::RapSpec& spec, asio::io_context& io, LogSink& log,
+            Executor* connection_clock)
       : id_(spec.id),
         spec_(*spec.remote),
         key_(read_key(spec)),
         io_(io),
         log_(log),
         acceptor_(io),
-        ws_acceptor_(io) {}
+        ws_acceptor_(io),
+        connection_clock_(connection_clock) {}
 
   ~RemoteRap() override {
     boost::system::error_code ignored;
@@ -72,8 +74,8 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
     for (const auto& c : connections_) {
       c->detach();
       c->close_now("the proxy stopped");
-      if (c->hello_timer != 0 && executor_ != nullptr) {
-        executor_->cancel(c->hello_timer);
+      if (c->hello_timer != 0 && hello_clock_ != nullptr) {
+        hello_clock_->cancel(c->hello_timer);
       }
     }
     // Through the executor kept at attach(): the context may be gone already (the proxy that owns
@@ -86,6 +88,7 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
   void attach(RapContext& context) override {
     context_ = &context;
     executor_ = &context.executor();
+    hello_clock_ = connection_clock_ != nullptr ? connection_clock_ : executor_;
     listen(acceptor_, spec_.host, spec_.port, "Host", "remote RAP server");
     if (spec_.websocket_port) {
       listen(ws_acceptor_, spec_.websocket_host, *spec_.websocket_port, "WebSocketHost",
@@ -197,7 +200,7 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
                                               spec_.hello_deadline, handler)
                  : remote::make_tcp_connection(std::move(socket), limits_.max_line_bytes, handler);
     connections_.insert(c);
-    c->hello_timer = executor_->schedule_after(
+    c->hello_timer = hello_clock_->schedule_after(
         spec_.hello_deadline, [this, weak = std::weak_ptr<Connection>(c)] {
           const auto late = weak.lock();
           if (!late) {
@@ -459,7 +462,7 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
     }
     c.welcomed = true;
     if (c.hello_timer != 0) {
-      executor_->cancel(c.hello_timer);
+      hello_clock_->cancel(c.hello_timer);
       c.hello_timer = 0;
     }
     current_ = &c;
@@ -494,7 +497,7 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
     }
     connections_.erase(keep);
     if (c.hello_timer != 0) {
-      executor_->cancel(c.hello_timer);
+      hello_clock_->cancel(c.hello_timer);
       c.hello_timer = 0;
     }
     if (current_ != &c) {
@@ -548,6 +551,10 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
   remote::LineLimits limits_;
   RapContext* context_ = nullptr;
   Executor* executor_ = nullptr;
+  // The hello deadline's clock: a network matter, so the real one where the proxy's runs faster
+  // (rapteam proxy --time-scale: 5 s of team time was 8 ms at rapteam run --processes' scale).
+  Executor* connection_clock_ = nullptr;
+  Executor* hello_clock_ = nullptr;  // connection_clock_, else executor_
   std::set<std::shared_ptr<Connection>> connections_;
   Connection* current_ = nullptr;  // the welcomed one, if any
   std::map<RoleKey, RoleInfo> roles_;
@@ -560,11 +567,11 @@ class RemoteRap final : public RapAdapter, private Connection::Handler {
 }  // namespace
 
 std::unique_ptr<RapAdapter> make_remote_rap(const top::RapSpec& spec, asio::io_context& io,
-                                            LogSink& log) {
+                                            LogSink& log, Executor* connection_clock) {
   if (!spec.remote) {
     throw std::invalid_argument("RAP '" + spec.id + "' has no <RemoteRap>");
   }
-  return std::make_unique<RemoteRap>(spec, io, log);
+  return std::make_unique<RemoteRap>(spec, io, log, connection_clock);
 }
 
 }  // namespace rapteam::net

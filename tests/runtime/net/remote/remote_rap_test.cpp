@@ -95,8 +95,8 @@ class RemoteRapServer : public ::testing::Test {
     std::filesystem::remove_all(dir_);
   }
 
-  void start() {
-    adapter_ = make_remote_rap(spec_, io_, log_);
+  void start(Executor* connection_clock = nullptr) {
+    adapter_ = make_remote_rap(spec_, io_, log_, connection_clock);
     adapter_->attach(context_);
     tcp_port_ = port_from_log("remote RAP server listening on ");
     ws_port_ = port_from_log("remote RAP WebSocket server listening on ");
@@ -142,6 +142,7 @@ class RemoteRapServer : public ::testing::Test {
   boost::asio::io_context io_;
   comm::SimulatedExecutor clock_;
   FakeContext context_{clock_};
+  comm::SimulatedExecutor network_clock_;  // the real clock of a proxy whose team time is faster
   testing::RecordingLog log_;
   top::RapSpec spec_;
   std::unique_ptr<RapAdapter> adapter_;
@@ -239,6 +240,26 @@ TEST_F(RemoteRapServer, OverWebSocketAMalformedMessageClosesOnlyThatConnection) 
   // The welcomed one goes on, and so does a TCP connection of its own.
   EXPECT_TRUE(answers_ping(*brigade, 2));
   EXPECT_TRUE(answers_ping(*tcp_neighbour, 1));
+}
+
+// rapteam proxy --time-scale runs the team's clock faster than the real one; the hello deadline
+// is the network's business and keeps the real clock (at rapteam run --processes' scale, 5 s of
+// team time was 8 ms: a slow machine's remote RAPs were closed before they could say hello).
+TEST_F(RemoteRapServer, TheHelloDeadlineRunsOnTheConnectionClockWhenOneIsGiven) {
+  start(&network_clock_);
+  auto tcp = connect(Over::Tcp);
+  ASSERT_TRUE(answers_ping(*tcp, 1));
+  clock_.run_for(60s);  // a minute of team time: still open
+  ASSERT_TRUE(answers_ping(*tcp, 2));
+  network_clock_.run_for(5100ms);
+  const auto last = tcp->next();
+  ASSERT_TRUE(last);
+  EXPECT_EQ((*last)["reason"], "no hello within 5s");
+  EXPECT_TRUE(tcp->wait_closed());
+  // A RAP that says hello in time is welcomed as on the proxy's clock.
+  auto in_time = welcomed(Over::Tcp);
+  network_clock_.run_for(60s);
+  EXPECT_TRUE(answers_ping(*in_time, 2));
 }
 
 TEST_F(RemoteRapServer, AConnectionThatNeverSaysHelloIsClosedAtTheHelloDeadline) {

@@ -23,8 +23,12 @@ namespace rapteam::net {
 /// protocol allows; it listens once attached (attach() throws std::runtime_error if the address
 /// cannot be listened on). Every socket operation runs on `io`, the io_context the proxy's
 /// executor runs on (one thread), so that the adapter calls its RapContext on the proxy's thread.
-/// `log` outlives the adapter; the key never goes into it.
+/// `log` outlives the adapter; the key never goes into it. The hello deadline (HelloDeadline) runs
+/// on `connection_clock` when one is given (it outlives the adapter), else on the proxy's
+/// executor: a proxy whose clock runs faster than the real one (`rapteam proxy --time-scale`)
+/// passes the real clock, since how long a connection may take to say hello is a matter of the
+/// network, not of the team's time.
 std::unique_ptr<RapAdapter> make_remote_rap(const top::RapSpec& spec, boost::asio::io_context& io,
-                                            LogSink& log);
+                                            LogSink& log, Executor* connection_clock = nullptr);
 
 }  // namespace rapteam::net
