@@ -350,8 +350,14 @@ void ParamedicAdapter::sense(const Observation& seen) {
       {Field{std::string(field::x), std::round(seen.position.x)},
        Field{std::string(field::y), std::round(seen.position.y)},
        Field{std::string(field::activity), std::string(rescue::to_string(seen.activity))}});
-  const std::optional<CivilianId> target = role_ ? bound_civilian(role_->binding) : std::nullopt;
-  if (new_outcome(seen) && target) {
+  // new_outcome() notes the outcome seen, so it is asked on every step, role or none. (Written
+  // without an optional held across the branch: GCC at -O1 with ThreadSanitizer warned it might be
+  // read uninitialised, which the tsan preset's -Werror made an error.)
+  const bool fresh = new_outcome(seen);
+  if (!fresh || !role_) {
+    return;
+  }
+  if (const std::optional<CivilianId> target = bound_civilian(role_->binding)) {
     if (seen.last_outcome == Outcome::Rescued) {
       post(civilian_belief(*target, true, true));
     } else if (seen.last_outcome == Outcome::CivilianDied) {
