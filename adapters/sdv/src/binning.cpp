@@ -80,7 +80,9 @@ template <typename Bin>
 
 }  // namespace
 
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+// Not under ThreadSanitizer: a clone's ifunc resolver runs while the dynamic linker relocates the
+// program, before the sanitizer's runtime is up, and instrumented it crashed every tsan build.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
 #define RAPTEAM_SDV_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define RAPTEAM_SDV_CLONES
