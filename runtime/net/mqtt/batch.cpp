@@ -9,14 +9,8 @@
 namespace rapteam::net::mqtt {
 namespace {
 
-constexpr std::size_t kPrefixBytes = 4;
-
-void append_with_length(std::string& out, const std::string& frame) {
-  const auto n = static_cast<std::uint32_t>(frame.size());  // <= kLargestBatchedFrame
-  for (int shift = 24; shift >= 0; shift -= 8)
-    out.push_back(static_cast<char>((n >> shift) & 0xFF));
-  out += frame;
-}
+// A batch is the stream framing's prefixed frames one after another (wire/codec.hpp).
+constexpr std::size_t kPrefixBytes = wire::kStreamPrefixBytes;
 
 }  // namespace
 
@@ -31,8 +25,10 @@ std::vector<std::string> pack(std::vector<std::string> frames, std::size_t max_p
     } else if (end > first) {
       std::string batch;
       batch.reserve(bytes);
-      for (std::size_t j = first; j < end; ++j)
-        append_with_length(batch, frames[j]);
+      for (std::size_t j = first; j < end; ++j) {
+        wire::append_stream_prefix(batch, frames[j].size());  // <= kLargestBatchedFrame
+        batch += frames[j];
+      }
       out.push_back(std::move(batch));
     }
     first = end;
@@ -72,9 +68,7 @@ std::vector<wire::Frame> unpack(std::string_view payload, const wire::Limits& li
     if (left < kPrefixBytes)
       throw wire::DecodeError(where + "a length cut short (" + std::to_string(left) +
                               " bytes left)");
-    std::size_t length = 0;
-    for (std::size_t i = 0; i < kPrefixBytes; ++i)
-      length = (length << 8) | static_cast<std::uint8_t>(payload[at + i]);
+    const std::size_t length = wire::read_stream_prefix(payload.substr(at));
     if (length > limits.max_frame_bytes)
       throw wire::DecodeError(where + "a frame of " + std::to_string(length) +
                               " bytes announced, over the limit of " +

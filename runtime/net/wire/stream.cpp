@@ -5,28 +5,27 @@
 #include <rapteam/wire/codec.hpp>
 
 namespace rapteam::wire {
-namespace {
 
-constexpr std::size_t kPrefixBytes = 4;
+void append_stream_prefix(std::string& out, std::size_t length) {
+  const auto n = static_cast<std::uint32_t>(length);
+  for (int shift = 24; shift >= 0; shift -= 8) {
+    out.push_back(static_cast<char>((n >> shift) & 0xFF));
+  }
+}
 
-std::size_t read_prefix(std::string_view bytes) {
+std::size_t read_stream_prefix(std::string_view bytes) {
   std::size_t n = 0;
-  for (std::size_t i = 0; i < kPrefixBytes; ++i) {
+  for (std::size_t i = 0; i < kStreamPrefixBytes; ++i) {
     n = (n << 8) | static_cast<std::uint8_t>(bytes[i]);
   }
   return n;
 }
 
-}  // namespace
-
 std::string encode_for_stream(const Frame& frame, const Limits& limits) {
   std::string body = encode(frame, limits);
   std::string out;
-  out.reserve(kPrefixBytes + body.size());
-  const std::uint32_t n = static_cast<std::uint32_t>(body.size());  // <= max_frame_bytes
-  for (int shift = 24; shift >= 0; shift -= 8) {
-    out.push_back(static_cast<char>((n >> shift) & 0xFF));
-  }
+  out.reserve(kStreamPrefixBytes + body.size());
+  append_stream_prefix(out, body.size());  // <= max_frame_bytes
   out += body;
   return out;
 }
@@ -41,19 +40,19 @@ std::vector<Frame> StreamDecoder::feed(std::string_view bytes) {
   }
   std::vector<Frame> frames;
   std::size_t used = 0;
-  while (rest.size() - used >= kPrefixBytes) {
-    std::size_t length = read_prefix(rest.substr(used));
+  while (rest.size() - used >= kStreamPrefixBytes) {
+    std::size_t length = read_stream_prefix(rest.substr(used));
     if (length > limits_.max_frame_bytes) {
       buffer_.clear();
       throw DecodeError("a frame of " + std::to_string(length) +
                         " bytes announced, over the limit of " +
                         std::to_string(limits_.max_frame_bytes));
     }
-    if (rest.size() - used - kPrefixBytes < length) {
+    if (rest.size() - used - kStreamPrefixBytes < length) {
       break;
     }
-    frames.push_back(decode(rest.substr(used + kPrefixBytes, length), limits_));
-    used += kPrefixBytes + length;
+    frames.push_back(decode(rest.substr(used + kStreamPrefixBytes, length), limits_));
+    used += kStreamPrefixBytes + length;
   }
   if (buffer_.empty()) {
     buffer_.assign(rest.substr(used));

@@ -26,6 +26,13 @@ Frame decode(std::string_view bytes, const Limits& limits = {});
 /// `encode(frame)` preceded by its length as a 4-byte big-endian unsigned integer.
 std::string encode_for_stream(const Frame& frame, const Limits& limits = {});
 
+/// The length prefix of the stream framing, for a framing over it (an MQTT batch): its size,
+/// appending one for `length` bytes (at most 2^32 - 1), and reading one from the first
+/// kStreamPrefixBytes of `bytes` (the caller checks there are that many).
+inline constexpr std::size_t kStreamPrefixBytes = 4;
+void append_stream_prefix(std::string& out, std::size_t length);
+std::size_t read_stream_prefix(std::string_view bytes);
+
 /// Cuts a byte stream into frames. Feed it bytes as they arrive; it returns the frames completed.
 /// Throws DecodeError on a length over limits.max_frame_bytes (before buffering it) or a frame
 /// that does not decode; the stream is unusable after that (the link closes the connection).
