@@ -121,6 +121,8 @@ struct Group {
   std::atomic<std::size_t> held{0};
   std::atomic<std::uint64_t> held_at{~std::uint64_t{0}};
   std::atomic<bool> connected{false};  // over MQTT: every client of the group is connected
+  std::atomic<bool> failed{false};     // a handler threw: `error` holds it
+  std::exception_ptr error;            // written before `failed` is set, read after it is seen
 
   std::size_t roles_held() const {
     std::size_t n = 0;
@@ -175,8 +177,6 @@ struct Group {
       failed.store(true, std::memory_order_release);
     }
   }
-  std::exception_ptr error;  // written before `failed` is set, read after it is seen
-  std::atomic<bool> failed{false};
 
  private:
   std::uint64_t moved_ = ~std::uint64_t{0};  // sent + delivered when last published
@@ -271,9 +271,10 @@ NetworkAllocationResult run_allocation_over_network(const testing::AllocationWor
     // one side; the other hears its Hello and answers on the connection it came over (watched
     // from both at once, both would dial). One connection per pair: two descriptors in here.
     for (std::size_t i = 0; i < n; ++i) {
+      const RapId& id = roster->raps()[i].id;
+      net::ReliableTransport& reliable = *by_id.at(id).first->reliable;
       for (std::size_t k = i + 1; k < n; ++k) {
-        by_id.at(roster->raps()[i].id)
-            .first->reliable->watch(roster->raps()[i].id, roster->raps()[k].id);
+        reliable.watch(id, roster->raps()[k].id);
       }
     }
   }
